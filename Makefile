@@ -1,0 +1,56 @@
+# railvib — build, test and check targets.  See README.md.
+CC      ?= cc
+CSTD    := -std=c11 -D_DEFAULT_SOURCE
+WARN    := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+OPT     ?= -O2 -g
+CFLAGS  += $(CSTD) $(WARN) $(OPT) -Ilib -Itrack2d -I/usr/include/suitesparse
+LDLIBS  := -lumfpack -lamd -lsuitesparseconfig -llapack -lblas -lyaml -lm
+BUILD   ?= build
+BIN     ?= bin
+
+LIB_SRC := $(wildcard lib/*.c)
+T2_SRC  := $(filter-out track2d/main.c,$(wildcard track2d/*.c))
+LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
+T2_OBJ  := $(T2_SRC:%.c=$(BUILD)/%.o)
+TEST_SRC := $(wildcard tests/unit/*.c)
+TEST_BIN := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
+
+.PHONY: all test clean sanitize valgrind bench docs
+
+all: $(BIN)/track2d $(TEST_BIN)
+
+$(BUILD)/%.o: %.c $(wildcard lib/*.h track2d/*.h)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -c $< -o $@
+
+$(BUILD)/librailvib.a: $(LIB_OBJ)
+	$(AR) rcs $@ $^
+
+$(BUILD)/libtrack2d.a: $(T2_OBJ)
+	$(AR) rcs $@ $^
+
+$(BIN)/track2d: $(BUILD)/track2d/main.o $(BUILD)/libtrack2d.a $(BUILD)/librailvib.a
+	@mkdir -p $(BIN)
+	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
+
+$(BUILD)/tests/%: tests/unit/%.c tests/unit/check.h $(BUILD)/libtrack2d.a $(BUILD)/librailvib.a
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Itests/unit $< $(BUILD)/libtrack2d.a $(BUILD)/librailvib.a $(LDLIBS) -o $@
+
+# The whole suite: unit and verification tests, then command-line runs.
+test: all
+	@BUILD=$(BUILD) BIN=$(BIN) sh tests/run.sh
+
+# The suite again under AddressSanitizer and UndefinedBehaviorSanitizer.
+sanitize:
+	$(MAKE) BUILD=build-san BIN=build-san/bin OPT="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" LDFLAGS="-fsanitize=address,undefined" test
+
+# The command-line runs under valgrind memcheck.
+valgrind: all
+	@BUILD=$(BUILD) BIN=$(BIN) VALGRIND="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite" sh tests/run.sh cli
+
+docs: $(BIN)/track2d
+	$(BIN)/track2d --list-keys > docs/case-keys-track2d.md.tmp && mv docs/case-keys-track2d.md.tmp docs/case-keys-track2d.md
+
+clean:
+	rm -rf build build-san bin

@@ -1,0 +1,145 @@
+#include "rv_cli.h"
+
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static int take_arg(int argc, char **argv, int *k, const char *inline_val,
+                    const char *name, const char **out, rv_err *e)
+{
+    if (inline_val) {
+        *out = inline_val;
+        return RV_OK;
+    }
+    if (*k + 1 >= argc)
+        return rv_fail(e, RV_EUSAGE, "option %s needs a value", name);
+    *out = argv[++*k];
+    return RV_OK;
+}
+
+int rv_cli_parse(rv_cli *cli, const char *program, int argc, char **argv,
+                 const rv_cli_opt *extra, rv_err *e)
+{
+    int k, explicit_progress = -1, rc, options_done = 0;
+    memset(cli, 0, sizeof *cli);
+    cli->program = program;
+    cli->sets = calloc((size_t)argc + 1, sizeof *cli->sets);
+    if (!cli->sets)
+        return rv_fail(e, RV_EIO, "out of memory");
+    /* A closed pipe must be an I/O error we report, not a silent death. */
+    signal(SIGPIPE, SIG_IGN);
+    for (k = 1; k < argc; k++) {
+        const char *a = argv[k], *val = NULL, *eq;
+        char name[64];
+        size_t j;
+        if (options_done || a[0] != '-' || strcmp(a, "-") == 0) {
+            if (cli->n_positional == sizeof cli->positional / sizeof *cli->positional)
+                return rv_fail(e, RV_EUSAGE, "too many arguments at \"%s\"", a);
+            cli->positional[cli->n_positional++] = a;
+            continue;
+        }
+        if (strcmp(a, "--") == 0) {
+            options_done = 1;
+            continue;
+        }
+        if (strcmp(a, "-o") == 0) {
+            if ((rc = take_arg(argc, argv, &k, NULL, "-o", &cli->output, e)))
+                return rc;
+            continue;
+        }
+        if (strcmp(a, "-q") == 0) {
+            cli->quiet = 1;
+            continue;
+        }
+        if (strcmp(a, "-h") == 0) {
+            cli->help = 1;
+            continue;
+        }
+        if (a[1] != '-')
+            return rv_fail(e, RV_EUSAGE, "unknown option \"%s\" (see --help)", a);
+        eq = strchr(a, '=');
+        snprintf(name, sizeof name, "%.*s", (int)(eq ? eq - a : (long)strlen(a)), a);
+        if (eq)
+            val = eq + 1;
+        if (strcmp(name, "--help") == 0) {
+            cli->help = 1;
+        } else if (strcmp(name, "--version") == 0) {
+            cli->version = 1;
+        } else if (strcmp(name, "--quiet") == 0) {
+            cli->quiet = 1;
+        } else if (strcmp(name, "--progress") == 0) {
+            explicit_progress = 1;
+        } else if (strcmp(name, "--no-progress") == 0) {
+            explicit_progress = 0;
+        } else if (strcmp(name, "--output") == 0) {
+            if ((rc = take_arg(argc, argv, &k, val, name, &cli->output, e)))
+                return rc;
+        } else if (strcmp(name, "--set") == 0) {
+            /* --set takes the whole next word: PATH=VALUE. */
+            if (!val && (rc = take_arg(argc, argv, &k, NULL, name, &val, e)))
+                return rc;
+            cli->sets[cli->n_sets++] = val;
+        } else {
+            for (j = 0; extra && extra[j].name; j++)
+                if (strcmp(name + 2, extra[j].name) == 0)
+                    break;
+            if (!extra || !extra[j].name)
+                return rv_fail(e, RV_EUSAGE, "unknown option \"%s\" (see --help)",
+                               name);
+            if (extra[j].has_arg) {
+                if ((rc = take_arg(argc, argv, &k, val, name, extra[j].value, e)))
+                    return rc;
+            } else {
+                if (val)
+                    return rv_fail(e, RV_EUSAGE, "option %s takes no value", name);
+                *extra[j].flag = 1;
+            }
+        }
+    }
+    cli->progress = explicit_progress >= 0 ? explicit_progress
+                                           : isatty(STDERR_FILENO);
+    if (cli->quiet && explicit_progress < 0)
+        cli->progress = 0;
+    return RV_OK;
+}
+
+void rv_cli_free(rv_cli *cli)
+{
+    if (!cli)
+        return;
+    free(cli->sets);
+    cli->sets = NULL;
+    cli->n_sets = 0;
+}
+
+int rv_cli_load_case(const rv_cli *cli, const char *path, rv_tree **out,
+                     rv_err *e)
+{
+    size_t i;
+    int rc = rv_tree_load_file(path, out, e);
+    for (i = 0; rc == RV_OK && i < cli->n_sets; i++)
+        rc = rv_tree_set(*out, cli->sets[i], e);
+    if (rc != RV_OK)
+        rv_tree_free(out);
+    return rc;
+}
+
+void rv_cli_report(const char *program, const rv_err *e)
+{
+    fprintf(stderr, "%s: %s\n", program, e->msg[0] ? e->msg : "failed");
+}
+
+void rv_cli_warn(const rv_cli *cli, const char *fmt, ...)
+{
+    va_list ap;
+    if (cli->quiet)
+        return;
+    fprintf(stderr, "%s: warning: ", cli->program);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}

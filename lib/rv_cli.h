@@ -1,0 +1,55 @@
+/*
+ * rv_cli — the command line every railvib program shares (SPEC §4):
+ * --help, --version, --set PATH=VALUE (repeatable), -o/--output FILE,
+ * --progress/--no-progress, -q, plus options a program declares itself.
+ */
+#ifndef RV_CLI_H
+#define RV_CLI_H
+
+#include <stddef.h>
+
+#include "rv_err.h"
+#include "rv_tree.h"
+
+#define RV_VERSION "0.1.0"
+
+typedef struct rv_cli_opt {
+    const char *name;    /* long name without "--" */
+    int has_arg;         /* 1: takes a value, 0: a flag */
+    const char **value;  /* out: the value (has_arg) */
+    int *flag;           /* out: set to 1 (flags) */
+} rv_cli_opt;
+
+typedef struct rv_cli {
+    const char *program;
+    const char *positional[4];
+    size_t n_positional;
+    const char **sets;   /* the --set assignments in order (argv pointers) */
+    size_t n_sets;
+    const char *output;  /* -o, NULL = stdout */
+    int progress;        /* 1 if a progress line should be shown */
+    int quiet;
+    int help, version;
+} rv_cli;
+
+/*
+ * Parse argv.  extra lists the program's own options (NULL-terminated by a
+ * zero name).  Usage errors are RV_EUSAGE.  cli->sets must be freed with
+ * rv_cli_free.
+ */
+int rv_cli_parse(rv_cli *cli, const char *program, int argc, char **argv,
+                 const rv_cli_opt *extra, rv_err *e);
+void rv_cli_free(rv_cli *cli);
+
+/* Load the case file and apply the --set overrides in order. */
+int rv_cli_load_case(const rv_cli *cli, const char *path, rv_tree **out,
+                     rv_err *e);
+
+/* Print "program: message" to stderr. */
+void rv_cli_report(const char *program, const rv_err *e);
+
+/* Print a warning unless quiet. */
+void rv_cli_warn(const rv_cli *cli, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+#endif

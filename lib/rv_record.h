@@ -1,0 +1,37 @@
+/*
+ * rv_record — the text records stages exchange (SPEC §5): `#` header lines
+ * "key: value", one column-header line, then tab-separated rows, C locale,
+ * numbers that read back exactly.
+ */
+#ifndef RV_RECORD_H
+#define RV_RECORD_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "rv_err.h"
+
+#define RV_LOAD_FORMAT "railvib-load"
+#define RV_LOAD_VERSION 1
+
+/* The header of a load record (track2d → ground2d). */
+typedef struct rv_load_header {
+    char case_name[128];
+    long sleeper;             /* the sleeper whose support force this is */
+    double spacing_m;
+    double peak_force_N, peak_time_s, peak_sleeper_displacement_m;
+    double support_k_N_m;     /* the support stiffness of the run */
+    double speed_m_s;
+} rv_load_header;
+
+/* Write a load record: header, then n rows t_s, force_N. */
+int rv_record_write_load(FILE *f, const rv_load_header *h, const double *t,
+                         const double *force, size_t n, rv_err *e);
+
+/* Write "# key: value" with a number that reads back exactly. */
+void rv_record_header_num(FILE *f, const char *key, double v);
+
+/* Write one TSV row of n numbers. */
+void rv_record_row(FILE *f, const double *x, size_t n);
+
+#endif

@@ -1,0 +1,465 @@
+#include "rv_tree.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <yaml.h>
+
+/* Deep aliases are copied; this bounds the copy (a "billion laughs" file). */
+#define RV_TREE_MAX_DEPTH 64
+#define RV_TREE_MAX_NODES 1000000
+
+typedef struct build_ctx {
+    yaml_document_t *doc;
+    const char *origin;
+    size_t made;
+    rv_err *e;
+} build_ctx;
+
+static void node_free(rv_node *n)
+{
+    size_t i;
+    if (!n)
+        return;
+    for (i = 0; i < n->n; i++) {
+        node_free(n->items[i]);
+        if (n->keys)
+            free(n->keys[i]);
+    }
+    free(n->items);
+    free(n->keys);
+    free(n->key_line);
+    free(n->key_col);
+    free(n->text);
+    free(n);
+}
+
+void rv_tree_free(rv_tree **t)
+{
+    size_t i;
+    if (!t || !*t)
+        return;
+    node_free((*t)->root);
+    for (i = 0; i < (*t)->n_origins; i++)
+        free((*t)->origins[i]);
+    free((*t)->origins);
+    free(*t);
+    *t = NULL;
+}
+
+static const char *add_origin(rv_tree *t, const char *origin)
+{
+    char **grown = realloc(t->origins, (t->n_origins + 1) * sizeof *grown);
+    char *copy = strdup(origin);
+    if (!grown || !copy) {
+        free(copy);
+        if (grown)
+            t->origins = grown;
+        return NULL;
+    }
+    t->origins = grown;
+    t->origins[t->n_origins++] = copy;
+    return copy;
+}
+
+static rv_node *node_new(rv_node_kind kind, const char *origin, int line,
+                         int col)
+{
+    rv_node *n = calloc(1, sizeof *n);
+    if (n) {
+        n->kind = kind;
+        n->origin = origin;
+        n->line = line;
+        n->col = col;
+    }
+    return n;
+}
+
+/* Append a (key, value) entry (MAP) or an item (SEQ). Takes value. */
+static int node_append(rv_node *n, const char *key, int kline, int kcol,
+                       rv_node *value)
+{
+    rv_node **items = realloc(n->items, (n->n + 1) * sizeof *items);
+    if (!items)
+        return -1;
+    n->items = items;
+    if (n->kind == RV_NODE_MAP) {
+        char **keys = realloc(n->keys, (n->n + 1) * sizeof *keys);
+        int *kl, *kc;
+        if (!keys)
+            return -1;
+        n->keys = keys;
+        kl = realloc(n->key_line, (n->n + 1) * sizeof *kl);
+        if (!kl)
+            return -1;
+        n->key_line = kl;
+        kc = realloc(n->key_col, (n->n + 1) * sizeof *kc);
+        if (!kc)
+            return -1;
+        n->key_col = kc;
+        n->keys[n->n] = strdup(key);
+        if (!n->keys[n->n])
+            return -1;
+        n->key_line[n->n] = kline;
+        n->key_col[n->n] = kcol;
+    }
+    n->items[n->n++] = value;
+    return 0;
+}
+
+static int is_null_scalar(const yaml_node_t *y)
+{
+    const char *s = (const char *)y->data.scalar.value;
+    if (y->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
+        return 0;
+    return s[0] == '\0' || strcmp(s, "~") == 0 || strcmp(s, "null") == 0 ||
+           strcmp(s, "Null") == 0 || strcmp(s, "NULL") == 0;
+}
+
+static rv_node *build(build_ctx *c, yaml_node_t *y, int depth)
+{
+    int line = (int)y->start_mark.line + 1, col = (int)y->start_mark.column + 1;
+    rv_node *n = NULL;
+    if (depth > RV_TREE_MAX_DEPTH || ++c->made > RV_TREE_MAX_NODES) {
+        rv_fail(c->e, RV_EINPUT, "%s:%d:%d: document nests or repeats too "
+                "deeply (aliases?)", c->origin, line, col);
+        return NULL;
+    }
+    switch (y->type) {
+    case YAML_SCALAR_NODE:
+        n = node_new(RV_NODE_SCALAR, c->origin, line, col);
+        if (!n || !(n->text = strdup((const char *)y->data.scalar.value)))
+            goto oom;
+        n->is_null = is_null_scalar(y);
+        return n;
+    case YAML_SEQUENCE_NODE: {
+        yaml_node_item_t *it;
+        n = node_new(RV_NODE_SEQ, c->origin, line, col);
+        if (!n)
+            goto oom;
+        for (it = y->data.sequence.items.start; it < y->data.sequence.items.top;
+             it++) {
+            rv_node *child =
+                build(c, yaml_document_get_node(c->doc, *it), depth + 1);
+            if (!child || node_append(n, NULL, 0, 0, child) != 0) {
+                node_free(child);
+                goto fail;
+            }
+        }
+        return n;
+    }
+    case YAML_MAPPING_NODE: {
+        yaml_node_pair_t *p;
+        n = node_new(RV_NODE_MAP, c->origin, line, col);
+        if (!n)
+            goto oom;
+        for (p = y->data.mapping.pairs.start; p < y->data.mapping.pairs.top;
+             p++) {
+            yaml_node_t *k = yaml_document_get_node(c->doc, p->key);
+            int kl = (int)k->start_mark.line + 1,
+                kc = (int)k->start_mark.column + 1;
+            rv_node *child;
+            if (k->type != YAML_SCALAR_NODE) {
+                rv_fail(c->e, RV_EINPUT, "%s:%d:%d: a key must be a plain "
+                        "name, not a list or mapping", c->origin, kl, kc);
+                goto fail;
+            }
+            if (rv_node_find(n, (const char *)k->data.scalar.value) >= 0) {
+                rv_fail(c->e, RV_EINPUT, "%s:%d:%d: duplicate key \"%s\"",
+                        c->origin, kl, kc, (const char *)k->data.scalar.value);
+                goto fail;
+            }
+            child = build(c, yaml_document_get_node(c->doc, p->value), depth + 1);
+            if (!child ||
+                node_append(n, (const char *)k->data.scalar.value, kl, kc,
+                            child) != 0) {
+                node_free(child);
+                goto fail;
+            }
+        }
+        return n;
+    }
+    default:
+        rv_fail(c->e, RV_EINPUT, "%s:%d:%d: empty YAML node", c->origin, line,
+                col);
+        return NULL;
+    }
+oom:
+    rv_fail(c->e, RV_EIO, "out of memory reading %s", c->origin);
+fail:
+    node_free(n);
+    if (c->e && c->e->code == RV_OK)
+        rv_fail(c->e, RV_EIO, "out of memory reading %s", c->origin);
+    return NULL;
+}
+
+static int parser_error(const yaml_parser_t *p, const char *origin, rv_err *e)
+{
+    const yaml_mark_t *m = p->problem ? &p->problem_mark : &p->context_mark;
+    return rv_fail(e, RV_EINPUT, "%s:%d:%d: YAML syntax error: %s%s%s",
+                   origin, (int)m->line + 1, (int)m->column + 1,
+                   p->problem ? p->problem : "malformed document",
+                   p->context ? " " : "", p->context ? p->context : "");
+}
+
+/* Load one document from an initialized parser into a tree rooted at a MAP. */
+static int load_from_parser(yaml_parser_t *parser, const char *origin,
+                            int allow_any_root, rv_node **root, rv_tree *t,
+                            rv_err *e)
+{
+    yaml_document_t doc, extra;
+    yaml_node_t *top;
+    build_ctx c;
+    const char *org = add_origin(t, origin);
+    if (!org)
+        return rv_fail(e, RV_EIO, "out of memory");
+    if (!yaml_parser_load(parser, &doc))
+        return parser_error(parser, origin, e);
+    top = yaml_document_get_root_node(&doc);
+    if (!top) {
+        yaml_document_delete(&doc);
+        return rv_fail(e, RV_EINPUT, "%s:1:1: empty document (expected a "
+                       "mapping of sections such as track:, vehicle:)", origin);
+    }
+    if (!yaml_parser_load(parser, &extra)) {
+        yaml_document_delete(&doc);
+        return parser_error(parser, origin, e);
+    }
+    if (yaml_document_get_root_node(&extra)) {
+        int line = (int)yaml_document_get_root_node(&extra)->start_mark.line + 1;
+        yaml_document_delete(&extra);
+        yaml_document_delete(&doc);
+        return rv_fail(e, RV_EINPUT, "%s:%d:1: a second YAML document; a case "
+                       "file holds exactly one", origin, line);
+    }
+    yaml_document_delete(&extra);
+    if (!allow_any_root && top->type != YAML_MAPPING_NODE) {
+        int line = (int)top->start_mark.line + 1, col = (int)top->start_mark.column + 1;
+        yaml_document_delete(&doc);
+        return rv_fail(e, RV_EINPUT, "%s:%d:%d: the top level must be a "
+                       "mapping (section: ...)", origin, line, col);
+    }
+    c.doc = &doc;
+    c.origin = org;
+    c.made = 0;
+    c.e = e;
+    *root = build(&c, top, 0);
+    yaml_document_delete(&doc);
+    return *root ? RV_OK : (e && e->code ? e->code : RV_EIO);
+}
+
+static int tree_new(rv_tree **out, rv_err *e)
+{
+    *out = calloc(1, sizeof **out);
+    return *out ? RV_OK : rv_fail(e, RV_EIO, "out of memory");
+}
+
+int rv_tree_load_file(const char *path, rv_tree **out, rv_err *e)
+{
+    yaml_parser_t parser;
+    FILE *f;
+    int rc;
+    *out = NULL;
+    f = fopen(path, "rb");
+    if (!f)
+        return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
+    if ((rc = tree_new(out, e)) != RV_OK) {
+        fclose(f);
+        return rc;
+    }
+    if (!yaml_parser_initialize(&parser)) {
+        fclose(f);
+        rv_tree_free(out);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    yaml_parser_set_input_file(&parser, f);
+    rc = load_from_parser(&parser, path, 0, &(*out)->root, *out, e);
+    yaml_parser_delete(&parser);
+    if (rc == RV_OK && ferror(f))
+        rc = rv_fail(e, RV_EIO, "%s: read error", path);
+    fclose(f);
+    if (rc != RV_OK)
+        rv_tree_free(out);
+    return rc;
+}
+
+/* Parse a YAML text into a node of any kind (override values, defaults). */
+static int parse_value(rv_tree *t, const char *text, const char *origin,
+                       rv_node **out, rv_err *e)
+{
+    yaml_parser_t parser;
+    int rc;
+    if (!yaml_parser_initialize(&parser))
+        return rv_fail(e, RV_EIO, "out of memory");
+    yaml_parser_set_input_string(&parser, (const unsigned char *)text,
+                                 strlen(text));
+    rc = load_from_parser(&parser, origin, 1, out, t, e);
+    yaml_parser_delete(&parser);
+    return rc;
+}
+
+int rv_tree_load_string(const char *text, const char *origin, rv_tree **out,
+                        rv_err *e)
+{
+    yaml_parser_t parser;
+    int rc;
+    if ((rc = tree_new(out, e)) != RV_OK)
+        return rc;
+    if (!yaml_parser_initialize(&parser)) {
+        rv_tree_free(out);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    yaml_parser_set_input_string(&parser, (const unsigned char *)text,
+                                 strlen(text));
+    rc = load_from_parser(&parser, origin, 0, &(*out)->root, *out, e);
+    yaml_parser_delete(&parser);
+    if (rc != RV_OK)
+        rv_tree_free(out);
+    return rc;
+}
+
+long rv_node_find(const rv_node *map, const char *key)
+{
+    size_t i;
+    if (!map || map->kind != RV_NODE_MAP)
+        return -1;
+    for (i = 0; i < map->n; i++)
+        if (strcmp(map->keys[i], key) == 0)
+            return (long)i;
+    return -1;
+}
+
+/* Parse a path component as a sequence index; -1 if it is not one. */
+static long as_index(const char *comp)
+{
+    char *end;
+    long v;
+    if (comp[0] < '0' || comp[0] > '9')
+        return -1;
+    v = strtol(comp, &end, 10);
+    return *end == '\0' ? v : -1;
+}
+
+const rv_node *rv_tree_get(const rv_tree *t, const char *path)
+{
+    const rv_node *n = t ? t->root : NULL;
+    char comp[256];
+    const char *p = path;
+    while (n && *p) {
+        size_t len = strcspn(p, ".");
+        if (len >= sizeof comp)
+            return NULL;
+        memcpy(comp, p, len);
+        comp[len] = '\0';
+        p += len + (p[len] == '.');
+        if (n->kind == RV_NODE_MAP) {
+            long i = rv_node_find(n, comp);
+            n = i >= 0 ? n->items[i] : NULL;
+        } else if (n->kind == RV_NODE_SEQ) {
+            long i = as_index(comp);
+            n = (i >= 0 && (size_t)i < n->n) ? n->items[i] : NULL;
+        } else {
+            return NULL;
+        }
+    }
+    return n;
+}
+
+int rv_tree_set(rv_tree *t, const char *assignment, rv_err *e)
+{
+    const char *eq = strchr(assignment, '=');
+    char origin[300], comp[256];
+    const char *p;
+    rv_node *n, *value = NULL;
+    int rc;
+    if (!eq || eq == assignment)
+        return rv_fail(e, RV_EUSAGE, "--set %s: expected PATH=VALUE, e.g. "
+                       "--set track.support.k=\"100 MN/m\"", assignment);
+    snprintf(origin, sizeof origin, "--set %.*s", (int)(eq - assignment),
+             assignment);
+    if ((rc = parse_value(t, eq + 1, origin, &value, e)) != RV_OK)
+        return rc;
+    n = t->root;
+    p = assignment;
+    while (p < eq) {
+        size_t len = strcspn(p, ".=");
+        int last;
+        if (len == 0 || len >= sizeof comp) {
+            node_free(value);
+            return rv_fail(e, RV_EUSAGE, "%s: malformed path", origin);
+        }
+        memcpy(comp, p, len);
+        comp[len] = '\0';
+        p += len;
+        last = (p == eq);
+        if (!last)
+            p++;
+        if (n->kind == RV_NODE_MAP) {
+            long i = rv_node_find(n, comp);
+            if (i < 0) {
+                rv_node *child = last ? value
+                                      : node_new(RV_NODE_MAP, value->origin, 0, 0);
+                if (!child || node_append(n, comp, 0, 0, child) != 0) {
+                    if (child != value)
+                        node_free(child);
+                    node_free(value);
+                    return rv_fail(e, RV_EIO, "out of memory");
+                }
+                if (last)
+                    return RV_OK;
+                n = child;
+            } else if (last) {
+                node_free(n->items[i]);
+                n->items[i] = value;
+                return RV_OK;
+            } else {
+                n = n->items[i];
+            }
+        } else if (n->kind == RV_NODE_SEQ) {
+            long i = as_index(comp);
+            if (i < 0 || (size_t)i > n->n) {
+                node_free(value);
+                return rv_fail(e, RV_EINPUT, "%s: \"%s\" is not an index of "
+                               "this list (0 to %zu)", origin, comp, n->n);
+            }
+            if ((size_t)i == n->n) {
+                rv_node *child = last ? value
+                                      : node_new(RV_NODE_MAP, value->origin, 0, 0);
+                if (!child || node_append(n, NULL, 0, 0, child) != 0) {
+                    if (child != value)
+                        node_free(child);
+                    node_free(value);
+                    return rv_fail(e, RV_EIO, "out of memory");
+                }
+                if (last)
+                    return RV_OK;
+                n = child;
+            } else if (last) {
+                node_free(n->items[i]);
+                n->items[i] = value;
+                return RV_OK;
+            } else {
+                n = n->items[i];
+            }
+        } else {
+            node_free(value);
+            return rv_fail(e, RV_EINPUT, "%s: cannot descend into \"%s\", "
+                           "which is a single value, not a section", origin,
+                           comp);
+        }
+    }
+    node_free(value);
+    return rv_fail(e, RV_EUSAGE, "%s: malformed path", origin);
+}
+
+const char *rv_node_where(const rv_node *node, char *buf, size_t n)
+{
+    if (!node)
+        snprintf(buf, n, "(default)");
+    else if (node->line > 0)
+        snprintf(buf, n, "%s:%d:%d", node->origin, node->line, node->col);
+    else
+        snprintf(buf, n, "%s", node->origin);
+    return buf;
+}

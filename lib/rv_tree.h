@@ -1,0 +1,68 @@
+/*
+ * rv_tree — a YAML document as a tree of nodes that remember where they
+ * were written (file, line, column), so every later error can name its place.
+ *
+ * The tree is read with libyaml's document API, then edited by overrides
+ * (`--set PATH=VALUE`, VALUE parsed as YAML) before the stage reads it.
+ */
+#ifndef RV_TREE_H
+#define RV_TREE_H
+
+#include <stddef.h>
+
+#include "rv_err.h"
+
+typedef enum { RV_NODE_SCALAR, RV_NODE_MAP, RV_NODE_SEQ } rv_node_kind;
+
+typedef struct rv_node rv_node;
+
+struct rv_node {
+    rv_node_kind kind;
+    const char *origin;   /* file name or "--set PATH" (owned by the tree) */
+    int line, col;        /* 1-based; 0 when unknown */
+    char *text;           /* scalar text (SCALAR) */
+    int is_null;          /* plain empty scalar or ~ / null */
+    size_t n;             /* entries (MAP) or items (SEQ) */
+    char **keys;          /* MAP keys */
+    int *key_line, *key_col;
+    rv_node **items;      /* MAP values or SEQ items */
+};
+
+typedef struct rv_tree {
+    rv_node *root;        /* a MAP */
+    char **origins;       /* strings nodes point to */
+    size_t n_origins;
+} rv_tree;
+
+/*
+ * Read a YAML file into a new tree.
+ *   path (in)   file name (also the origin used in messages)
+ *   out  (out)  the tree, caller frees with rv_tree_free
+ * Errors: RV_EIO if unreadable, RV_EINPUT for syntax errors, an empty file,
+ * more than one document, or a top level that is not a mapping.
+ */
+int rv_tree_load_file(const char *path, rv_tree **out, rv_err *e);
+
+/* Parse YAML text (one document) into a tree; origin names it in messages. */
+int rv_tree_load_string(const char *text, const char *origin, rv_tree **out,
+                        rv_err *e);
+
+/*
+ * Apply an override "PATH=VALUE": VALUE is parsed as YAML; PATH is dotted,
+ * numeric components index sequences (an index equal to the length appends).
+ * Missing mappings along the path are created.
+ */
+int rv_tree_set(rv_tree *t, const char *assignment, rv_err *e);
+
+/* Find the node at a dotted path, or NULL. */
+const rv_node *rv_tree_get(const rv_tree *t, const char *path);
+
+/* Find a key in a mapping node; returns its index or -1. */
+long rv_node_find(const rv_node *map, const char *key);
+
+/* "origin:line:col" of a node, or the origin alone when no line is known. */
+const char *rv_node_where(const rv_node *node, char *buf, size_t n);
+
+void rv_tree_free(rv_tree **t);
+
+#endif

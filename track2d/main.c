@@ -1,0 +1,211 @@
+/*
+ * track2d — the vehicle–track stage: runs a vehicle over a track with
+ * unsupported sleepers and writes the load record (SPEC §4–5).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rv_cli.h"
+#include "rv_out.h"
+#include "rv_record.h"
+#include "t2_run.h"
+
+static const char usage[] =
+    "usage: track2d CASE [options]\n"
+    "\n"
+    "Runs the vehicle of CASE over its track (static equilibrium, then Newmark\n"
+    "time steps) and writes the load record: the support force history of the\n"
+    "sleeper next to the unsupported ones, per rail seat, with its peak.\n"
+    "\n"
+    "options:\n"
+    "  --set PATH=VALUE    override a case value (repeatable), e.g.\n"
+    "                      --set track.support.k=\"100 MN/m\"\n"
+    "  -o, --output FILE   write the load record to FILE (default: stdout)\n"
+    "  --history FILE      write every time step as TSV (wheels, sleepers)\n"
+    "  --history-every N   keep every N-th step in the history (default 1)\n"
+    "  --list-keys         print every case key with its default (Markdown)\n"
+    "  --progress, --no-progress   progress line on stderr (default: if a tty)\n"
+    "  -q, --quiet         no warnings\n"
+    "  --help, --version\n"
+    "\n"
+    "exit codes: 0 ok, 2 usage, 3 invalid input, 4 I/O, 5 numerical failure\n";
+
+typedef struct history {
+    rv_out out;
+    long every;
+    double *row;
+} history;
+
+static void history_header(FILE *f, const t2_model *m)
+{
+    int k;
+    long j;
+    fputs("t_s", f);
+    for (k = 1; k <= m->n_wheels; k++)
+        fprintf(f, "\tx_w%d_m\tz_w%d_m\tF_w%d_N", k, k, k);
+    for (j = 0; j < m->c->sleepers; j++)
+        fprintf(f, "\ty_s%ld_m\tF_s%ld_N", j, j);
+    fputc('\n', f);
+}
+
+static int history_observe(void *ctx, const t2_model *m, const t2_state *st,
+                           rv_err *e)
+{
+    history *h = ctx;
+    size_t n = 0;
+    int k;
+    long j;
+    (void)e;
+    if (st->step % h->every != 0)
+        return RV_OK;
+    if (st->step == 0)
+        history_header(h->out.f, m);
+    h->row[n++] = st->t;
+    for (k = 0; k < m->n_wheels; k++) {
+        h->row[n++] = st->x_wheel[k];
+        h->row[n++] = st->z_rail[k];
+        h->row[n++] = st->F_wheel[k];
+    }
+    for (j = 0; j < m->c->sleepers; j++) {
+        h->row[n++] = st->u[t2_dof_sleeper(m, (int)j)];
+        h->row[n++] = st->F_sleeper[j];
+    }
+    rv_record_row(h->out.f, h->row, n);
+    if (ferror(h->out.f))
+        return rv_fail(e, RV_EIO, "history: write error");
+    return RV_OK;
+}
+
+/* Warn when the time step is coarse for what the passage excites. */
+static void check_time_step(const rv_cli *cli, const t2_model *m)
+{
+    const t2_case *c = m->c;
+    double per_element = m->Le / (c->speed * c->dt);
+    if (per_element < 10.0)
+        rv_cli_warn(cli, "solver.dt = %g s: a wheel crosses a rail element in "
+                    "%.1f steps (want >= 10); reduce solver.dt below %.3g s",
+                    c->dt, per_element, m->Le / (10.0 * c->speed));
+    if (c->vehicle_model == T2_VEHICLE_TEN_DOF) {
+        /* Wheel on its contact spring against a rigid rail: the fastest
+           motion the vehicle–track coupling has. */
+        double k = c->contact_model == T2_CONTACT_HERTZ
+                       ? 1.5 / m->hertz_G * cbrt(m->wheel_load[0])
+                       : m->linear_k;
+        double period = 2.0 * M_PI * sqrt(0.5 * c->wheelset_mass / k);
+        if (c->dt > period / 20.0)
+            rv_cli_warn(cli, "solver.dt = %g s resolves the wheel–rail contact "
+                        "resonance (%.0f Hz) with %.1f steps per period (want "
+                        ">= 20); reduce solver.dt below %.3g s", c->dt,
+                        1.0 / period, period / c->dt, period / 20.0);
+    }
+}
+
+static int write_record(const rv_cli *cli, const t2_case *c,
+                        const t2_result *res, rv_err *e)
+{
+    rv_out out;
+    rv_load_header h;
+    int rc;
+    memset(&h, 0, sizeof h);
+    snprintf(h.case_name, sizeof h.case_name, "%s", c->name);
+    h.sleeper = res->sleeper;
+    h.spacing_m = c->spacing;
+    h.peak_force_N = res->peak_force;
+    h.peak_time_s = res->peak_time;
+    h.peak_sleeper_displacement_m = res->peak_sleeper_displacement;
+    h.support_k_N_m = c->support_k;
+    h.speed_m_s = c->speed;
+    if ((rc = rv_out_open(&out, cli->output, e)))
+        return rc;
+    rc = rv_record_write_load(out.f, &h, res->t, res->force, res->n, e);
+    if (rc == RV_OK)
+        return rv_out_commit(&out, e);
+    rv_out_abort(&out);
+    return rc;
+}
+
+static int run(rv_cli *cli, const char *hist_path, long every, rv_err *e)
+{
+    rv_tree *tree = NULL;
+    t2_case c;
+    t2_model m;
+    t2_result res;
+    history h;
+    int rc;
+    memset(&c, 0, sizeof c);
+    memset(&m, 0, sizeof m);
+    memset(&res, 0, sizeof res);
+    memset(&h, 0, sizeof h);
+    h.every = every;
+    if ((rc = rv_cli_load_case(cli, cli->positional[0], &tree, e)) ||
+        (rc = t2_case_load(tree, &c, e)) || (rc = t2_model_build(&c, tree, &m, e)))
+        goto done;
+    check_time_step(cli, &m);
+    if (hist_path) {
+        h.row = malloc((1 + 3 * (size_t)m.n_wheels + 2 * (size_t)c.sleepers) *
+                       sizeof *h.row);
+        if (!h.row) {
+            rc = rv_fail(e, RV_EIO, "out of memory");
+            goto done;
+        }
+        if ((rc = rv_out_open(&h.out, hist_path, e)))
+            goto done;
+    }
+    rc = t2_run(&m, hist_path ? history_observe : NULL, &h, cli->progress, &res, e);
+    if (rc == RV_OK && hist_path && (rc = rv_out_commit(&h.out, e)) == RV_OK)
+        hist_path = NULL;
+    if (rc == RV_OK)
+        rc = write_record(cli, &c, &res, e);
+done:
+    if (hist_path)
+        rv_out_abort(&h.out);
+    free(h.row);
+    t2_result_free(&res);
+    t2_model_free(&m);
+    t2_case_free(&c);
+    rv_tree_free(&tree);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    rv_cli cli;
+    rv_err e;
+    const char *hist = NULL, *every_s = NULL;
+    int list_keys = 0, rc;
+    long every = 1;
+    const rv_cli_opt extra[] = {{"history", 1, &hist, NULL},
+                                {"history-every", 1, &every_s, NULL},
+                                {"list-keys", 0, NULL, &list_keys},
+                                {NULL, 0, NULL, NULL}};
+    rv_err_clear(&e);
+    rc = rv_cli_parse(&cli, "track2d", argc, argv, extra, &e);
+    if (rc == RV_OK && every_s) {
+        char *end;
+        every = strtol(every_s, &end, 10);
+        if (*end || every < 1)
+            rc = rv_fail(&e, RV_EUSAGE, "--history-every needs a whole number "
+                         ">= 1, got \"%s\"", every_s);
+    }
+    if (rc == RV_OK && cli.help) {
+        fputs(usage, stdout);
+    } else if (rc == RV_OK && cli.version) {
+        printf("track2d (railvib) %s\n", RV_VERSION);
+    } else if (rc == RV_OK && list_keys) {
+        rc = rv_case_write_docs(t2_case_schema(), stdout);
+    } else if (rc == RV_OK && cli.n_positional != 1) {
+        rc = rv_fail(&e, RV_EUSAGE, "expected one CASE file (see --help)");
+    } else if (rc == RV_OK) {
+        rc = run(&cli, hist, every, &e);
+    }
+    if (rc != RV_OK)
+        rv_cli_report("track2d", &e);
+    if (rc == RV_OK && (fflush(stdout) != 0 || ferror(stdout))) {
+        fprintf(stderr, "track2d: stdout: write error\n");
+        rc = RV_EIO;
+    }
+    rv_cli_free(&cli);
+    return rc;
+}

@@ -1,0 +1,82 @@
+/*
+ * t2_case — the track2d part of a case file: keys, defaults, validation.
+ *
+ * Values are SI.  Vehicle masses and inertias are those of the whole vehicle
+ * (as data sheets give them); the model halves them for the one rail it
+ * carries.  Suspension values are per spring: primary per axle box (one
+ * wheel of this rail), secondary per bogie side.
+ */
+#ifndef T2_CASE_H
+#define T2_CASE_H
+
+#include "rv_case.h"
+
+enum { T2_VEHICLE_TEN_DOF, T2_VEHICLE_MOVING_LOADS };
+enum { T2_CONTACT_HERTZ, T2_CONTACT_LINEAR };
+enum { T2_IRR_NONE, T2_IRR_HARMONIC, T2_IRR_GERMAN_LOW };
+
+typedef struct t2_void {
+    long index;  /* sleeper index */
+    double gap;  /* void depth, m */
+} t2_void;
+
+typedef struct t2_case {
+    char name[RV_CASE_STRING];
+
+    long sleepers;
+    double spacing;
+    double rail_E, rail_I, rail_mass, rail_alpha, rail_beta;
+    long rail_elements_per_bay;
+    double fastener_k, fastener_c;
+    double sleeper_mass;
+    double support_k, support_c;
+    long unsup_count;
+    double unsup_gap;
+    long unsup_first;      /* -1 = auto: the middle sleeper */
+    rv_rows unsup_list;    /* rows of t2_void; replaces count/gap/first */
+
+    int vehicle_model;
+    double speed;
+    double axle_load;      /* NaN = auto */
+    rv_list axles;         /* empty = auto */
+    double body_mass, body_inertia, bogie_mass, bogie_inertia, wheelset_mass;
+    double primary_k, primary_c, secondary_k, secondary_c;
+    double axle_spacing, bogie_spacing, wheel_radius;
+
+    int contact_model;
+    double hertz_G;        /* NaN = auto */
+    double linear_k;       /* NaN = auto */
+    double linear_c;
+
+    int irr_type;
+    double irr_amplitude, irr_wavelength;
+    double irr_Av, irr_omega_r, irr_omega_c, irr_lambda_min, irr_lambda_max;
+    long irr_components, irr_seed;
+
+    double dt, newmark_beta, newmark_gamma;
+    double approach, run_out, end_margin;
+    double tolerance;
+    long max_iterations;
+    double gravity;
+
+    /* Resolved by t2_case_load: the voids, sorted by index. */
+    size_t n_voids;
+    t2_void *voids;
+    long observed;         /* `first`, resolved */
+} t2_case;
+
+/* The schema: every key track2d reads. */
+const rv_schema *t2_case_schema(void);
+
+/*
+ * Read and validate the track2d sections of a tree (after overrides).
+ *   c (out) zeroed or freed before; free with t2_case_free.
+ */
+int t2_case_load(const rv_tree *t, t2_case *c, rv_err *e);
+
+void t2_case_free(t2_case *c);
+
+/* Hertz constant G (m/N^(2/3)) in force: the key, or from the radius. */
+double t2_case_hertz_G(const t2_case *c);
+
+#endif

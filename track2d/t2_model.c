@@ -1,0 +1,319 @@
+#include "t2_model.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Euler–Bernoulli element stiffness and consistent mass (w1 θ1 w2 θ2). */
+static void beam_matrices(double EI, double m, double L, double k[4][4],
+                          double mm[4][4])
+{
+    const double a = EI / (L * L * L), b = m * L / 420.0;
+    const double K[4][4] = {{12, 6 * L, -12, 6 * L},
+                            {6 * L, 4 * L * L, -6 * L, 2 * L * L},
+                            {-12, -6 * L, 12, -6 * L},
+                            {6 * L, 2 * L * L, -6 * L, 4 * L * L}};
+    const double Mm[4][4] = {{156, 22 * L, 54, -13 * L},
+                             {22 * L, 4 * L * L, 13 * L, -3 * L * L},
+                             {54, 13 * L, 156, -22 * L},
+                             {-13 * L, -3 * L * L, -22 * L, 4 * L * L}};
+    int i, j;
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++) {
+            k[i][j] = a * K[i][j];
+            mm[i][j] = b * Mm[i][j];
+        }
+}
+
+void t2_rail_shape(const t2_model *m, double x, int dof[4], double N[4])
+{
+    int e = (int)floor(x / m->Le);
+    double xi, L = m->Le;
+    if (e < 0)
+        e = 0;
+    if (e > m->n_elems - 1)
+        e = m->n_elems - 1;
+    xi = (x - e * L) / L;
+    dof[0] = 2 * e;
+    dof[1] = 2 * e + 1;
+    dof[2] = 2 * e + 2;
+    dof[3] = 2 * e + 3;
+    N[0] = 1.0 - 3.0 * xi * xi + 2.0 * xi * xi * xi;
+    N[1] = L * (xi - 2.0 * xi * xi + xi * xi * xi);
+    N[2] = 3.0 * xi * xi - 2.0 * xi * xi * xi;
+    N[3] = L * (-xi * xi + xi * xi * xi);
+}
+
+double t2_rail_deflection(const t2_model *m, const double *u, double x)
+{
+    int dof[4], k;
+    double N[4], w = 0.0;
+    t2_rail_shape(m, x, dof, N);
+    for (k = 0; k < 4; k++)
+        w += N[k] * u[dof[k]];
+    return w;
+}
+
+/* Add a spring (k into K) and dashpot (c into C) on e = Σ w_a u_idx[a]. */
+static int add_link(rv_triplets *K, rv_triplets *C, int n, const int *idx,
+                    const double *w, double k, double c, rv_err *e)
+{
+    int rc = rv_triplets_add_outer(K, n, idx, w, k, e);
+    if (rc == RV_OK && C)
+        rc = rv_triplets_add_outer(C, n, idx, w, c, e);
+    return rc;
+}
+
+static int assemble_track(const t2_model *m, rv_triplets *K, rv_triplets *M,
+                          rv_triplets *C, double *f, rv_err *e)
+{
+    const t2_case *c = m->c;
+    double ke[4][4], me[4][4];
+    int el, a, b, j, rc;
+    const double g = c->gravity, L = m->Le;
+    beam_matrices(c->rail_E * c->rail_I, c->rail_mass, L, ke, me);
+    for (el = 0; el < m->n_elems; el++) {
+        int d = 2 * el;
+        const double fe[4] = {0.5 * L, L * L / 12.0, 0.5 * L, -L * L / 12.0};
+        for (a = 0; a < 4; a++) {
+            for (b = 0; b < 4; b++) {
+                if ((rc = rv_triplets_add(K, d + a, d + b, ke[a][b], e)) ||
+                    (rc = rv_triplets_add(M, d + a, d + b, me[a][b], e)) ||
+                    (rc = rv_triplets_add(C, d + a, d + b,
+                                          c->rail_alpha * me[a][b] +
+                                              c->rail_beta * ke[a][b], e)))
+                    return rc;
+            }
+            f[d + a] += c->rail_mass * g * fe[a];
+        }
+    }
+    for (j = 0; j < (int)c->sleepers; j++) {
+        int s = t2_dof_sleeper(m, j);
+        int idx[2] = {t2_dof_w(j * (int)c->rail_elements_per_bay), s};
+        const double w[2] = {-1.0, 1.0};
+        if ((rc = add_link(K, C, 2, idx, w, c->fastener_k, c->fastener_c, e)) ||
+            (rc = rv_triplets_add(M, s, s, c->sleeper_mass, e)))
+            return rc;
+        f[s] += c->sleeper_mass * g;
+        if (m->void_gap[j] < 0.0 &&
+            (rc = add_link(K, C, 1, &s, (const double[]){1.0}, c->support_k,
+                           c->support_c, e)))
+            return rc;
+    }
+    return RV_OK;
+}
+
+/*
+ * The half vehicle: car body on two secondary springs (one per bogie side),
+ * each bogie on two primary springs (one per axle box of this rail).
+ */
+static int assemble_vehicle(const t2_model *m, rv_triplets *K, rv_triplets *M,
+                            rv_triplets *C, double *f, rv_err *e)
+{
+    const t2_case *c = m->c;
+    const int v = m->vehicle0;
+    const double Lc = 0.5 * c->bogie_spacing, Lt = 0.5 * c->axle_spacing;
+    const double g = c->gravity;
+    const double mass[T2_VEHICLE_DOFS] = {
+        0.5 * c->body_mass,     0.5 * c->body_inertia, 0.5 * c->bogie_mass,
+        0.5 * c->bogie_inertia, 0.5 * c->bogie_mass,   0.5 * c->bogie_inertia,
+        0.5 * c->wheelset_mass, 0.5 * c->wheelset_mass, 0.5 * c->wheelset_mass,
+        0.5 * c->wheelset_mass};
+    int i, rc;
+    for (i = 0; i < T2_VEHICLE_DOFS; i++) {
+        if ((rc = rv_triplets_add(M, v + i, v + i, mass[i], e)))
+            return rc;
+        if (i != 1 && i != 3 && i != 5)
+            f[v + i] += mass[i] * g;   /* pitch DOFs carry no weight */
+    }
+    for (i = 0; i < 2; i++) {          /* secondary: bogie i under the body */
+        const double a = i == 0 ? Lc : -Lc;
+        const int idx[3] = {v + 2 + 2 * i, v, v + 1};
+        const double w[3] = {1.0, -1.0, -a};
+        if ((rc = add_link(K, C, 3, idx, w, c->secondary_k, c->secondary_c, e)))
+            return rc;
+    }
+    for (i = 0; i < 4; i++) {          /* primary: wheel i under its bogie */
+        const int bogie = i / 2;
+        const double a = (i % 2 == 0) ? Lt : -Lt;
+        const int idx[3] = {v + 6 + i, v + 2 + 2 * bogie, v + 3 + 2 * bogie};
+        const double w[3] = {1.0, -1.0, -a};
+        if ((rc = add_link(K, C, 3, idx, w, c->primary_k, c->primary_c, e)))
+            return rc;
+    }
+    return RV_OK;
+}
+
+/*
+ * Static wheel loads of the half vehicle.  It is statically determinate (six
+ * springs for six body and bogie DOFs), so the loads follow from equilibrium
+ * alone: with the body centred between the bogies and the bogies centred
+ * between their wheels, each wheel carries (Mc/4 + Mt/2 + Mw)·g of the half
+ * masses.  Written out from the masses rather than assumed.
+ */
+static void static_wheel_loads(const t2_case *c, double *q)
+{
+    const double g = c->gravity;
+    const double body = 0.5 * c->body_mass * g, bogie = 0.5 * c->bogie_mass * g,
+                 wheel = 0.5 * c->wheelset_mass * g;
+    int i;
+    for (i = 0; i < 4; i++)
+        q[i] = body / 4.0 + bogie / 2.0 + wheel;
+}
+
+/* Place the passage: where the leading wheel starts and stops. */
+static int plan_passage(t2_model *m, const rv_tree *tree, rv_err *e)
+{
+    const t2_case *c = m->c;
+    double zone0, zone1, last = m->offset[m->n_wheels - 1], need;
+    long need_sleepers;
+    if (c->n_voids > 0) {
+        zone0 = c->voids[0].index * c->spacing;
+        zone1 = c->voids[c->n_voids - 1].index * c->spacing;
+    } else {
+        zone0 = zone1 = c->observed * c->spacing;
+    }
+    m->x1_start = zone0 - c->approach;
+    m->x1_end = zone1 + c->run_out + last;
+    if (m->x1_start - last >= c->end_margin &&
+        m->x1_end <= m->length - c->end_margin)
+        return RV_OK;
+    /* Say how many sleepers would fit this passage, if the zone were
+       centred: the user's likeliest fix. */
+    need = (zone1 - zone0) + 2.0 * (c->approach + last + c->end_margin);
+    need_sleepers = (long)ceil(need / c->spacing - 1e-9) + 1;
+    return rv_case_fail_at(tree, "track.sleepers", e,
+                           "the track is too short for this passage: the "
+                           "vehicle (%.3g m from first to last wheel) must "
+                           "start %.3g m before the first void and end %.3g m "
+                           "after the last, staying %.3g m from the rail ends; "
+                           "use at least %ld sleepers with the voids in the "
+                           "middle, or shorten solver.approach/run_out",
+                           last, c->approach, c->run_out, c->end_margin,
+                           need_sleepers);
+}
+
+static int setup_wheels(t2_model *m, rv_err *e)
+{
+    const t2_case *c = m->c;
+    int i;
+    double q[4];
+    static_wheel_loads(c, q);
+    if (c->vehicle_model == T2_VEHICLE_TEN_DOF) {
+        m->n_wheels = 4;
+    } else {
+        m->n_wheels = c->axles.n > 0 ? (int)c->axles.n : 4;
+    }
+    m->offset = calloc((size_t)m->n_wheels, sizeof *m->offset);
+    m->wheel_load = calloc((size_t)m->n_wheels, sizeof *m->wheel_load);
+    if (!m->offset || !m->wheel_load)
+        return rv_fail(e, RV_EIO, "out of memory");
+    for (i = 0; i < m->n_wheels; i++) {
+        const double ten_dof[4] = {0.0, c->axle_spacing, c->bogie_spacing,
+                                   c->bogie_spacing + c->axle_spacing};
+        if (c->vehicle_model == T2_VEHICLE_TEN_DOF || c->axles.n == 0)
+            m->offset[i] = ten_dof[i];
+        else
+            m->offset[i] = c->axles.v[i];
+        if (c->vehicle_model == T2_VEHICLE_MOVING_LOADS && !isnan(c->axle_load))
+            m->wheel_load[i] = c->axle_load;
+        else
+            m->wheel_load[i] = q[i < 4 ? i : 0];
+    }
+    m->contact_model = c->contact_model;
+    m->hertz_G = t2_case_hertz_G(c);
+    /* Linearized Hertz at the static load: dF/dδ = 3/(2G)·Q^(1/3). */
+    m->linear_k = isnan(c->linear_k)
+                      ? 1.5 / m->hertz_G * cbrt(m->wheel_load[0])
+                      : c->linear_k;
+    m->linear_c = c->linear_c;
+    return RV_OK;
+}
+
+static int build_matrices(t2_model *m, rv_err *e)
+{
+    rv_triplets K, M, C;
+    int rc;
+    size_t guess = (size_t)m->n_elems * 16 + (size_t)m->c->sleepers * 8 + 128;
+    if ((rc = rv_triplets_init(&K, m->n, guess, e)))
+        return rc;
+    if ((rc = rv_triplets_init(&M, m->n, guess, e))) {
+        rv_triplets_free(&K);
+        return rc;
+    }
+    if ((rc = rv_triplets_init(&C, m->n, guess, e))) {
+        rv_triplets_free(&K);
+        rv_triplets_free(&M);
+        return rc;
+    }
+    rc = assemble_track(m, &K, &M, &C, m->f_grav, e);
+    if (rc == RV_OK) {
+        /* The track block alone, before the vehicle joins (static solve). */
+        int n = K.n;
+        K.n = m->n_track;
+        rc = rv_csc_from_triplets(&K, &m->K_track, e);
+        K.n = n;
+    }
+    if (rc == RV_OK && m->vehicle0 >= 0)
+        rc = assemble_vehicle(m, &K, &M, &C, m->f_grav, e);
+    if (rc == RV_OK)
+        rc = rv_csc_from_triplets(&K, &m->K, e);
+    if (rc == RV_OK)
+        rc = rv_csc_from_triplets(&M, &m->M, e);
+    if (rc == RV_OK)
+        rc = rv_csc_from_triplets(&C, &m->C, e);
+    rv_triplets_free(&K);
+    rv_triplets_free(&M);
+    rv_triplets_free(&C);
+    return rc;
+}
+
+int t2_model_build(const t2_case *c, const rv_tree *tree, t2_model *m,
+                   rv_err *e)
+{
+    size_t i;
+    int rc;
+    memset(m, 0, sizeof *m);
+    m->c = c;
+    m->n_elems = (int)((c->sleepers - 1) * c->rail_elements_per_bay);
+    m->n_nodes = m->n_elems + 1;
+    m->Le = c->spacing / (double)c->rail_elements_per_bay;
+    m->length = (double)(c->sleepers - 1) * c->spacing;
+    m->sleeper0 = 2 * m->n_nodes;
+    m->n_track = m->sleeper0 + (int)c->sleepers;
+    m->vehicle0 = c->vehicle_model == T2_VEHICLE_TEN_DOF ? m->n_track : -1;
+    m->n = m->n_track + (m->vehicle0 >= 0 ? T2_VEHICLE_DOFS : 0);
+    m->n_voids = c->n_voids;
+    m->void_gap = malloc((size_t)c->sleepers * sizeof *m->void_gap);
+    m->f_grav = calloc((size_t)m->n, sizeof *m->f_grav);
+    if (!m->void_gap || !m->f_grav) {
+        t2_model_free(m);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    for (i = 0; i < (size_t)c->sleepers; i++)
+        m->void_gap[i] = -1.0;
+    for (i = 0; i < c->n_voids; i++)
+        m->void_gap[c->voids[i].index] = c->voids[i].gap;
+    if ((rc = setup_wheels(m, e)) || (rc = plan_passage(m, tree, e)) ||
+        (rc = t2_irr_init(&m->irr, c, e)) || (rc = build_matrices(m, e))) {
+        t2_model_free(m);
+        return rc;
+    }
+    return RV_OK;
+}
+
+void t2_model_free(t2_model *m)
+{
+    if (!m)
+        return;
+    rv_csc_free(&m->K);
+    rv_csc_free(&m->M);
+    rv_csc_free(&m->C);
+    rv_csc_free(&m->K_track);
+    free(m->f_grav);
+    free(m->void_gap);
+    free(m->offset);
+    free(m->wheel_load);
+    t2_irr_free(&m->irr);
+    memset(m, 0, sizeof *m);
+}

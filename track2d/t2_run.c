@@ -1,0 +1,167 @@
+#include "t2_run.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+size_t t2_adjacent_sleepers(const t2_case *c, long *out, size_t cap)
+{
+    size_t i, n = 0, k;
+    if (c->n_voids == 0) {
+        if (cap > 0)
+            out[n++] = c->observed;
+        return n;
+    }
+    for (i = 0; i < c->n_voids; i++) {
+        const long nb[2] = {c->voids[i].index - 1, c->voids[i].index + 1};
+        int side;
+        for (side = 0; side < 2; side++) {
+            long j = nb[side];
+            int voided = 0, seen = 0;
+            if (j < 0 || j >= c->sleepers)
+                continue;
+            for (k = 0; k < c->n_voids; k++)
+                voided |= c->voids[k].index == j;
+            for (k = 0; k < n; k++)
+                seen |= out[k] == j;
+            if (!voided && !seen && n < cap)
+                out[n++] = j;
+        }
+    }
+    return n;
+}
+
+void t2_result_free(t2_result *r)
+{
+    if (!r)
+        return;
+    free(r->t);
+    free(r->force);
+    free(r->mean_wheel_force);
+    free(r->min_wheel_force);
+    memset(r, 0, sizeof *r);
+}
+
+typedef struct collect {
+    size_t n_adj;
+    long *adj;
+    double *hist;          /* n_adj × rows */
+    double peak_disp;
+} collect;
+
+static void observe(collect *co, const t2_model *m, const t2_state *st,
+                    size_t row, size_t rows, t2_result *res)
+{
+    const t2_case *c = m->c;
+    size_t i;
+    int k;
+    res->t[row] = st->t;
+    for (i = 0; i < co->n_adj; i++)
+        co->hist[i * rows + row] = st->F_sleeper[co->adj[i]];
+    if (c->n_voids == 0) {
+        double y = st->u[t2_dof_sleeper(m, (int)c->observed)];
+        if (y > co->peak_disp)
+            co->peak_disp = y;
+    }
+    for (i = 0; i < c->n_voids; i++) {
+        double y = st->u[t2_dof_sleeper(m, (int)c->voids[i].index)];
+        if (y > co->peak_disp)
+            co->peak_disp = y;
+    }
+    if (row > 0) {
+        for (k = 0; k < m->n_wheels; k++) {
+            res->mean_wheel_force[k] += st->F_wheel[k];
+            if (st->F_wheel[k] < res->min_wheel_force[k])
+                res->min_wheel_force[k] = st->F_wheel[k];
+        }
+        if (st->iterations > res->max_iterations)
+            res->max_iterations = st->iterations;
+    }
+}
+
+/* Pick the adjacent sleeper with the higher peak; copy its history. */
+static void choose(collect *co, size_t rows, t2_result *res)
+{
+    size_t i, r, best = 0;
+    double top = -HUGE_VAL;
+    for (i = 0; i < co->n_adj; i++)
+        for (r = 0; r < rows; r++)
+            if (co->hist[i * rows + r] > top) {
+                top = co->hist[i * rows + r];
+                best = i;
+            }
+    res->sleeper = co->adj[best];
+    memcpy(res->force, co->hist + best * rows, rows * sizeof *res->force);
+    res->peak_force = -HUGE_VAL;
+    for (r = 0; r < rows; r++)
+        if (res->force[r] > res->peak_force) {
+            res->peak_force = res->force[r];
+            res->peak_time = res->t[r];
+        }
+    res->peak_sleeper_displacement = co->peak_disp;
+}
+
+int t2_run(const t2_model *m, t2_observer obs, void *ctx, int progress,
+           t2_result *res, rv_err *e)
+{
+    const t2_case *c = m->c;
+    t2_sim *sim = NULL;
+    t2_state st;
+    collect co;
+    long steps = (long)ceil((m->x1_end - m->x1_start) / (c->speed * c->dt) - 1e-9);
+    size_t rows = (size_t)steps + 1, row;
+    int rc, k, last_pct = -1;
+    memset(res, 0, sizeof *res);
+    memset(&co, 0, sizeof co);
+    co.peak_disp = -HUGE_VAL;
+    co.adj = malloc(((size_t)c->sleepers + 1) * sizeof *co.adj);
+    if (!co.adj)
+        return rv_fail(e, RV_EIO, "out of memory");
+    co.n_adj = t2_adjacent_sleepers(c, co.adj, (size_t)c->sleepers + 1);
+    co.hist = malloc(co.n_adj * rows * sizeof *co.hist);
+    res->t = malloc(rows * sizeof *res->t);
+    res->force = malloc(rows * sizeof *res->force);
+    res->mean_wheel_force = calloc((size_t)m->n_wheels, sizeof(double));
+    res->min_wheel_force = malloc((size_t)m->n_wheels * sizeof(double));
+    if (!co.hist || !res->t || !res->force || !res->mean_wheel_force ||
+        !res->min_wheel_force) {
+        rc = rv_fail(e, RV_EIO, "out of memory");
+        goto done;
+    }
+    for (k = 0; k < m->n_wheels; k++)
+        res->min_wheel_force[k] = HUGE_VAL;
+    if ((rc = t2_sim_new(m, &sim, e)) || (rc = t2_sim_static(sim, m->x1_start, e)))
+        goto done;
+    for (row = 0; row < rows; row++) {
+        if (row > 0 && (rc = t2_sim_step(sim, e)))
+            goto done;
+        t2_sim_state(sim, &st);
+        observe(&co, m, &st, row, rows, res);
+        if (obs && (rc = obs(ctx, m, &st, e)))
+            goto done;
+        if (progress) {
+            int pct = (int)(100.0 * (double)row / (double)(rows - 1 ? rows - 1 : 1));
+            if (pct != last_pct) {
+                fprintf(stderr, "\rtrack2d: %3d%%  t = %.4f s", pct, st.t);
+                last_pct = pct;
+            }
+        }
+    }
+    if (progress)
+        fputc('\n', stderr);
+    res->n = rows;
+    res->steps = steps;
+    for (k = 0; k < m->n_wheels; k++)
+        res->mean_wheel_force[k] /= (double)steps;
+    choose(&co, rows, res);
+done:
+    if (rc != RV_OK && progress)
+        fputc('\n', stderr);
+    t2_sim_free(&sim);
+    free(co.adj);
+    free(co.hist);
+    if (rc != RV_OK)
+        t2_result_free(res);
+    return rc;
+}

@@ -1,0 +1,40 @@
+/*
+ * t2_run — one passage of the vehicle over the track: static equilibrium at
+ * the start position, then Newmark steps until the last wheel has run
+ * solver.run_out past the last void.  Collects the support force of the
+ * sleepers next to the voids and picks the one that peaks higher (SPEC §5).
+ */
+#ifndef T2_RUN_H
+#define T2_RUN_H
+
+#include "t2_sim.h"
+
+/* Called after the static state (step 0) and after every step. */
+typedef int (*t2_observer)(void *ctx, const t2_model *m, const t2_state *st,
+                           rv_err *e);
+
+typedef struct t2_result {
+    size_t n;              /* rows: static state + steps */
+    double *t;             /* n times */
+    double *force;         /* n support forces of `sleeper` */
+    long sleeper;          /* the adjacent sleeper that peaked higher */
+    double peak_force, peak_time;
+    double peak_sleeper_displacement; /* voided sleepers (or `first`) */
+    double *mean_wheel_force;  /* per wheel, over the steps */
+    double *min_wheel_force;   /* per wheel */
+    long steps;
+    int max_iterations;    /* most Newton iterations of any step */
+} t2_result;
+
+/* Sleepers next to the voids (or the observed one): count and indices. */
+size_t t2_adjacent_sleepers(const t2_case *c, long *out, size_t cap);
+
+/*
+ * Run the passage.  obs may be NULL.  progress: print a progress line on
+ * stderr.  The result is freed with t2_result_free.
+ */
+int t2_run(const t2_model *m, t2_observer obs, void *ctx, int progress,
+           t2_result *res, rv_err *e);
+void t2_result_free(t2_result *r);
+
+#endif

@@ -1,0 +1,665 @@
+#include "t2_sim.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* LAPACK: dense LU solve of the r×r Newton systems. */
+extern void dgesv_(const int *n, const int *nrhs, double *a, const int *lda,
+                   int *ipiv, double *b, const int *ldb, int *info);
+
+enum { ELEM_GAP, ELEM_HERTZ, ELEM_LINEAR };
+
+#define ELEM_MAX_DOF 5
+
+/* One nonlinear element: q = Σ w[k]·u[dof[k]]. */
+typedef struct elem {
+    int kind;
+    int nd;
+    int dof[ELEM_MAX_DOF];
+    double w[ELEM_MAX_DOF];
+    double k, c, gap;       /* GAP, LINEAR */
+    double eta;             /* HERTZ/LINEAR: irregularity under the wheel */
+    double rho;             /* rate: q̇ = a1·q + rho */
+    int sleeper, wheel;     /* which one it is, for messages */
+} elem;
+
+/* Cache of columns of A⁻¹ (A symmetric), least recently used replaced. */
+typedef struct colcache {
+    int n, cap;
+    int *dof;
+    unsigned long *stamp, clock;
+    double *cols;
+    double *rhs;
+    rv_lu *lu;
+} colcache;
+
+struct t2_sim {
+    const t2_model *m;
+    const t2_case *c;
+    int n, r;               /* DOFs, nonlinear elements */
+    double a0, a1, a2, a3, a4, a5; /* Newmark constants */
+    rv_csc A;
+    rv_lu *lu_dyn, *lu_static;
+    colcache cache_dyn, cache_static;
+    elem *el;
+    double *Y;              /* r × n: A⁻¹ b_i */
+    double *S, *J, *h, *q, *F, *dF, *qlin; /* r×r and r */
+    int *ipiv;
+    double *u, *v, *a, *f, *tmp, *ulin;
+    double *xw, *zr, *Fw, *Fs, *wheel_force;
+    long step;
+    double t, x1;
+    int iterations;
+};
+
+static int cache_init(colcache *cc, int n, int cap, rv_lu *lu, rv_err *e)
+{
+    memset(cc, 0, sizeof *cc);
+    cc->n = n;
+    cc->cap = cap;
+    cc->lu = lu;
+    cc->dof = malloc((size_t)cap * sizeof *cc->dof);
+    cc->stamp = calloc((size_t)cap, sizeof *cc->stamp);
+    cc->cols = malloc((size_t)cap * (size_t)n * sizeof *cc->cols);
+    cc->rhs = calloc((size_t)n, sizeof *cc->rhs);
+    if (!cc->dof || !cc->stamp || !cc->cols || !cc->rhs)
+        return rv_fail(e, RV_EIO, "out of memory");
+    memset(cc->dof, -1, (size_t)cap * sizeof *cc->dof);
+    return RV_OK;
+}
+
+static void cache_free(colcache *cc)
+{
+    free(cc->dof);
+    free(cc->stamp);
+    free(cc->cols);
+    free(cc->rhs);
+    memset(cc, 0, sizeof *cc);
+}
+
+/* Column `dof` of A⁻¹; valid until cap other columns have been asked for. */
+static const double *cache_col(colcache *cc, int dof, rv_err *e)
+{
+    int i, victim = 0;
+    for (i = 0; i < cc->cap; i++) {
+        if (cc->dof[i] == dof) {
+            cc->stamp[i] = ++cc->clock;
+            return cc->cols + (size_t)i * (size_t)cc->n;
+        }
+        if (cc->stamp[i] < cc->stamp[victim])
+            victim = i;
+    }
+    cc->rhs[dof] = 1.0;
+    if (rv_lu_solve(cc->lu, cc->rhs, cc->cols + (size_t)victim * (size_t)cc->n,
+                    e) != RV_OK) {
+        cc->rhs[dof] = 0.0;
+        return NULL;
+    }
+    cc->rhs[dof] = 0.0;
+    cc->dof[victim] = dof;
+    cc->stamp[victim] = ++cc->clock;
+    return cc->cols + (size_t)victim * (size_t)cc->n;
+}
+
+/* Element force and its derivative dF/dq (rate through q̇ = a1·q + rho). */
+static void elem_law(const elem *el, const t2_sim *s, double q, double a1,
+                     double *F, double *dF)
+{
+    double d, f;
+    switch (el->kind) {
+    case ELEM_GAP:
+        if (q <= el->gap) {
+            *F = *dF = 0.0;
+            return;
+        }
+        f = el->k * (q - el->gap) + el->c * (a1 * q + el->rho);
+        if (f <= 0.0) {
+            *F = *dF = 0.0;
+            return;
+        }
+        *F = f;
+        *dF = el->k + el->c * a1;
+        return;
+    case ELEM_HERTZ:
+        d = q - el->eta;
+        if (d <= 0.0) {
+            *F = *dF = 0.0;
+            return;
+        }
+        f = sqrt(d / s->m->hertz_G);
+        *F = f * f * f;
+        *dF = 1.5 * f / s->m->hertz_G;
+        return;
+    default: /* ELEM_LINEAR: bonded */
+        d = q - el->eta;
+        *F = el->k * d + el->c * (a1 * q + el->rho);
+        *dF = el->k + el->c * a1;
+        return;
+    }
+}
+
+static double elem_potential(const elem *el, const t2_sim *s, double q)
+{
+    double d;
+    switch (el->kind) {
+    case ELEM_GAP:
+        d = q - el->gap;
+        return d > 0.0 ? 0.5 * el->k * d * d : 0.0;
+    case ELEM_HERTZ:
+        d = q - el->eta;
+        return d > 0.0 ? 0.4 * pow(d, 2.5) / pow(s->m->hertz_G, 1.5) : 0.0;
+    default:
+        d = q - el->eta;
+        return 0.5 * el->k * d * d;
+    }
+}
+
+static double elem_dot(const elem *el, const double *x)
+{
+    double s = 0.0;
+    int k;
+    for (k = 0; k < el->nd; k++)
+        s += el->w[k] * x[el->dof[k]];
+    return s;
+}
+
+/* Point contact element i at the current wheel positions. */
+static void place_contacts(t2_sim *s)
+{
+    const t2_model *m = s->m;
+    int k, j;
+    for (k = 0; k < m->n_wheels; k++)
+        s->xw[k] = t2_wheel_x(m, k, s->x1);
+    if (m->vehicle0 < 0)
+        return;
+    for (k = 0; k < m->n_wheels; k++) {
+        elem *el = &s->el[m->n_voids + (size_t)k];
+        double N[4];
+        int dof[4];
+        t2_rail_shape(m, s->xw[k], dof, N);
+        el->nd = 5;
+        el->dof[0] = t2_dof_wheel(m, k);
+        el->w[0] = 1.0;
+        for (j = 0; j < 4; j++) {
+            el->dof[j + 1] = dof[j];
+            el->w[j + 1] = -N[j];
+        }
+        el->eta = t2_irr_eval(&m->irr, s->xw[k]);
+    }
+}
+
+static int sim_alloc(t2_sim *s, rv_err *e)
+{
+    const size_t n = (size_t)s->n, r = (size_t)(s->r ? s->r : 1);
+    const t2_model *m = s->m;
+    s->el = calloc(r, sizeof *s->el);
+    s->Y = calloc(r * n, sizeof *s->Y);
+    s->S = calloc(r * r, sizeof *s->S);
+    s->J = calloc(r * r, sizeof *s->J);
+    s->h = calloc(r, sizeof *s->h);
+    s->q = calloc(r, sizeof *s->q);
+    s->F = calloc(r, sizeof *s->F);
+    s->dF = calloc(r, sizeof *s->dF);
+    s->qlin = calloc(r, sizeof *s->qlin);
+    s->ipiv = calloc(r, sizeof *s->ipiv);
+    s->u = calloc(n, sizeof *s->u);
+    s->v = calloc(n, sizeof *s->v);
+    s->a = calloc(n, sizeof *s->a);
+    s->f = calloc(n, sizeof *s->f);
+    s->tmp = calloc(n, sizeof *s->tmp);
+    s->ulin = calloc(n, sizeof *s->ulin);
+    s->xw = calloc((size_t)m->n_wheels, sizeof *s->xw);
+    s->zr = calloc((size_t)m->n_wheels, sizeof *s->zr);
+    s->Fw = calloc((size_t)m->n_wheels, sizeof *s->Fw);
+    s->wheel_force = calloc((size_t)m->n_wheels, sizeof *s->wheel_force);
+    s->Fs = calloc((size_t)m->c->sleepers, sizeof *s->Fs);
+    if (!s->el || !s->Y || !s->S || !s->J || !s->h || !s->q || !s->F ||
+        !s->dF || !s->qlin || !s->ipiv || !s->u || !s->v || !s->a || !s->f ||
+        !s->tmp || !s->ulin || !s->xw || !s->zr || !s->Fw || !s->Fs ||
+        !s->wheel_force)
+        return rv_fail(e, RV_EIO, "out of memory");
+    return RV_OK;
+}
+
+static void setup_elements(t2_sim *s)
+{
+    const t2_model *m = s->m;
+    const t2_case *c = s->c;
+    size_t i = 0;
+    long j;
+    int k;
+    for (j = 0; j < c->sleepers; j++) {
+        if (m->void_gap[j] < 0.0)
+            continue;
+        s->el[i].kind = ELEM_GAP;
+        s->el[i].nd = 1;
+        s->el[i].dof[0] = t2_dof_sleeper(m, (int)j);
+        s->el[i].w[0] = 1.0;
+        s->el[i].k = c->support_k;
+        s->el[i].c = c->support_c;
+        s->el[i].gap = m->void_gap[j];
+        s->el[i].sleeper = (int)j;
+        s->el[i].wheel = -1;
+        i++;
+    }
+    if (m->vehicle0 < 0)
+        return;
+    for (k = 0; k < m->n_wheels; k++, i++) {
+        s->el[i].kind = m->contact_model == T2_CONTACT_HERTZ ? ELEM_HERTZ
+                                                             : ELEM_LINEAR;
+        s->el[i].k = m->linear_k;
+        s->el[i].c = m->linear_c;
+        s->el[i].sleeper = -1;
+        s->el[i].wheel = k;
+    }
+}
+
+int t2_sim_new(const t2_model *m, t2_sim **out, rv_err *e)
+{
+    t2_sim *s;
+    const t2_case *c = m->c;
+    double dt = c->dt, be = c->newmark_beta, ga = c->newmark_gamma;
+    int rc, cap;
+    *out = NULL;
+    s = calloc(1, sizeof *s);
+    if (!s)
+        return rv_fail(e, RV_EIO, "out of memory");
+    s->m = m;
+    s->c = c;
+    s->n = m->n;
+    s->r = (int)m->n_voids + (m->vehicle0 >= 0 ? m->n_wheels : 0);
+    s->a0 = 1.0 / (be * dt * dt);
+    s->a1 = ga / (be * dt);
+    s->a2 = 1.0 / (be * dt);
+    s->a3 = 1.0 / (2.0 * be) - 1.0;
+    s->a4 = ga / be - 1.0;
+    s->a5 = dt * (ga / (2.0 * be) - 1.0);
+    if ((rc = sim_alloc(s, e)))
+        goto fail;
+    setup_elements(s);
+    {
+        rv_csc KM;
+        rc = rv_csc_add(&m->K, 1.0, &m->M, s->a0, &KM, e);
+        if (rc == RV_OK)
+            rc = rv_csc_add(&KM, 1.0, &m->C, s->a1, &s->A, e);
+        rv_csc_free(&KM);
+        if (rc)
+            goto fail;
+    }
+    if ((rc = rv_lu_factor(&s->A, "dynamic (Newmark effective)", &s->lu_dyn, e)) ||
+        (rc = rv_lu_factor(&m->K_track, "static track stiffness", &s->lu_static, e)))
+        goto fail;
+    /* Enough columns for every element DOF of one step, twice over. */
+    cap = 2 * (s->r * ELEM_MAX_DOF) + 16;
+    if ((rc = cache_init(&s->cache_dyn, s->n, cap, s->lu_dyn, e)) ||
+        (rc = cache_init(&s->cache_static, m->n_track, cap, s->lu_static, e)))
+        goto fail;
+    *out = s;
+    return RV_OK;
+fail:
+    t2_sim_free(&s);
+    return rc;
+}
+
+void t2_sim_free(t2_sim **sp)
+{
+    t2_sim *s = sp ? *sp : NULL;
+    if (!s)
+        return;
+    rv_lu_free(&s->lu_dyn);
+    rv_lu_free(&s->lu_static);
+    rv_csc_free(&s->A);
+    cache_free(&s->cache_dyn);
+    cache_free(&s->cache_static);
+    free(s->el);
+    free(s->Y);
+    free(s->S);
+    free(s->J);
+    free(s->h);
+    free(s->q);
+    free(s->F);
+    free(s->dF);
+    free(s->qlin);
+    free(s->ipiv);
+    free(s->u);
+    free(s->v);
+    free(s->a);
+    free(s->f);
+    free(s->tmp);
+    free(s->ulin);
+    free(s->xw);
+    free(s->zr);
+    free(s->Fw);
+    free(s->Fs);
+    free(s->wheel_force);
+    free(s);
+    *sp = NULL;
+}
+
+/* Add the moving wheel loads (moving_loads, or static) to f. */
+static void add_wheel_loads(const t2_sim *s, const double *load, double *f)
+{
+    int k, j, dof[4];
+    double N[4];
+    for (k = 0; k < s->m->n_wheels; k++) {
+        t2_rail_shape(s->m, s->xw[k], dof, N);
+        for (j = 0; j < 4; j++)
+            f[dof[j]] += load[k] * N[j];
+    }
+}
+
+/*
+ * Solve the reduced problem q = qlin − S·F(q) for elems [0, nr) by Newton
+ * with backtracking.  a1 is the rate coefficient (0 for statics).
+ */
+static int solve_reduced(t2_sim *s, int nr, double a1, rv_err *e)
+{
+    int it, i, j, info, one = 1;
+    const double tol = s->c->tolerance;
+    double norm = HUGE_VAL;
+    for (it = 0; it < (int)s->c->max_iterations; it++) {
+        double newnorm = 0.0;
+        for (i = 0; i < nr; i++)
+            elem_law(&s->el[i], s, s->q[i], a1, &s->F[i], &s->dF[i]);
+        for (i = 0; i < nr; i++) {
+            double r = s->q[i] - s->qlin[i];
+            for (j = 0; j < nr; j++)
+                r += s->S[i * nr + j] * s->F[j];
+            s->h[i] = r;
+            if (fabs(r) > newnorm)
+                newnorm = fabs(r);
+        }
+        if (!isfinite(newnorm))
+            break;
+        if (newnorm <= tol) {
+            s->iterations = it;
+            return RV_OK;
+        }
+        norm = newnorm;
+        /* J = I + S·diag(dF), column-major for LAPACK. */
+        for (j = 0; j < nr; j++)
+            for (i = 0; i < nr; i++)
+                s->J[j * nr + i] = (i == j) + s->S[i * nr + j] * s->dF[j];
+        for (i = 0; i < nr; i++)
+            s->h[i] = -s->h[i];
+        dgesv_(&nr, &one, s->J, &nr, s->ipiv, s->h, &nr, &info);
+        if (info != 0)
+            break;
+        for (i = 0; i < nr; i++)
+            s->q[i] += s->h[i];
+    }
+    {
+        int worst = 0;
+        const elem *el;
+        for (i = 1; i < nr; i++)
+            if (fabs(s->h[i]) > fabs(s->h[worst]))
+                worst = i;
+        el = &s->el[worst];
+        if (el->wheel >= 0)
+            return rv_fail(e, RV_ENUM, "step %ld (t = %.6g s): the contact "
+                           "iteration did not converge in %ld iterations "
+                           "(wheel %d, residual %.3g m); try a smaller "
+                           "solver.dt", s->step, s->t,
+                           s->c->max_iterations, el->wheel + 1,
+                           isfinite(norm) ? norm : NAN);
+        return rv_fail(e, RV_ENUM, "step %ld (t = %.6g s): the support gap "
+                       "iteration did not converge in %ld iterations (sleeper "
+                       "%d, residual %.3g m)", s->step, s->t,
+                       s->c->max_iterations, el->sleeper,
+                       isfinite(norm) ? norm : NAN);
+    }
+}
+
+/* Fill S = BᵀY for elements [0, nr) from the rows of Y. */
+static void form_S(t2_sim *s, int nr)
+{
+    int i, j;
+    for (i = 0; i < nr; i++)
+        for (j = 0; j < nr; j++)
+            s->S[i * nr + j] = elem_dot(&s->el[i], s->Y + (size_t)j * (size_t)s->n);
+}
+
+/* Y_i = Σ w_k·col(dof_k) for element i, from a cache, length n. */
+static int form_Y(t2_sim *s, colcache *cc, int i, int n, rv_err *e)
+{
+    const elem *el = &s->el[i];
+    double *y = s->Y + (size_t)i * (size_t)s->n;
+    int k, d;
+    memset(y, 0, (size_t)n * sizeof *y);
+    for (k = 0; k < el->nd; k++) {
+        const double *col = cache_col(cc, el->dof[k], e);
+        if (!col)
+            return e->code;
+        for (d = 0; d < n; d++)
+            y[d] += el->w[k] * col[d];
+    }
+    return RV_OK;
+}
+
+static int check_finite(const t2_sim *s, const double *x, int n,
+                        const char *what, rv_err *e)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (!isfinite(x[i]))
+            return rv_fail(e, RV_ENUM, "step %ld (t = %.6g s): %s is not a "
+                           "finite number at DOF %d (divergence)", s->step,
+                           s->t, what, i);
+    return RV_OK;
+}
+
+static void record_outputs(t2_sim *s)
+{
+    const t2_model *m = s->m;
+    const t2_case *c = s->c;
+    size_t i;
+    long j;
+    int k;
+    for (k = 0; k < m->n_wheels; k++) {
+        s->zr[k] = t2_rail_deflection(m, s->u, s->xw[k]);
+        s->Fw[k] = m->vehicle0 >= 0 ? s->F[m->n_voids + (size_t)k]
+                                    : s->wheel_force[k];
+    }
+    for (j = 0; j < c->sleepers; j++) {
+        int d = t2_dof_sleeper(m, (int)j);
+        s->Fs[j] = c->support_k * s->u[d] + c->support_c * s->v[d];
+    }
+    for (i = 0; i < m->n_voids; i++)
+        s->Fs[s->el[i].sleeper] = s->F[i];
+}
+
+/*
+ * Static equilibrium of the vehicle's body and bogies on wheels whose
+ * displacements are known: K_bb·u_b = f_b − K_bw·u_w (6×6, dense).
+ */
+static int vehicle_static(t2_sim *s, rv_err *e)
+{
+    const t2_model *m = s->m;
+    const int v = m->vehicle0, nb = 6;
+    double Kbb[36], rhs[6];
+    int ipiv[6], info, one = 1, nbv = nb, i, col, k;
+    memset(Kbb, 0, sizeof Kbb);
+    for (i = 0; i < nb; i++)
+        rhs[i] = m->f_grav[v + i];
+    for (col = v; col < m->n; col++) {
+        for (k = m->K.p[col]; k < m->K.p[col + 1]; k++) {
+            int row = m->K.i[k];
+            if (row < v || row >= v + nb)
+                continue;
+            if (col < v + nb)
+                Kbb[(col - v) * nb + (row - v)] = m->K.x[k];
+            else
+                rhs[row - v] -= m->K.x[k] * s->u[col];
+        }
+    }
+    dgesv_(&nbv, &one, Kbb, &nbv, ipiv, rhs, &nbv, &info);
+    if (info != 0)
+        return rv_fail(e, RV_ENUM, "the vehicle's suspension matrix is "
+                       "singular (check vehicle.primary.k and secondary.k)");
+    for (i = 0; i < nb; i++)
+        s->u[v + i] = rhs[i];
+    return RV_OK;
+}
+
+int t2_sim_static(t2_sim *s, double x1, rv_err *e)
+{
+    const t2_model *m = s->m;
+    const int nt = m->n_track, ng = (int)m->n_voids;
+    int i, rc, k;
+    s->x1 = x1;
+    s->t = 0.0;
+    s->step = 0;
+    place_contacts(s);
+    memset(s->u, 0, (size_t)s->n * sizeof *s->u);
+    memset(s->v, 0, (size_t)s->n * sizeof *s->v);
+    memset(s->a, 0, (size_t)s->n * sizeof *s->a);
+    /* Track under gravity and the static wheel loads. */
+    memcpy(s->f, m->f_grav, (size_t)nt * sizeof *s->f);
+    for (k = 0; k < m->n_wheels; k++)
+        s->wheel_force[k] = m->wheel_load[k];
+    add_wheel_loads(s, m->wheel_load, s->f);
+    if ((rc = rv_lu_solve(s->lu_static, s->f, s->ulin, e)))
+        return rc;
+    for (i = 0; i < ng; i++) {
+        s->el[i].rho = 0.0;
+        if ((rc = form_Y(s, &s->cache_static, i, nt, e)))
+            return rc;
+        s->qlin[i] = elem_dot(&s->el[i], s->ulin);
+        s->q[i] = s->qlin[i];
+    }
+    if (ng > 0) {
+        form_S(s, ng);
+        if ((rc = solve_reduced(s, ng, 0.0, e)))
+            return rv_fail(e, rc, "static equilibrium: %s", e->msg);
+    }
+    memcpy(s->u, s->ulin, (size_t)nt * sizeof *s->u);
+    for (i = 0; i < ng; i++) {
+        const double *y = s->Y + (size_t)i * (size_t)s->n;
+        int d;
+        for (d = 0; d < nt; d++)
+            s->u[d] -= s->F[i] * y[d];
+    }
+    if (m->vehicle0 >= 0) {
+        /* Wheels sit on the rail with the contact compression of their load. */
+        for (k = 0; k < m->n_wheels; k++) {
+            double Q = m->wheel_load[k];
+            double d = m->contact_model == T2_CONTACT_HERTZ
+                           ? m->hertz_G * pow(Q, 2.0 / 3.0)
+                           : Q / m->linear_k;
+            s->u[t2_dof_wheel(m, k)] =
+                t2_rail_deflection(m, s->u, s->xw[k]) + s->el[ng + k].eta + d;
+            s->F[ng + k] = Q;
+            s->q[ng + k] = elem_dot(&s->el[ng + k], s->u);
+        }
+        if ((rc = vehicle_static(s, e)))
+            return rc;
+    }
+    if ((rc = check_finite(s, s->u, s->n, "the static displacement", e)))
+        return rc;
+    record_outputs(s);
+    return RV_OK;
+}
+
+int t2_sim_step(t2_sim *s, rv_err *e)
+{
+    const t2_model *m = s->m;
+    const int n = s->n, r = s->r, ng = (int)m->n_voids;
+    int i, d, rc;
+    s->step++;
+    s->t = s->step * s->c->dt;
+    s->x1 += s->c->speed * s->c->dt;
+    place_contacts(s);
+    /* f̃ = f(t+dt) + M(a0 u + a2 v + a3 a) + C(a1 u + a4 v + a5 a) */
+    memcpy(s->f, m->f_grav, (size_t)n * sizeof *s->f);
+    if (m->vehicle0 < 0)
+        add_wheel_loads(s, s->wheel_force, s->f);
+    for (d = 0; d < n; d++)
+        s->tmp[d] = s->a0 * s->u[d] + s->a2 * s->v[d] + s->a3 * s->a[d];
+    rv_csc_gemv_add(&m->M, s->tmp, s->f);
+    for (d = 0; d < n; d++)
+        s->tmp[d] = s->a1 * s->u[d] + s->a4 * s->v[d] + s->a5 * s->a[d];
+    rv_csc_gemv_add(&m->C, s->tmp, s->f);
+    if ((rc = rv_lu_solve(s->lu_dyn, s->f, s->ulin, e)))
+        return rc;
+    if ((rc = check_finite(s, s->ulin, n, "the displacement", e)))
+        return rc;
+    if (r > 0) {
+        /* q̇ = a1·(q − q_n) − a4·b·v_n − a5·b·a_n, written as a1·q + rho */
+        for (i = 0; i < r; i++) {
+            elem *el = &s->el[i];
+            double qn = elem_dot(el, s->u);
+            el->rho = -s->a1 * qn - s->a4 * elem_dot(el, s->v) -
+                      s->a5 * elem_dot(el, s->a);
+            s->qlin[i] = elem_dot(el, s->ulin);
+            if (i >= ng || s->step == 1)
+                if ((rc = form_Y(s, &s->cache_dyn, i, n, e)))
+                    return rc;
+            s->q[i] = qn;   /* start from the previous state */
+        }
+        form_S(s, r);
+        if ((rc = solve_reduced(s, r, s->a1, e)))
+            return rc;
+        for (i = 0; i < r; i++) {
+            const double *y = s->Y + (size_t)i * (size_t)n;
+            if (s->F[i] != 0.0)
+                for (d = 0; d < n; d++)
+                    s->ulin[d] -= s->F[i] * y[d];
+        }
+    }
+    /* Newmark update of a and v from the new u. */
+    for (d = 0; d < n; d++) {
+        double du = s->ulin[d] - s->u[d];
+        double anew = s->a0 * du - s->a2 * s->v[d] - s->a3 * s->a[d];
+        s->v[d] += s->c->dt * ((1.0 - s->c->newmark_gamma) * s->a[d] +
+                               s->c->newmark_gamma * anew);
+        s->a[d] = anew;
+        s->u[d] = s->ulin[d];
+    }
+    if ((rc = check_finite(s, s->v, n, "the velocity", e)))
+        return rc;
+    record_outputs(s);
+    return RV_OK;
+}
+
+void t2_sim_state(const t2_sim *s, t2_state *st)
+{
+    st->step = s->step;
+    st->t = s->t;
+    st->x1 = s->x1;
+    st->u = s->u;
+    st->v = s->v;
+    st->a = s->a;
+    st->x_wheel = s->xw;
+    st->z_rail = s->zr;
+    st->F_wheel = s->Fw;
+    st->F_sleeper = s->Fs;
+    st->iterations = s->iterations;
+}
+
+double t2_sim_energy(const t2_sim *s)
+{
+    const t2_model *m = s->m;
+    double E = 0.5 * rv_csc_quad(&m->M, s->v) + 0.5 * rv_csc_quad(&m->K, s->u);
+    int d, i;
+    for (d = 0; d < s->n; d++)
+        E -= m->f_grav[d] * s->u[d];
+    for (i = 0; i < s->r; i++)
+        E += elem_potential(&s->el[i], s, elem_dot(&s->el[i], s->u));
+    if (m->vehicle0 < 0) {
+        double *fl = calloc((size_t)s->n, sizeof *fl);
+        if (fl) {
+            add_wheel_loads(s, s->wheel_force, fl);
+            for (d = 0; d < s->n; d++)
+                E -= fl[d] * s->u[d];
+            free(fl);
+        }
+    }
+    return E;
+}
+
+void t2_sim_set_velocity(t2_sim *s, const double *v)
+{
+    memcpy(s->v, v, (size_t)s->n * sizeof *s->v);
+}
