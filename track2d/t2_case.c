@@ -185,6 +185,12 @@ static const rv_key keys[] = {
     NUM("solver.tolerance", tolerance, RV_D_LENGTH, 0, 1e-3, POS, "1e-12 m",
         "m", "convergence of the contact/gap iterations (element deformation)",
         "≈ 1e-8 of the static contact compression"),
+    NUM("solver.damper_ramp", damper_ramp, RV_D_LENGTH, 0, 1e-3, POS,
+        "0.01 mm", "m",
+        "closure of a void over which its support dashpot engages (keeps the "
+        "support force continuous at closure)",
+        "≈ 1 % of the sleeper deflection; peak force changes < 0.5 % "
+        "between 0.005 and 0.02 mm"),
     INT("solver.max_iterations", max_iterations, 1, 10000, 0, "50",
         "iteration limit per step before it is reported as non-convergence",
         "—"),

@@ -55,7 +55,7 @@ typedef struct t2_case {
 
     double dt, newmark_beta, newmark_gamma;
     double approach, run_out, end_margin;
-    double tolerance;
+    double tolerance, damper_ramp;
     long max_iterations;
     double gravity;
 

@@ -20,6 +20,7 @@ typedef struct elem {
     int dof[ELEM_MAX_DOF];
     double w[ELEM_MAX_DOF];
     double k, c, gap;       /* GAP, LINEAR */
+    double ramp;            /* GAP: closure over which the dashpot engages */
     double eta;             /* HERTZ/LINEAR: irregularity under the wheel */
     double rho;             /* rate: q̇ = a1·q + rho */
     int sleeper, wheel;     /* which one it is, for messages */
@@ -45,7 +46,7 @@ struct t2_sim {
     colcache cache_dyn, cache_static;
     elem *el;
     double *Y;              /* r × n: A⁻¹ b_i */
-    double *S, *J, *h, *q, *F, *dF, *qlin; /* r×r and r */
+    double *S, *J, *h, *q, *F, *dF, *qlin, *dq, *qtrial; /* r×r and r */
     int *ipiv;
     double *u, *v, *a, *f, *tmp, *ulin;
     double *xw, *zr, *Fw, *Fs, *wheel_force;
@@ -109,19 +110,29 @@ static void elem_law(const elem *el, const t2_sim *s, double q, double a1,
 {
     double d, f;
     switch (el->kind) {
-    case ELEM_GAP:
-        if (q <= el->gap) {
+    case ELEM_GAP: {
+        /* The dashpot engages linearly over the first `ramp` of closure, so
+           the force is continuous when the void closes (a switched dashpot
+           would jump from 0 to c·ẏ, which no implicit step can satisfy). */
+        double pen = q - el->gap, s_ramp = 1.0, ds = 0.0, rate;
+        if (pen <= 0.0) {
             *F = *dF = 0.0;
             return;
         }
-        f = el->k * (q - el->gap) + el->c * (a1 * q + el->rho);
+        if (pen < el->ramp) {
+            s_ramp = pen / el->ramp;
+            ds = 1.0 / el->ramp;
+        }
+        rate = a1 * q + el->rho;
+        f = el->k * pen + el->c * s_ramp * rate;
         if (f <= 0.0) {
             *F = *dF = 0.0;
             return;
         }
         *F = f;
-        *dF = el->k + el->c * a1;
+        *dF = el->k + el->c * (s_ramp * a1 + ds * rate);
         return;
+    }
     case ELEM_HERTZ:
         d = q - el->eta;
         if (d <= 0.0) {
@@ -203,6 +214,8 @@ static int sim_alloc(t2_sim *s, rv_err *e)
     s->F = calloc(r, sizeof *s->F);
     s->dF = calloc(r, sizeof *s->dF);
     s->qlin = calloc(r, sizeof *s->qlin);
+    s->dq = calloc(r, sizeof *s->dq);
+    s->qtrial = calloc(r, sizeof *s->qtrial);
     s->ipiv = calloc(r, sizeof *s->ipiv);
     s->u = calloc(n, sizeof *s->u);
     s->v = calloc(n, sizeof *s->v);
@@ -216,7 +229,7 @@ static int sim_alloc(t2_sim *s, rv_err *e)
     s->wheel_force = calloc((size_t)m->n_wheels, sizeof *s->wheel_force);
     s->Fs = calloc((size_t)m->c->sleepers, sizeof *s->Fs);
     if (!s->el || !s->Y || !s->S || !s->J || !s->h || !s->q || !s->F ||
-        !s->dF || !s->qlin || !s->ipiv || !s->u || !s->v || !s->a || !s->f ||
+        !s->dF || !s->qlin || !s->dq || !s->qtrial || !s->ipiv || !s->u || !s->v || !s->a || !s->f ||
         !s->tmp || !s->ulin || !s->xw || !s->zr || !s->Fw || !s->Fs ||
         !s->wheel_force)
         return rv_fail(e, RV_EIO, "out of memory");
@@ -240,6 +253,7 @@ static void setup_elements(t2_sim *s)
         s->el[i].k = c->support_k;
         s->el[i].c = c->support_c;
         s->el[i].gap = m->void_gap[j];
+        s->el[i].ramp = c->damper_ramp;
         s->el[i].sleeper = (int)j;
         s->el[i].wheel = -1;
         i++;
@@ -322,6 +336,8 @@ void t2_sim_free(t2_sim **sp)
     free(s->F);
     free(s->dF);
     free(s->qlin);
+    free(s->dq);
+    free(s->qtrial);
     free(s->ipiv);
     free(s->u);
     free(s->v);
@@ -354,41 +370,69 @@ static void add_wheel_loads(const t2_sim *s, const double *load, double *f)
  * Solve the reduced problem q = qlin − S·F(q) for elems [0, nr) by Newton
  * with backtracking.  a1 is the rate coefficient (0 for statics).
  */
+/* Residual h = q − qlin + S·F(q) of elements [0, nr); returns its max norm. */
+static double reduced_residual(t2_sim *s, int nr, double a1, const double *q,
+                               double *h)
+{
+    int i, j;
+    double norm = 0.0;
+    for (i = 0; i < nr; i++)
+        elem_law(&s->el[i], s, q[i], a1, &s->F[i], &s->dF[i]);
+    for (i = 0; i < nr; i++) {
+        double r = q[i] - s->qlin[i];
+        for (j = 0; j < nr; j++)
+            r += s->S[i * nr + j] * s->F[j];
+        h[i] = r;
+        if (!(fabs(r) <= norm))
+            norm = isfinite(r) ? fabs(r) : HUGE_VAL;
+    }
+    return norm;
+}
+
+/*
+ * Solve the reduced problem q = qlin − S·F(q) for elements [0, nr) by Newton
+ * with backtracking on the residual (the laws are only piecewise smooth).
+ * a1 is the rate coefficient (0 for statics).
+ */
 static int solve_reduced(t2_sim *s, int nr, double a1, rv_err *e)
 {
     int it, i, j, info, one = 1;
     const double tol = s->c->tolerance;
-    double norm = HUGE_VAL;
-    for (it = 0; it < (int)s->c->max_iterations; it++) {
-        double newnorm = 0.0;
-        for (i = 0; i < nr; i++)
-            elem_law(&s->el[i], s, s->q[i], a1, &s->F[i], &s->dF[i]);
-        for (i = 0; i < nr; i++) {
-            double r = s->q[i] - s->qlin[i];
-            for (j = 0; j < nr; j++)
-                r += s->S[i * nr + j] * s->F[j];
-            s->h[i] = r;
-            if (fabs(r) > newnorm)
-                newnorm = fabs(r);
-        }
-        if (!isfinite(newnorm))
-            break;
-        if (newnorm <= tol) {
+    double norm = reduced_residual(s, nr, a1, s->q, s->h);
+    for (it = 0; it < (int)s->c->max_iterations && isfinite(norm); it++) {
+        double lambda = 1.0;
+        if (norm <= tol) {
             s->iterations = it;
             return RV_OK;
         }
-        norm = newnorm;
         /* J = I + S·diag(dF), column-major for LAPACK. */
         for (j = 0; j < nr; j++)
             for (i = 0; i < nr; i++)
                 s->J[j * nr + i] = (i == j) + s->S[i * nr + j] * s->dF[j];
         for (i = 0; i < nr; i++)
-            s->h[i] = -s->h[i];
-        dgesv_(&nr, &one, s->J, &nr, s->ipiv, s->h, &nr, &info);
+            s->dq[i] = -s->h[i];
+        dgesv_(&nr, &one, s->J, &nr, s->ipiv, s->dq, &nr, &info);
         if (info != 0)
             break;
-        for (i = 0; i < nr; i++)
-            s->q[i] += s->h[i];
+        /* Accept the first step length of 1, 1/2, 1/4 ... that lowers the
+           residual; past 1/1024 take the full step (and let the count
+           decide). */
+        for (;;) {
+            double trial;
+            for (i = 0; i < nr; i++)
+                s->qtrial[i] = s->q[i] + lambda * s->dq[i];
+            trial = reduced_residual(s, nr, a1, s->qtrial, s->h);
+            if (trial < norm || lambda < 1.0 / 1024.0) {
+                norm = trial;
+                break;
+            }
+            lambda *= 0.5;
+        }
+        memcpy(s->q, s->qtrial, (size_t)nr * sizeof *s->q);
+    }
+    if (norm <= tol) {
+        s->iterations = it;
+        return RV_OK;
     }
     {
         int worst = 0;
@@ -402,13 +446,12 @@ static int solve_reduced(t2_sim *s, int nr, double a1, rv_err *e)
                            "iteration did not converge in %ld iterations "
                            "(wheel %d, residual %.3g m); try a smaller "
                            "solver.dt", s->step, s->t,
-                           s->c->max_iterations, el->wheel + 1,
-                           isfinite(norm) ? norm : NAN);
+                           s->c->max_iterations, el->wheel + 1, norm);
         return rv_fail(e, RV_ENUM, "step %ld (t = %.6g s): the support gap "
                        "iteration did not converge in %ld iterations (sleeper "
-                       "%d, residual %.3g m)", s->step, s->t,
-                       s->c->max_iterations, el->sleeper,
-                       isfinite(norm) ? norm : NAN);
+                       "%d, residual %.3g m); try a smaller solver.dt or a "
+                       "larger solver.damper_ramp", s->step, s->t,
+                       s->c->max_iterations, el->sleeper, norm);
     }
 }
 
