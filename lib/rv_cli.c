@@ -7,6 +7,11 @@
 #include <string.h>
 #include <unistd.h>
 
+/* OpenBLAS, when it is the BLAS, would start threads for every tiny solve;
+   railvib parallelizes over runs instead, and one thread keeps results
+   bit-identical whatever the machine.  Weak: other BLAS lack it. */
+extern void openblas_set_num_threads(int) __attribute__((weak));
+
 static int take_arg(int argc, char **argv, int *k, const char *inline_val,
                     const char *name, const char **out, rv_err *e)
 {
@@ -31,6 +36,8 @@ int rv_cli_parse(rv_cli *cli, const char *program, int argc, char **argv,
         return rv_fail(e, RV_EIO, "out of memory");
     /* A closed pipe must be an I/O error we report, not a silent death. */
     signal(SIGPIPE, SIG_IGN);
+    if (openblas_set_num_threads)
+        openblas_set_num_threads(1);
     for (k = 1; k < argc; k++) {
         const char *a = argv[k], *val = NULL, *eq;
         char name[64];

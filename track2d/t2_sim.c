@@ -51,7 +51,7 @@ struct t2_sim {
     double *u, *v, *a, *f, *tmp, *ulin;
     double *xw, *zr, *Fw, *Fs, *wheel_force;
     long step;
-    double t, x1;
+    double t, x1, x1_0;
     int iterations;
 };
 
@@ -551,7 +551,7 @@ int t2_sim_static(t2_sim *s, double x1, rv_err *e)
     const t2_model *m = s->m;
     const int nt = m->n_track, ng = (int)m->n_voids;
     int i, rc, k;
-    s->x1 = x1;
+    s->x1 = s->x1_0 = x1;
     s->t = 0.0;
     s->step = 0;
     place_contacts(s);
@@ -612,7 +612,8 @@ int t2_sim_step(t2_sim *s, rv_err *e)
     int i, d, rc;
     s->step++;
     s->t = s->step * s->c->dt;
-    s->x1 += s->c->speed * s->c->dt;
+    /* From the start, not accumulated: positions stay exact multiples. */
+    s->x1 = s->x1_0 + (double)s->step * s->c->speed * s->c->dt;
     place_contacts(s);
     /* f̃ = f(t+dt) + M(a0 u + a2 v + a3 a) + C(a1 u + a4 v + a5 a) */
     memcpy(s->f, m->f_grav, (size_t)n * sizeof *s->f);
