@@ -15,7 +15,7 @@ T2_OBJ  := $(T2_SRC:%.c=$(BUILD)/%.o)
 TEST_SRC := $(wildcard tests/unit/*.c)
 TEST_BIN := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
-.PHONY: all test clean sanitize valgrind bench docs
+.PHONY: all test clean sanitize valgrind bench docs main
 
 all: $(BIN)/track2d $(TEST_BIN)
 
@@ -49,8 +49,20 @@ sanitize:
 valgrind: all
 	@BUILD=$(BUILD) BIN=$(BIN) VALGRIND="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite" sh tests/run.sh cli
 
+# The main job: the reference case through track2d (until the ground stage
+# and the sweep join it).  Results go to results/.
+main: $(BIN)/track2d
+	@mkdir -p results/reference
+	$(BIN)/track2d cases/reference.yaml -o results/reference/load.tsv \
+	    --history results/reference/history.tsv --history-every 10
+	@sed -n '1,9p' results/reference/load.tsv
+
+# Speed figures (never asserted by tests): see docs/performance.md.
+bench: all
+	@sh tests/bench.sh
+
 docs: $(BIN)/track2d
-	$(BIN)/track2d --list-keys > docs/case-keys-track2d.md.tmp && mv docs/case-keys-track2d.md.tmp docs/case-keys-track2d.md
+	sh docs/make-keys.sh $(BIN) > docs/case-keys.md.tmp && mv docs/case-keys.md.tmp docs/case-keys.md
 
 clean:
-	rm -rf build build-san bin
+	rm -rf build build-san bin results

@@ -249,20 +249,20 @@ static int check_range(const rv_key *k, const rv_node *n, const char *path,
                        double v, rv_err *e)
 {
     char msg[256];
-    const char *unit = k->unit ? k->unit : "";
+    const char *unit = k->unit && strcmp(k->unit, "—") != 0 ? k->unit : "";
+    const char *sp = *unit ? " " : "";
     int low = (k->flags & RV_KEY_MIN_EXCL) ? !(v > k->min) : !(v >= k->min);
     int high = (k->flags & RV_KEY_MAX_EXCL) ? !(v < k->max) : !(v <= k->max);
     if (!low && !high)
         return RV_OK;
-    if (low && high) /* NaN */
-        snprintf(msg, sizeof msg, "value is not a number");
-    else if (isinf(k->max) || low)
-        snprintf(msg, sizeof msg, "must be %s %g%s%s (SI), got %.6g",
-                 (k->flags & RV_KEY_MIN_EXCL) ? ">" : ">=", k->min,
-                 *unit ? " in SI for " : "", unit, v);
+    if (low)
+        snprintf(msg, sizeof msg, "must be %s %g%s%s, got %.6g%s%s",
+                 (k->flags & RV_KEY_MIN_EXCL) ? ">" : ">=", k->min, sp, unit, v,
+                 sp, unit);
     else
-        snprintf(msg, sizeof msg, "must be %s %g (SI), got %.6g",
-                 (k->flags & RV_KEY_MAX_EXCL) ? "<" : "<=", k->max, v);
+        snprintf(msg, sizeof msg, "must be %s %g%s%s, got %.6g%s%s",
+                 (k->flags & RV_KEY_MAX_EXCL) ? "<" : "<=", k->max, sp, unit, v,
+                 sp, unit);
     return fail_node(n, path, e, msg);
 }
 

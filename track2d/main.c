@@ -4,6 +4,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <time.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -26,6 +27,7 @@ static const char usage[] =
     "  --history FILE      write every time step as TSV (wheels, sleepers)\n"
     "  --history-every N   keep every N-th step in the history (default 1)\n"
     "  --list-keys         print every case key with its default (Markdown)\n"
+    "  --stats             print DOFs, steps and speed on stderr\n"
     "  --progress, --no-progress   progress line on stderr (default: if a tty)\n"
     "  -q, --quiet         no warnings\n"
     "  --help, --version\n"
@@ -126,8 +128,17 @@ static int write_record(const rv_cli *cli, const t2_case *c,
     return rc;
 }
 
-static int run(rv_cli *cli, const char *hist_path, long every, rv_err *e)
+static double wall_seconds(void)
 {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int run(rv_cli *cli, const char *hist_path, long every, int stats,
+               rv_err *e)
+{
+    double t0 = wall_seconds();
     rv_tree *tree = NULL;
     t2_case c;
     t2_model m;
@@ -158,6 +169,12 @@ static int run(rv_cli *cli, const char *hist_path, long every, rv_err *e)
         hist_path = NULL;
     if (rc == RV_OK)
         rc = write_record(cli, &c, &res, e);
+    if (rc == RV_OK && stats) {
+        double wall = wall_seconds() - t0;
+        fprintf(stderr, "track2d: %d DOFs, %ld steps, %.3f s wall, %.3g DOF*steps/s, "
+                "at most %d contact/gap iterations in a step\n", m.n, res.steps,
+                wall, (double)m.n * (double)res.steps / wall, res.max_iterations);
+    }
 done:
     if (hist_path)
         rv_out_abort(&h.out);
@@ -174,11 +191,12 @@ int main(int argc, char **argv)
     rv_cli cli;
     rv_err e;
     const char *hist = NULL, *every_s = NULL;
-    int list_keys = 0, rc;
+    int list_keys = 0, stats = 0, rc;
     long every = 1;
     const rv_cli_opt extra[] = {{"history", 1, &hist, NULL},
                                 {"history-every", 1, &every_s, NULL},
                                 {"list-keys", 0, NULL, &list_keys},
+                                {"stats", 0, NULL, &stats},
                                 {NULL, 0, NULL, NULL}};
     rv_err_clear(&e);
     rc = rv_cli_parse(&cli, "track2d", argc, argv, extra, &e);
@@ -198,7 +216,7 @@ int main(int argc, char **argv)
     } else if (rc == RV_OK && cli.n_positional != 1) {
         rc = rv_fail(&e, RV_EUSAGE, "expected one CASE file (see --help)");
     } else if (rc == RV_OK) {
-        rc = run(&cli, hist, every, &e);
+        rc = run(&cli, hist, every, stats, &e);
     }
     if (rc != RV_OK)
         rv_cli_report("track2d", &e);

@@ -1,0 +1,16 @@
+#!/bin/sh
+# make bench: the reference track2d passage, median wall time of 5 runs, its
+# DOFs, steps and DOF·steps per second (as track2d --stats reports them),
+# and peak memory (GNU time).  Figures only: nothing here passes or fails.
+set -eu
+BIN=${BIN:-bin}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+for i in 1 2 3 4 5; do
+    /usr/bin/time -f "%e %M" -o "$tmp/t$i" \
+        "$BIN/track2d" cases/reference.yaml --stats -o "$tmp/r.tsv" 2>"$tmp/s$i"
+done
+median=$(for i in 1 2 3 4 5; do cut -d' ' -f1 "$tmp/t$i"; done | sort -g | sed -n 3p)
+mem=$(for i in 1 2 3 4 5; do cut -d' ' -f2 "$tmp/t$i"; done | sort -g | sed -n 3p)
+echo "track2d reference passage: median $median s wall of 5 runs, peak memory $mem KiB"
+echo "  last run: $(sed 's/^track2d: //' "$tmp/s5")"
