@@ -45,9 +45,9 @@ test: all
 sanitize:
 	$(MAKE) BUILD=build-san BIN=build-san/bin OPT="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" LDFLAGS="-fsanitize=address,undefined" test
 
-# The command-line runs under valgrind memcheck.
+# The programs under valgrind memcheck: short runs through every path.
 valgrind: all
-	@BUILD=$(BUILD) BIN=$(BIN) VALGRIND="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite" sh tests/run.sh cli
+	@BUILD=$(BUILD) BIN=$(BIN) sh tests/run.sh valgrind
 
 # The main job: the reference case through track2d (until the ground stage
 # and the sweep join it).  Results go to results/.

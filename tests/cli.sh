@@ -1,9 +1,9 @@
 #!/bin/sh
 # Command-line tests: the programs run as users run them.  Prints PASS/FAIL
-# lines like the unit tests.  VALGRIND, if set, prefixes every program run.
+# lines like the unit tests.
 set -u
 BIN=${BIN:-bin}
-T2="${VALGRIND:-} $BIN/track2d"
+T2="$BIN/track2d"
 tmp=$(mktemp -d)
 trap 'chmod -R u+w "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
 ref=cases/reference.yaml

@@ -3,9 +3,9 @@
 # command-line tests.  Every check prints "PASS name" or "FAIL name: why";
 # the runner counts them and ends with "N passed, N failed".
 #   tests/run.sh          everything
-#   tests/run.sh cli      only the command-line tests (used by make valgrind)
-# Environment: BUILD, BIN (build and program folders), VALGRIND (a command
-# prefix for the programs under test).
+#   tests/run.sh cli      only the command-line tests
+#   tests/run.sh valgrind the programs under memcheck (make valgrind)
+# Environment: BUILD, BIN (build and program folders).
 set -u
 BUILD=${BUILD:-build}
 BIN=${BIN:-bin}
@@ -32,10 +32,14 @@ what=${1:-all}
 if [ "$what" = all ]; then
     for t in "$BUILD"/tests/test_*; do
         [ -x "$t" ] || continue
-        run "$(basename "$t")" ${VALGRIND:-} "$t"
+        run "$(basename "$t")" "$t"
     done
 fi
-run cli sh tests/cli.sh
+if [ "$what" = valgrind ]; then
+    run valgrind sh tests/valgrind.sh
+else
+    run cli sh tests/cli.sh
+fi
 grep -E "^(FAIL|NOTE)" "$log"
 passed=$(grep -c "^PASS" "$log")
 failed=$(grep -c "^FAIL" "$log")

@@ -1,0 +1,35 @@
+#!/bin/sh
+# make valgrind: track2d under memcheck on short passages through every model
+# path (ten_dof with voids and history, moving loads, linear contact, an
+# irregular track) and on every kind of input error.  A memcheck error makes
+# valgrind exit 99, which fails the check.
+set -u
+BIN=${BIN:-bin}
+VG="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+short="--set solver.approach=1 --set solver.run_out=0"
+check() {
+    name=$1; want=$2; shift 2
+    $VG "$BIN/track2d" "$@" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    if [ "$rc" -eq "$want" ]; then echo "PASS valgrind: $name"
+    else echo "FAIL valgrind: $name: exit $rc (want $want): $(head -c 400 "$tmp/err")"; fi
+}
+check "ten_dof, two voids, history" 0 cases/reference.yaml $short \
+    --set track.unsupported.count=2 --history "$tmp/h.tsv" --history-every 100 -o "$tmp/r.tsv"
+check "moving loads" 0 cases/reference.yaml $short --set vehicle.model=moving_loads
+check "linear contact, german_low irregularity" 0 cases/reference.yaml $short \
+    --set contact.model=linear --set irregularity.type=german_low
+printf 'track:\n  suport: {k: 1}\n' >"$tmp/a.yaml"
+check "unknown key" 3 "$tmp/a.yaml"
+printf 'track: [1, 2\n' >"$tmp/b.yaml"
+check "syntax error" 3 "$tmp/b.yaml"
+printf 'track:\n  unsupported:\n    sleepers: [{index: 900, gap: 1 mm}]\n' >"$tmp/c.yaml"
+check "index out of range" 3 "$tmp/c.yaml"
+check "wrong unit in --set" 3 cases/reference.yaml --set "track.support.k=1 kg"
+check "track too short" 3 cases/reference.yaml --set track.sleepers=30
+check "singular system" 5 cases/reference.yaml --set track.support.k=0 --set track.unsupported.count=0
+check "missing file" 4 "$tmp/none.yaml"
+check "unwritable output" 4 cases/reference.yaml $short -o "$tmp/no/dir.tsv"
+check "usage error" 2 cases/reference.yaml --bogus
