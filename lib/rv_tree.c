@@ -366,6 +366,32 @@ const rv_node *rv_tree_get(const rv_tree *t, const char *path)
     return n;
 }
 
+/*
+ * One step of an override: entry i of n (i < 0: a new entry named key)
+ * receives value when this is the last path component, or is descended into
+ * (a new entry becomes an empty mapping).  value is not consumed on failure.
+ */
+static int set_step(rv_node *n, long i, const char *key, int last,
+                    rv_node *value, rv_node **next, rv_err *e)
+{
+    if (i < 0) {
+        rv_node *child = last ? value : node_new(RV_NODE_MAP, value->origin, 0, 0);
+        if (!child || node_append(n, key, 0, 0, child) != 0) {
+            if (child != value)
+                node_free(child);
+            return rv_fail(e, RV_EIO, "out of memory");
+        }
+        *next = child;
+    } else if (last) {
+        node_free(n->items[i]);
+        n->items[i] = value;
+        *next = value;
+    } else {
+        *next = n->items[i];
+    }
+    return RV_OK;
+}
+
 int rv_tree_set(rv_tree *t, const char *assignment, rv_err *e)
 {
     const char *eq = strchr(assignment, '=');
@@ -385,6 +411,7 @@ int rv_tree_set(rv_tree *t, const char *assignment, rv_err *e)
     while (p < eq) {
         size_t len = strcspn(p, ".=");
         int last;
+        long i;
         if (len == 0 || len >= sizeof comp) {
             node_free(value);
             return rv_fail(e, RV_EUSAGE, "%s: malformed path", origin);
@@ -396,58 +423,29 @@ int rv_tree_set(rv_tree *t, const char *assignment, rv_err *e)
         if (!last)
             p++;
         if (n->kind == RV_NODE_MAP) {
-            long i = rv_node_find(n, comp);
-            if (i < 0) {
-                rv_node *child = last ? value
-                                      : node_new(RV_NODE_MAP, value->origin, 0, 0);
-                if (!child || node_append(n, comp, 0, 0, child) != 0) {
-                    if (child != value)
-                        node_free(child);
-                    node_free(value);
-                    return rv_fail(e, RV_EIO, "out of memory");
-                }
-                if (last)
-                    return RV_OK;
-                n = child;
-            } else if (last) {
-                node_free(n->items[i]);
-                n->items[i] = value;
-                return RV_OK;
-            } else {
-                n = n->items[i];
-            }
+            i = rv_node_find(n, comp);
         } else if (n->kind == RV_NODE_SEQ) {
-            long i = as_index(comp);
+            i = as_index(comp);
             if (i < 0 || (size_t)i > n->n) {
                 node_free(value);
                 return rv_fail(e, RV_EINPUT, "%s: \"%s\" is not an index of "
                                "this list (0 to %zu)", origin, comp, n->n);
             }
-            if ((size_t)i == n->n) {
-                rv_node *child = last ? value
-                                      : node_new(RV_NODE_MAP, value->origin, 0, 0);
-                if (!child || node_append(n, NULL, 0, 0, child) != 0) {
-                    if (child != value)
-                        node_free(child);
-                    node_free(value);
-                    return rv_fail(e, RV_EIO, "out of memory");
-                }
-                if (last)
-                    return RV_OK;
-                n = child;
-            } else if (last) {
-                node_free(n->items[i]);
-                n->items[i] = value;
-                return RV_OK;
-            } else {
-                n = n->items[i];
-            }
+            if ((size_t)i == n->n)
+                i = -1; /* one past the end appends */
         } else {
             node_free(value);
             return rv_fail(e, RV_EINPUT, "%s: cannot descend into \"%s\", "
                            "which is a single value, not a section", origin,
                            comp);
         }
+        if ((rc = set_step(n, i, n->kind == RV_NODE_MAP ? comp : NULL, last,
+                           value, &n, e)) != RV_OK) {
+            node_free(value);
+            return rc;
+        }
+        if (last)
+            return RV_OK;
     }
     node_free(value);
     return rv_fail(e, RV_EUSAGE, "%s: malformed path", origin);
