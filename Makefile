@@ -3,23 +3,25 @@ CC      ?= cc
 CSTD    := -std=c11 -D_DEFAULT_SOURCE
 WARN    := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
 OPT     ?= -O2 -g
-CFLAGS  += $(CSTD) $(WARN) $(OPT) -Ilib -Itrack2d -I/usr/include/suitesparse
+CFLAGS  += $(CSTD) $(WARN) $(OPT) -Ilib -Itrack2d -Iground2d -I/usr/include/suitesparse
 LDLIBS  := -lumfpack -lamd -lsuitesparseconfig -llapack -lblas -lyaml -lm
 BUILD   ?= build
 BIN     ?= bin
 
 LIB_SRC := $(wildcard lib/*.c)
 T2_SRC  := $(filter-out track2d/main.c,$(wildcard track2d/*.c))
+G2_SRC  := $(filter-out ground2d/main.c,$(wildcard ground2d/*.c))
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 T2_OBJ  := $(T2_SRC:%.c=$(BUILD)/%.o)
-TEST_SRC := $(wildcard tests/unit/*.c)
+G2_OBJ  := $(G2_SRC:%.c=$(BUILD)/%.o)
+TEST_SRC := $(wildcard tests/unit/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
 .PHONY: all test clean sanitize valgrind bench docs main
 
-all: $(BIN)/track2d $(TEST_BIN)
+all: $(BIN)/track2d $(BIN)/ground2d $(TEST_BIN)
 
-$(BUILD)/%.o: %.c $(wildcard lib/*.h track2d/*.h)
+$(BUILD)/%.o: %.c $(wildcard lib/*.h track2d/*.h ground2d/*.h)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -c $< -o $@
 
@@ -29,13 +31,23 @@ $(BUILD)/librailvib.a: $(LIB_OBJ)
 $(BUILD)/libtrack2d.a: $(T2_OBJ)
 	$(AR) rcs $@ $^
 
+$(BUILD)/libground2d.a: $(G2_OBJ)
+	$(AR) rcs $@ $^
+
 $(BIN)/track2d: $(BUILD)/track2d/main.o $(BUILD)/libtrack2d.a $(BUILD)/librailvib.a
 	@mkdir -p $(BIN)
 	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
 
-$(BUILD)/tests/%: tests/unit/%.c tests/unit/check.h $(BUILD)/libtrack2d.a $(BUILD)/librailvib.a
+$(BIN)/ground2d: $(BUILD)/ground2d/main.o $(BUILD)/libground2d.a $(BUILD)/librailvib.a
+	@mkdir -p $(BIN)
+	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
+
+TEST_LIBS := $(BUILD)/libtrack2d.a $(BUILD)/libground2d.a $(BUILD)/librailvib.a
+TEST_EXTRA := $(wildcard tests/unit/lamb2d.c)
+
+$(BUILD)/tests/%: tests/unit/%.c $(wildcard tests/unit/*.h) $(TEST_EXTRA) $(TEST_LIBS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Itests/unit $< $(BUILD)/libtrack2d.a $(BUILD)/librailvib.a $(LDLIBS) -o $@
+	$(CC) $(CFLAGS) -Itests/unit $< $(TEST_EXTRA) $(TEST_LIBS) $(LDLIBS) -o $@
 
 # The whole suite: unit and verification tests, then command-line runs.
 test: all
@@ -61,7 +73,7 @@ main: $(BIN)/track2d
 bench: all
 	@sh tests/bench.sh
 
-docs: $(BIN)/track2d
+docs: $(BIN)/track2d $(BIN)/ground2d
 	sh docs/make-keys.sh $(BIN) > docs/case-keys.md.tmp && mv docs/case-keys.md.tmp docs/case-keys.md
 
 clean:

@@ -172,6 +172,17 @@ static void list_siblings(const rv_schema *s, const char *parent, char *buf,
     }
 }
 
+/* Is this concrete path a ROWS key (a list whose items are mappings)? */
+static int path_is_list(const rv_schema *s, const char *path)
+{
+    size_t i;
+    for (i = 0; i < s->n_keys; i++)
+        if (s->keys[i].kind == RV_KEY_ROWS &&
+            path_matches(s->keys[i].path, path, strlen(path)))
+            return 1;
+    return 0;
+}
+
 static int is_foreign(const rv_schema *s, const char *top)
 {
     size_t i;
@@ -218,6 +229,15 @@ static int check_unknown(const rv_schema *s, const rv_node *n,
             list_siblings(s, path, sib, sizeof sib);
             return rv_fail(e, RV_EINPUT, "%s: unknown key \"%s\" (known here: "
                            "%s)", where, child, sib);
+        }
+        if (!leaf && n->items[i]->kind != RV_NODE_MAP &&
+            !(n->items[i]->kind == RV_NODE_SEQ && path_is_list(s, child))) {
+            char where[WHERE];
+            return rv_fail(e, RV_EINPUT, "%s: %s is a section: expected a "
+                           "mapping of its keys (%s: {key: value}), not %s",
+                           rv_node_where(n->items[i], where, sizeof where), child,
+                           name, n->items[i]->kind == RV_NODE_SEQ ? "a list"
+                                                                  : "a single value");
         }
         if (!leaf && (rc = check_unknown(s, n->items[i], child, e)) != RV_OK)
             return rc;
@@ -266,9 +286,10 @@ static int check_range(const rv_key *k, const rv_node *n, const char *path,
     return fail_node(n, path, e, msg);
 }
 
-static int is_auto(const rv_node *n)
+static int is_auto(const rv_key *k, const rv_node *n)
 {
-    return n->kind == RV_NODE_SCALAR && strcmp(n->text, "auto") == 0;
+    return (k->flags & RV_KEY_AUTO) && n->kind == RV_NODE_SCALAR &&
+           strcmp(n->text, k->auto_word ? k->auto_word : "auto") == 0;
 }
 
 static int read_number(const rv_key *k, const rv_node *n, const char *path,
@@ -278,12 +299,18 @@ static int read_number(const rv_key *k, const rv_node *n, const char *path,
     if (n->kind != RV_NODE_SCALAR || n->is_null)
         return fail_node(n, path, e, "expected a number (with or without a "
                          "unit), not a section, list or empty value");
-    if ((k->flags & RV_KEY_AUTO) && is_auto(n)) {
+    if (is_auto(k, n)) {
         *out = NAN;
         return RV_OK;
     }
-    if (rv_quantity_parse(n->text, k->dim, out, why, sizeof why, NULL) != 0)
+    if (rv_quantity_parse(n->text, k->dim, out, why, sizeof why, NULL) != 0) {
+        if (k->flags & RV_KEY_AUTO) {
+            size_t len = strlen(why);
+            snprintf(why + len, sizeof why - len, " (or \"%s\")",
+                     k->auto_word ? k->auto_word : "auto");
+        }
         return fail_node(n, path, e, why);
+    }
     return check_range(k, n, path, *out, e);
 }
 
@@ -291,7 +318,7 @@ static int read_int(const rv_key *k, const rv_node *n, const char *path,
                     long *out, rv_err *e)
 {
     double v;
-    if (n->kind == RV_NODE_SCALAR && (k->flags & RV_KEY_AUTO) && is_auto(n)) {
+    if (is_auto(k, n)) {
         *out = -1;
         return RV_OK;
     }
@@ -332,7 +359,7 @@ static int read_list(const rv_key *k, const rv_node *n, const char *path,
     free(out->v);
     out->v = NULL;
     out->n = 0;
-    if ((k->flags & RV_KEY_AUTO) && is_auto(n))
+    if (is_auto(k, n))
         return RV_OK;
     if (n->kind != RV_NODE_SEQ)
         return fail_node(n, path, e, "expected a list, e.g. [0, 2.5 m]");
@@ -343,8 +370,10 @@ static int read_list(const rv_key *k, const rv_node *n, const char *path,
         return rv_fail(e, RV_EIO, "out of memory");
     for (i = 0; i < n->n; i++) {
         int rc;
+        rv_key item_key = *k;   /* "auto" stands for the whole list only */
+        item_key.flags &= ~RV_KEY_AUTO;
         snprintf(item, sizeof item, "%s.%zu", path, i);
-        if ((rc = read_number(k, n->items[i], item, &out->v[i], e)) != RV_OK)
+        if ((rc = read_number(&item_key, n->items[i], item, &out->v[i], e)) != RV_OK)
             return rc;
         out->n++;
     }
@@ -395,12 +424,24 @@ static int read_rows(const rv_schema *s, size_t ki, const rv_node *n,
             snprintf(fpath, sizeof fpath, "%s.%s", rpath, fname);
             at = rv_node_find(row, fname);
             v = at >= 0 ? row->items[at] : NULL;
-            if (!v) {
+            if (!v && !f->def) {
                 char msg[128];
                 snprintf(msg, sizeof msg, "missing \"%s\"", fname);
                 return fail_node(row, rpath, e, msg);
             }
-            if ((rc = read_value(f, v, fpath, rbase, e)) != RV_OK)
+            if (v) {
+                rc = read_value(f, v, fpath, rbase, e);
+            } else {
+                /* A row field's default, written in YAML like a value. */
+                rv_tree *deft = NULL;
+                char text[512];
+                snprintf(text, sizeof text, "v: %s", f->def);
+                rc = rv_tree_load_string(text, "default", &deft, e);
+                if (rc == RV_OK)
+                    rc = read_value(f, deft->root->items[0], fpath, rbase, e);
+                rv_tree_free(&deft);
+            }
+            if (rc != RV_OK)
                 return rc;
         }
     }
@@ -423,6 +464,13 @@ static int read_value(const rv_key *k, const rv_node *n, const char *path,
             return fail_node(n, path, e, "expected a text value");
         if (strlen(n->text) >= RV_CASE_STRING)
             return fail_node(n, path, e, "text longer than 127 bytes");
+        {
+            const unsigned char *c;
+            for (c = (const unsigned char *)n->text; *c; c++)
+                if (*c < 0x20 || *c == 0x7f)
+                    return fail_node(n, path, e, "control characters (such as "
+                                     "newlines or tabs) are not allowed here");
+        }
         strcpy(dst, n->text);
         return RV_OK;
     case RV_KEY_NUMBER_LIST:
@@ -502,9 +550,11 @@ static const char *kind_name(const rv_key *k, char *buf, size_t n)
         return buf;
     case RV_KEY_STRING:
         return "text";
-    case RV_KEY_NUMBER_LIST:
-        snprintf(buf, n, "list of %s", rv_dim_describe(k->dim, buf + n / 2, n / 2));
+    case RV_KEY_NUMBER_LIST: {
+        char dim[128];
+        snprintf(buf, n, "list of %s", rv_dim_describe(k->dim, dim, sizeof dim));
         return buf;
+    }
     case RV_KEY_ROWS:
         return "list of mappings";
     }

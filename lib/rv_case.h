@@ -31,7 +31,7 @@ typedef enum {
 #define RV_KEY_MAX_EXCL 2u  /* value must be < max (else <= max) */
 #define RV_KEY_AUTO 4u      /* the string "auto" is allowed: stored as NaN
                                (numbers), -1 (ints) or an empty list */
-#define RV_KEY_REQUIRED 8u  /* row field without default */
+#define RV_KEY_REQUIRED 8u  /* row field without default (def NULL) */
 
 #define RV_CASE_STRING 128
 
@@ -58,6 +58,8 @@ typedef struct rv_key {
     const char *unit;      /* unit shown in docs ("MN/m") */
     const char *doc;       /* meaning */
     const char *source;    /* where the default comes from */
+    const char *auto_word; /* with RV_KEY_AUTO: the word meaning "derive
+                              it" (NULL: "auto") */
 } rv_key;
 
 typedef struct rv_schema {

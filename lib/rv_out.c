@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <stdio.h>
 #include <unistd.h>
 
 int rv_out_open(rv_out *o, const char *path, rv_err *e)
@@ -43,27 +44,39 @@ int rv_out_open(rv_out *o, const char *path, rv_err *e)
     return RV_OK;
 }
 
-int rv_out_commit(rv_out *o, rv_err *e)
+int rv_out_finish(rv_out *o, rv_err *e)
 {
-    const char *name = o->path ? o->path : "stdout";
-    int bad;
+    int bad, err;
+    char name[512];
     if (!o->f)
-        return rv_fail(e, RV_EIO, "%s: not open", name);
+        return o->tmp || !o->path ? RV_OK : rv_fail(e, RV_EIO, "output not open");
+    snprintf(name, sizeof name, "%s", o->path ? o->path : "stdout");
     bad = fflush(o->f) != 0 || ferror(o->f);
+    err = errno;
     if (!o->path) {
         o->f = NULL;
-        return bad ? rv_fail(e, RV_EIO, "stdout: write error: %s",
-                             strerror(errno))
+        return bad ? rv_fail(e, RV_EIO, "stdout: write error: %s", strerror(err))
                    : RV_OK;
     }
-    if (fclose(o->f) != 0)
+    if (fclose(o->f) != 0 && !bad) {
         bad = 1;
+        err = errno;
+    }
     o->f = NULL;
     if (bad) {
-        int err = errno;
         rv_out_abort(o);
         return rv_fail(e, RV_EIO, "%s: write error: %s", name, strerror(err));
     }
+    return RV_OK;
+}
+
+int rv_out_commit(rv_out *o, rv_err *e)
+{
+    char name[512];
+    int rc = rv_out_finish(o, e);
+    if (rc != RV_OK || !o->path)
+        return rc;
+    snprintf(name, sizeof name, "%s", o->path);
     if (rename(o->tmp, o->path) != 0) {
         int err = errno;
         rv_out_abort(o);

@@ -21,7 +21,12 @@ typedef struct rv_out {
 /* Open an output. path NULL or "-" is stdout. */
 int rv_out_open(rv_out *o, const char *path, rv_err *e);
 
-/* Flush, check for write errors, close and rename into place. */
+/* Flush, check for write errors and close (the name is not yet replaced);
+   on failure the output is discarded. */
+int rv_out_finish(rv_out *o, rv_err *e);
+
+/* Finish (if not yet) and rename into place.  Finish every output of a run
+   first and commit them last, so one failing leaves none. */
 int rv_out_commit(rv_out *o, rv_err *e);
 
 /* Discard: close and remove the temporary file. Safe on a zeroed rv_out. */

@@ -1,6 +1,12 @@
 #include "rv_record.h"
 
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include "rv_fmt.h"
+#include "rv_units.h"
+#include <stddef.h>
 
 void rv_record_header_num(FILE *f, const char *key, double v)
 {
@@ -39,4 +45,204 @@ int rv_record_write_load(FILE *f, const rv_load_header *h, const double *t,
     }
     (void)e; /* write errors are caught where the output is committed */
     return RV_OK;
+}
+
+void rv_load_free(rv_load *l)
+{
+    if (!l)
+        return;
+    free(l->t);
+    free(l->force);
+    memset(l, 0, sizeof *l);
+}
+
+/* One line into a growing buffer; returns its length, -1 at EOF.  Sets
+   *complete to 0 when the line had no newline (a cut file). */
+static long read_line(FILE *f, char **buf, size_t *cap, int *complete)
+{
+    size_t len = 0;
+    int ch;
+    *complete = 0;
+    while ((ch = getc(f)) != EOF) {
+        if (len + 2 > *cap) {
+            size_t nc = *cap ? 2 * *cap : 256;
+            char *nb = realloc(*buf, nc);
+            if (!nb)
+                return -2;
+            *buf = nb;
+            *cap = nc;
+        }
+        if (ch == '\n') {
+            *complete = 1;
+            break;
+        }
+        (*buf)[len++] = (char)ch;
+    }
+    if (ch == EOF && len == 0)
+        return -1;
+    if (len > 0 && (*buf)[len - 1] == '\r')
+        len--; /* tolerate CRLF */
+    (*buf)[len] = '\0';
+    return (long)len;
+}
+
+static int header_number(const char *name, long line, const char *key,
+                         const char *val, double *out, rv_err *e)
+{
+    if (rv_parse_number(val, out) != 0)
+        return rv_fail(e, RV_EINPUT, "%s:%ld: header %s: \"%s\" is not a "
+                       "finite number", name, line, key, val);
+    return RV_OK;
+}
+
+/* Parse "# key: value" into the header. */
+static int load_header_line(const char *name, long line, char *text,
+                            rv_load_header *h, unsigned *seen, rv_err *e)
+{
+    char *key = text + 1, *val;
+    while (*key == ' ')
+        key++;
+    val = strstr(key, ": ");
+    if (!val)
+        return RV_OK; /* a comment */
+    *val = '\0';
+    val += 2;
+    if (strcmp(key, "format") == 0) {
+        char fmt[64];
+        int version;
+        if (sscanf(val, "%63s %d", fmt, &version) != 2 ||
+            strcmp(fmt, RV_LOAD_FORMAT) != 0)
+            return rv_fail(e, RV_EINPUT, "%s:%ld: not a load record (format "
+                           "\"%s\", expected \"%s %d\")", name, line, val,
+                           RV_LOAD_FORMAT, RV_LOAD_VERSION);
+        if (version != RV_LOAD_VERSION)
+            return rv_fail(e, RV_EINPUT, "%s:%ld: load record version %d; this "
+                           "program reads version %d", name, line, version,
+                           RV_LOAD_VERSION);
+        *seen |= 1u;
+    } else if (strcmp(key, "case") == 0) {
+        snprintf(h->case_name, sizeof h->case_name, "%s", val);
+    } else if (strcmp(key, "sleeper") == 0) {
+        double v;
+        if (header_number(name, line, key, val, &v, e) || v != floor(v))
+            return rv_fail(e, RV_EINPUT, "%s:%ld: header sleeper: \"%s\" is "
+                           "not a sleeper index", name, line, val);
+        h->sleeper = (long)v;
+    } else {
+        static const struct { const char *key; size_t off; } nums[] = {
+            {"spacing_m", offsetof(rv_load_header, spacing_m)},
+            {"peak_force_N", offsetof(rv_load_header, peak_force_N)},
+            {"peak_time_s", offsetof(rv_load_header, peak_time_s)},
+            {"peak_sleeper_displacement_m",
+             offsetof(rv_load_header, peak_sleeper_displacement_m)},
+            {"support_k_N_m", offsetof(rv_load_header, support_k_N_m)},
+            {"speed_m_s", offsetof(rv_load_header, speed_m_s)},
+        };
+        size_t i;
+        for (i = 0; i < sizeof nums / sizeof nums[0]; i++)
+            if (strcmp(key, nums[i].key) == 0) {
+                int rc = header_number(name, line, key, val,
+                                       (double *)(void *)((char *)h + nums[i].off), e);
+                if (rc)
+                    return rc;
+                if (i == 0)
+                    *seen |= 2u;
+            }
+    }
+    return RV_OK;
+}
+
+/* Append a row, growing the arrays. */
+static int push_row(rv_load *l, size_t *cap, double t, double f, rv_err *e)
+{
+    if (l->n == *cap) {
+        size_t nc = *cap ? 2 * *cap : 1024;
+        double *nt = realloc(l->t, nc * sizeof *nt), *nf;
+        if (!nt)
+            return rv_fail(e, RV_EIO, "out of memory");
+        l->t = nt;
+        nf = realloc(l->force, nc * sizeof *nf);
+        if (!nf)
+            return rv_fail(e, RV_EIO, "out of memory");
+        l->force = nf;
+        *cap = nc;
+    }
+    l->t[l->n] = t;
+    l->force[l->n] = f;
+    l->n++;
+    return RV_OK;
+}
+
+static int load_row(const char *name, long line, char *text, rv_load *l,
+                    size_t *cap, rv_err *e)
+{
+    char *tab = strchr(text, '\t');
+    double t, f;
+    if (!tab || strchr(tab + 1, '\t'))
+        return rv_fail(e, RV_EINPUT, "%s:%ld: expected two tab-separated "
+                       "numbers (t_s, force_N)", name, line);
+    *tab = '\0';
+    if (rv_parse_number(text, &t) != 0 || rv_parse_number(tab + 1, &f) != 0)
+        return rv_fail(e, RV_EINPUT, "%s:%ld: \"%s\t%s\" is not two finite "
+                       "numbers", name, line, text, tab + 1);
+    if (l->n > 0 && !(t > l->t[l->n - 1]))
+        return rv_fail(e, RV_EINPUT, "%s:%ld: time %.17g does not increase "
+                       "(previous %.17g)", name, line, t, l->t[l->n - 1]);
+    return push_row(l, cap, t, f, e);
+}
+
+int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e)
+{
+    char *buf = NULL;
+    size_t cap = 0, rcap = 0;
+    long line = 0, len;
+    int complete = 1, rc = RV_OK, columns = 0;
+    unsigned seen = 0;
+    memset(out, 0, sizeof *out);
+    while (rc == RV_OK && (len = read_line(f, &buf, &cap, &complete)) >= 0) {
+        line++;
+        if (!complete) {
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record is cut off in the "
+                         "middle of a line (truncated?)", name, line);
+        } else if (buf[0] == '#') {
+            if (columns)
+                rc = rv_fail(e, RV_EINPUT, "%s:%ld: header line after the "
+                             "column names", name, line);
+            else
+                rc = load_header_line(name, line, buf, &out->h, &seen, e);
+        } else if (!columns) {
+            if (!(seen & 1u))
+                rc = rv_fail(e, RV_EINPUT, "%s:%ld: not a load record (no "
+                             "\"# format: %s %d\" line first)", name, line,
+                             RV_LOAD_FORMAT, RV_LOAD_VERSION);
+            else if (strcmp(buf, "t_s\tforce_N") != 0)
+                rc = rv_fail(e, RV_EINPUT, "%s:%ld: expected the columns "
+                             "\"t_s<TAB>force_N\", got \"%.60s\"", name, line, buf);
+            columns = 1;
+        } else if (len == 0) {
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: empty line in the rows", name,
+                         line);
+        } else {
+            rc = load_row(name, line, buf, out, &rcap, e);
+        }
+    }
+    if (len == -2)
+        rc = rv_fail(e, RV_EIO, "out of memory");
+    free(buf);
+    if (rc == RV_OK && ferror(f))
+        rc = rv_fail(e, RV_EIO, "%s: read error", name);
+    if (rc == RV_OK && line == 0)
+        rc = rv_fail(e, RV_EINPUT, "%s: empty input (expected a load record "
+                     "from track2d)", name);
+    if (rc == RV_OK && !columns)
+        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record ends before its column "
+                     "names (truncated?)", name, line);
+    if (rc == RV_OK && !(seen & 2u))
+        rc = rv_fail(e, RV_EINPUT, "%s: the header lacks spacing_m", name);
+    if (rc == RV_OK && out->n < 2)
+        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; at least "
+                     "two are needed (truncated?)", name, line, out->n);
+    if (rc != RV_OK)
+        rv_load_free(out);
+    return rc;
 }

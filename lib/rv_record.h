@@ -24,6 +24,22 @@ typedef struct rv_load_header {
     double speed_m_s;
 } rv_load_header;
 
+/* A load record read back. */
+typedef struct rv_load {
+    rv_load_header h;
+    size_t n;
+    double *t, *force;      /* owned */
+} rv_load;
+
+/*
+ * Read a load record from f (name used in messages, e.g. "stdin").  Rejects
+ * another format or version, a missing header key or column, a non-number,
+ * NaN/Inf, time that does not increase, fewer than two rows, and a file cut
+ * mid-line — each with a message naming the line (RV_EINPUT).
+ */
+int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e);
+void rv_load_free(rv_load *l);
+
 /* Write a load record: header, then n rows t_s, force_N. */
 int rv_record_write_load(FILE *f, const rv_load_header *h, const double *t,
                          const double *force, size_t n, rv_err *e);

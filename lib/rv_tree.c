@@ -165,6 +165,15 @@ static rv_node *build(build_ctx *c, yaml_node_t *y, int depth)
                         "name, not a list or mapping", c->origin, kl, kc);
                 goto fail;
             }
+            {
+                const char *kt = (const char *)k->data.scalar.value;
+                if (kt[0] == '\0' || strchr(kt, '.')) {
+                    rv_fail(c->e, RV_EINPUT, "%s:%d:%d: key \"%s\": a key is "
+                            "one name; write nested sections (a: {b: 1}), not "
+                            "dots or an empty key", c->origin, kl, kc, kt);
+                    goto fail;
+                }
+            }
             if (rv_node_find(n, (const char *)k->data.scalar.value) >= 0) {
                 rv_fail(c->e, RV_EINPUT, "%s:%d:%d: duplicate key \"%s\"",
                         c->origin, kl, kc, (const char *)k->data.scalar.value);

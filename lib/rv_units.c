@@ -143,14 +143,22 @@ static int parse_factor(const char **p, double *factor, rv_dim *dim,
         paren = (*s == '(');
         if (paren)
             s++;
-        num = (int)strtol(s, &end, 10);
+        {
+            long lv = strtol(s, &end, 10);
+            num = (lv > 12 || lv < -12) ? 99 : (int)lv;
+        }
+        if (end != s && num == 99) {
+            snprintf(why, n, "exponent out of range (-12 to 12) in \"%s\"", *p);
+            return -1;
+        }
         if (end == s) {
             snprintf(why, n, "expected an exponent after '^' in \"%s\"", *p);
             return -1;
         }
         s = end;
         if (paren && *s == '/') {
-            den = (int)strtol(s + 1, &end, 10);
+            long lv = strtol(s + 1, &end, 10);
+            den = (lv == 1 || lv == 3) ? (int)lv : 0;
             if (end == s + 1 || (den != 1 && den != 3)) {
                 snprintf(why, n, "exponents must be whole or thirds in \"%s\"",
                          *p);

@@ -105,6 +105,23 @@ expect "bad case: empty file" 3 "empty.yaml:1:1: empty document" $T2 "$tmp/empty
 printf '\001\002\377\376binary' >"$tmp/binary.yaml"
 expect "bad case: binary file" 3 "binary.yaml" $T2 "$tmp/binary.yaml"
 
+printf 'track:\n  support.k: 200 MN/m\n' >"$tmp/dotted.yaml"
+expect "bad case: dotted key is not silently ignored" 3 "dotted.yaml:2:3: key \"support.k\"" $T2 "$tmp/dotted.yaml"
+printf 'track:\n  sleeper: 7\n' >"$tmp/scalar.yaml"
+expect "bad case: a value where a section belongs" 3 "scalar.yaml:2:12: track.sleeper is a section" $T2 "$tmp/scalar.yaml"
+expect "bad --set: a value over a section" 3 "track is a section" $T2 "$ref" --set track=5
+expect "bad case: support stiffness 0" 3 "track.support.k: must be > 0" $T2 "$ref" --set track.support.k=0
+expect "bad case: absurd step count" 3 "time steps" $T2 "$ref" --set vehicle.speed=1e-300
+expect "bad case: unit exponent out of range" 3 "exponent out of range" $T2 "$ref" --set 'track.spacing=1 m^999999999'
+expect "bad case: newline in the name" 3 "control characters" $T2 "$ref" --set 'name="a\nb"'
+expect "bad case: auto inside a list" 3 "vehicle.axles.1" $T2 "$ref" --set vehicle.model=moving_loads --set 'vehicle.axles=[0, auto]'
+expect "Newmark beta=0.3 gamma=0.6 is accepted (stable)" 0 "" $T2 "$ref" --set solver.newmark.beta=0.3 \
+    --set solver.newmark.gamma=0.6 --set solver.approach=1 --set solver.run_out=0 -o "$tmp/nm.tsv"
+mkdir -p "$tmp/isdir"
+expect "I/O: output name is a directory" 4 "isdir: cannot write" $T2 "$ref" --set solver.approach=1 \
+    --set solver.run_out=0 -o "$tmp/isdir"
+[ -z "$(ls "$tmp" | grep 'isdir.tmp')" ] && pass "no temporary file left behind" || fail "temporary file" "$(ls "$tmp")"
+
 # --- usage and I/O
 expect "usage: unknown option" 2 "unknown option" $T2 "$ref" --frobnicate
 expect "usage: no case file" 2 "expected one CASE" $T2
@@ -117,8 +134,8 @@ expect "--version" 0 "" $T2 --version
 grep -q "^track2d (railvib) " "$tmp/out" && pass "--version prints the version" || fail "--version" "$(cat "$tmp/out")"
 
 # --- no partial output: a failing run leaves no file under the name
-expect "numerical failure: every support removed is singular" 5 "singular" \
-    $T2 "$ref" --set track.support.k=0 --set track.unsupported.count=0 -o "$tmp/fail.tsv"
+expect "numerical failure: every sleeper voided is singular" 5 "singular" \
+    $T2 "$ref" --set track.unsupported.count=101 --set track.unsupported.first=0 -o "$tmp/fail.tsv"
 [ ! -e "$tmp/fail.tsv" ] && [ -z "$(ls "$tmp" | grep 'fail.tsv')" ] &&
     pass "failed run leaves no output file" || fail "no partial output" "$(ls "$tmp")"
 

@@ -29,7 +29,7 @@ printf 'track:\n  unsupported:\n    sleepers: [{index: 900, gap: 1 mm}]\n' >"$tm
 check "index out of range" 3 "$tmp/c.yaml"
 check "wrong unit in --set" 3 cases/reference.yaml --set "track.support.k=1 kg"
 check "track too short" 3 cases/reference.yaml --set track.sleepers=30
-check "singular system" 5 cases/reference.yaml --set track.support.k=0 --set track.unsupported.count=0
+check "singular system" 5 cases/reference.yaml --set track.unsupported.count=101 --set track.unsupported.first=0
 check "missing file" 4 "$tmp/none.yaml"
 check "unwritable output" 4 cases/reference.yaml $short -o "$tmp/no/dir.tsv"
 check "usage error" 2 cases/reference.yaml --bogus

@@ -165,10 +165,13 @@ static int run(rv_cli *cli, const char *hist_path, long every, int stats,
             goto done;
     }
     rc = t2_run(&m, hist_path ? history_observe : NULL, &h, cli->progress, &res, e);
-    if (rc == RV_OK && hist_path && (rc = rv_out_commit(&h.out, e)) == RV_OK)
-        hist_path = NULL;
+    /* Both outputs are complete before either replaces its name. */
+    if (rc == RV_OK && hist_path)
+        rc = rv_out_finish(&h.out, e);
     if (rc == RV_OK)
         rc = write_record(cli, &c, &res, e);
+    if (rc == RV_OK && hist_path && (rc = rv_out_commit(&h.out, e)) == RV_OK)
+        hist_path = NULL;
     if (rc == RV_OK && stats) {
         double wall = wall_seconds() - t0;
         fprintf(stderr, "track2d: %d DOFs, %ld steps, %.3f s wall, %.3g DOF*steps/s, "

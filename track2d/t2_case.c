@@ -10,17 +10,17 @@
 
 /* Units per key kind, for brevity in the table. */
 #define NUM(path, field, dim, lo, hi, fl, def, unit, doc, src)                  \
-    {path, RV_KEY_NUMBER, OFF(field), dim, lo, hi, fl, NULL, 0, def, unit, doc, src}
+    {path, RV_KEY_NUMBER, OFF(field), dim, lo, hi, fl, NULL, 0, def, unit, doc, src, NULL}
 #define INT(path, field, lo, hi, fl, def, doc, src)                             \
-    {path, RV_KEY_INT, OFF(field), {0, 0, 0}, lo, hi, fl, NULL, 0, def, NULL, doc, src}
+    {path, RV_KEY_INT, OFF(field), {0, 0, 0}, lo, hi, fl, NULL, 0, def, NULL, doc, src, NULL}
 #define ENUM(path, field, choices, def, doc, src)                               \
-    {path, RV_KEY_ENUM, OFF(field), {0, 0, 0}, 0, 0, 0, choices, 0, def, NULL, doc, src}
+    {path, RV_KEY_ENUM, OFF(field), {0, 0, 0}, 0, 0, 0, choices, 0, def, NULL, doc, src, NULL}
 
 #define POS RV_KEY_MIN_EXCL
 
 static const rv_key keys[] = {
     {"name", RV_KEY_STRING, OFF(name), {0, 0, 0}, 0, 0, 0, NULL, 0, "case",
-     NULL, "case name, written into records and plot titles", "—"},
+     NULL, "case name, written into records and plot titles", "—", NULL},
 
     INT("track.sleepers", sleepers, 5, 100000, 0, "101",
         "number of sleepers (rail length (sleepers−1)·spacing; free rail ends "
@@ -52,7 +52,7 @@ static const rv_key keys[] = {
     NUM("track.sleeper.mass", sleeper_mass, RV_D_MASS, 0, INF, POS, "150 kg",
         "kg", "sleeper mass carried by one rail (half a sleeper)",
         "seed 002 (M_sl)"),
-    NUM("track.support.k", support_k, RV_D_STIFFNESS, 0, INF, 0, "50 MN/m",
+    NUM("track.support.k", support_k, RV_D_STIFFNESS, 0, INF, POS, "50 MN/m",
         "N/m", "sleeper support (ballast + subgrade) stiffness per rail seat",
         "seed 003 (lowest of its 50–200 MN/m range)"),
     NUM("track.support.c", support_c, RV_D_DAMPING, 0, INF, 0, "60 kN*s/m",
@@ -69,13 +69,13 @@ static const rv_key keys[] = {
     {"track.unsupported.sleepers", RV_KEY_ROWS, OFF(unsup_list), {0, 0, 0}, 0, 0,
      0, NULL, sizeof(t2_void), "[]", NULL,
      "explicit voids [{index: i, gap: g}, ...]; when not empty, replaces "
-     "count/gap/first", "—"},
+     "count/gap/first", "—", NULL},
     {"track.unsupported.sleepers.*.index", RV_KEY_INT, offsetof(t2_void, index),
      {0, 0, 0}, 0, 100000, RV_KEY_REQUIRED, NULL, 0, NULL, NULL,
-     "sleeper index of this void", "—"},
+     "sleeper index of this void", "—", NULL},
     {"track.unsupported.sleepers.*.gap", RV_KEY_NUMBER, offsetof(t2_void, gap),
      RV_D_LENGTH, 0, 0.1, RV_KEY_REQUIRED, NULL, 0, NULL, "m",
-     "void depth of this sleeper", "—"},
+     "void depth of this sleeper", "—", NULL},
 
     ENUM("vehicle.model", vehicle_model, "ten_dof|moving_loads", "ten_dof",
          "ten_dof: car body and bogies (bounce, pitch) and four wheels; "
@@ -91,7 +91,7 @@ static const rv_key keys[] = {
      RV_KEY_AUTO, NULL, 0, "auto", "m",
      "moving_loads: wheel positions behind the first wheel (auto: the "
      "ten_dof geometry, [0, 2.5, 17.5, 20] m); [0] is one moving force",
-     "seed 001 Table 2"},
+     "seed 001 Table 2", NULL},
     NUM("vehicle.body.mass", body_mass, RV_D_MASS, 0, INF, POS, "39600 kg",
         "kg", "car body mass (whole vehicle; halved for one rail)",
         "seed 001 Table 2 (CRH2)"),
@@ -189,8 +189,8 @@ static const rv_key keys[] = {
         "0.01 mm", "m",
         "closure of a void over which its support dashpot engages (keeps the "
         "support force continuous at closure)",
-        "≈ 1 % of the sleeper deflection; peak force changes < 0.5 % "
-        "between 0.005 and 0.02 mm"),
+        "≈ 1 % of the sleeper deflection; peak force changes < 0.1 % "
+        "between 0.0025 and 0.04 mm"),
     INT("solver.max_iterations", max_iterations, 1, 10000, 0, "50",
         "iteration limit per step before it is reported as non-convergence",
         "—"),
@@ -282,11 +282,12 @@ int t2_case_load(const rv_tree *t, t2_case *c, rv_err *e)
         return rc;
     if ((rc = resolve_voids(t, c, e)) != RV_OK)
         return rc;
-    g2 = (c->newmark_gamma + 0.5) * (c->newmark_gamma + 0.5) / 4.0;
+    /* Unconditional stability of Newmark's method: 2β >= γ >= 1/2. */
+    g2 = 0.5 * c->newmark_gamma;
     if (c->newmark_beta < g2 * (1.0 - 1e-12))
         return rv_case_fail_at(t, "solver.newmark.beta", e,
                                "β = %g with γ = %g is only conditionally "
-                               "stable; need β >= (γ + 1/2)²/4 = %g",
+                               "stable; need β >= γ/2 = %g",
                                c->newmark_beta, c->newmark_gamma, g2);
     if (c->irr_type == T2_IRR_GERMAN_LOW && c->irr_lambda_min >= c->irr_lambda_max)
         return rv_case_fail_at(t, "irregularity.wavelength_min", e,

@@ -161,9 +161,9 @@ static void static_wheel_loads(const t2_case *c, double *q)
         q[i] = body / 4.0 + bogie / 2.0 + wheel;
 }
 
-/* Place the passage: where the leading wheel starts and stops. */
-static int plan_passage(t2_model *m, const rv_tree *tree, rv_err *e)
+int t2_model_plan(t2_model *m, rv_err *e)
 {
+    const rv_tree *tree = m->tree;
     const t2_case *c = m->c;
     double zone0, zone1, last = m->offset[m->n_wheels - 1], need;
     long need_sleepers;
@@ -180,17 +180,20 @@ static int plan_passage(t2_model *m, const rv_tree *tree, rv_err *e)
         return RV_OK;
     /* Say how many sleepers would fit this passage, if the zone were
        centred: the user's likeliest fix. */
-    need = (zone1 - zone0) + 2.0 * (c->approach + last + c->end_margin);
+    need = (zone1 - zone0) + c->approach + c->run_out +
+           2.0 * (last + c->end_margin);
     need_sleepers = (long)ceil(need / c->spacing - 1e-9) + 1;
     return rv_case_fail_at(tree, "track.sleepers", e,
                            "the track is too short for this passage: the "
                            "vehicle (%.3g m from first to last wheel) must "
                            "start %.3g m before the first void and end %.3g m "
                            "after the last, staying %.3g m from the rail ends; "
-                           "use at least %ld sleepers with the voids in the "
-                           "middle, or shorten solver.approach/run_out",
+                           "use at least %ld sleepers with the first void at "
+                           "sleeper %ld, or shorten solver.approach/run_out",
                            last, c->approach, c->run_out, c->end_margin,
-                           need_sleepers);
+                           need_sleepers,
+                           (long)ceil((c->approach + last + c->end_margin) /
+                                      c->spacing - 1e-9));
 }
 
 static int setup_wheels(t2_model *m, rv_err *e)
@@ -294,8 +297,9 @@ int t2_model_build(const t2_case *c, const rv_tree *tree, t2_model *m,
         m->void_gap[i] = -1.0;
     for (i = 0; i < c->n_voids; i++)
         m->void_gap[c->voids[i].index] = c->voids[i].gap;
-    if ((rc = setup_wheels(m, e)) || (rc = plan_passage(m, tree, e)) ||
-        (rc = t2_irr_init(&m->irr, c, e)) || (rc = build_matrices(m, e))) {
+    m->tree = tree;
+    if ((rc = setup_wheels(m, e)) || (rc = t2_irr_init(&m->irr, c, e)) ||
+        (rc = build_matrices(m, e))) {
         t2_model_free(m);
         return rc;
     }

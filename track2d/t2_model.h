@@ -45,6 +45,7 @@ typedef struct t2_model {
     double hertz_G, linear_k, linear_c;
     int contact_model;
 
+    const rv_tree *tree;/* the case's tree, for places in messages */
     rv_csc K, M, C;     /* full system */
     rv_csc K_track;     /* rail + sleepers block (static solve) */
     double *f_grav;     /* gravity on every DOF */
@@ -52,12 +53,19 @@ typedef struct t2_model {
 } t2_model;
 
 /*
- * Build the model of a validated case (c must outlive the model).  Checks
- * that the vehicle and the voids fit on the track, naming the keys.
+ * Build the model of a validated case (c and tree must outlive the model).
  *   tree (in, may be NULL) for the places in messages
  */
 int t2_model_build(const t2_case *c, const rv_tree *tree, t2_model *m,
                    rv_err *e);
+
+/*
+ * Place the passage (x1_start, x1_end): the leading wheel starts
+ * solver.approach before the first void and stops when the last wheel is
+ * solver.run_out past the last; fails, naming the keys, when the vehicle
+ * would come within solver.end_margin of a rail end.
+ */
+int t2_model_plan(t2_model *m, rv_err *e);
 void t2_model_free(t2_model *m);
 
 /* DOF of the w of rail node i / of sleeper j / of wheel k (ten_dof). */

@@ -102,17 +102,35 @@ static void choose(collect *co, size_t rows, t2_result *res)
     res->peak_sleeper_displacement = co->peak_disp;
 }
 
-int t2_run(const t2_model *m, t2_observer obs, void *ctx, int progress,
+int t2_run(t2_model *m, t2_observer obs, void *ctx, int progress,
            t2_result *res, rv_err *e)
 {
     const t2_case *c = m->c;
     t2_sim *sim = NULL;
     t2_state st;
     collect co;
-    long steps = (long)ceil((m->x1_end - m->x1_start) / (c->speed * c->dt) - 1e-9);
-    size_t rows = (size_t)steps + 1, row;
+    double nsteps;
+    long steps;
+    size_t rows, row;
     int rc, k, last_pct = -1;
     memset(res, 0, sizeof *res);
+    /* Factorize first: a singular track is the more useful message. */
+    if ((rc = t2_sim_new(m, &sim, e)) || (rc = t2_model_plan(m, e))) {
+        t2_sim_free(&sim);
+        return rc;
+    }
+    nsteps = ceil((m->x1_end - m->x1_start) / (c->speed * c->dt) - 1e-9);
+    /* 1e8 steps is ~1 h of computing and GBs of history: beyond it a typo
+       (a speed in the wrong unit) is likelier than intent. */
+    if (!(nsteps <= 1e8)) {
+        t2_sim_free(&sim);
+        return rv_fail(e, RV_EINPUT, "the passage needs %.3g time steps "
+                       "(vehicle.speed %g m/s, solver.dt %g s); at most 1e8 are "
+                       "allowed: check the speed's unit or the time step",
+                       nsteps, c->speed, c->dt);
+    }
+    steps = nsteps < 1.0 ? 1 : (long)nsteps;
+    rows = (size_t)steps + 1;
     memset(&co, 0, sizeof co);
     co.peak_disp = -HUGE_VAL;
     co.adj = malloc(((size_t)c->sleepers + 1) * sizeof *co.adj);
@@ -131,7 +149,7 @@ int t2_run(const t2_model *m, t2_observer obs, void *ctx, int progress,
     }
     for (k = 0; k < m->n_wheels; k++)
         res->min_wheel_force[k] = HUGE_VAL;
-    if ((rc = t2_sim_new(m, &sim, e)) || (rc = t2_sim_static(sim, m->x1_start, e)))
+    if ((rc = t2_sim_static(sim, m->x1_start, e)))
         goto done;
     for (row = 0; row < rows; row++) {
         if (row > 0 && (rc = t2_sim_step(sim, e)))
@@ -153,7 +171,7 @@ int t2_run(const t2_model *m, t2_observer obs, void *ctx, int progress,
     res->n = rows;
     res->steps = steps;
     for (k = 0; k < m->n_wheels; k++)
-        res->mean_wheel_force[k] /= (double)steps;
+        res->mean_wheel_force[k] /= (double)(steps > 0 ? steps : 1);
     choose(&co, rows, res);
 done:
     if (rc != RV_OK && progress)

@@ -30,10 +30,10 @@ typedef struct t2_result {
 size_t t2_adjacent_sleepers(const t2_case *c, long *out, size_t cap);
 
 /*
- * Run the passage.  obs may be NULL.  progress: print a progress line on
+ * Plan (t2_model_plan) and run the passage.  obs may be NULL.  progress: print a progress line on
  * stderr.  The result is freed with t2_result_free.
  */
-int t2_run(const t2_model *m, t2_observer obs, void *ctx, int progress,
+int t2_run(t2_model *m, t2_observer obs, void *ctx, int progress,
            t2_result *res, rv_err *e);
 void t2_result_free(t2_result *r);
 

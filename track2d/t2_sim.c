@@ -93,6 +93,7 @@ static const double *cache_col(colcache *cc, int dof, rv_err *e)
             victim = i;
     }
     cc->rhs[dof] = 1.0;
+    cc->dof[victim] = -1;   /* being overwritten */
     if (rv_lu_solve(cc->lu, cc->rhs, cc->cols + (size_t)victim * (size_t)cc->n,
                     e) != RV_OK) {
         cc->rhs[dof] = 0.0;
@@ -305,10 +306,14 @@ int t2_sim_new(const t2_model *m, t2_sim **out, rv_err *e)
     if ((rc = rv_lu_factor(&s->A, "dynamic (Newmark effective)", &s->lu_dyn, e)) ||
         (rc = rv_lu_factor(&m->K_track, "static track stiffness", &s->lu_static, e)))
         goto fail;
-    /* Enough columns for every element DOF of one step, twice over. */
-    cap = 2 * (s->r * ELEM_MAX_DOF) + 16;
+    /* A step asks for one column per voided sleeper and five per wheel
+       (its own DOF and the four of the rail element under it); twice the
+       wheels' share lets a wheel cross into a new element without evicting
+       the columns of the others.  The static solve needs the voids only. */
+    cap = (int)m->n_voids + 2 * ELEM_MAX_DOF * (m->vehicle0 >= 0 ? m->n_wheels : 0) + 16;
     if ((rc = cache_init(&s->cache_dyn, s->n, cap, s->lu_dyn, e)) ||
-        (rc = cache_init(&s->cache_static, m->n_track, cap, s->lu_static, e)))
+        (rc = cache_init(&s->cache_static, m->n_track, (int)m->n_voids + 16,
+                         s->lu_static, e)))
         goto fail;
     *out = s;
     return RV_OK;
@@ -415,8 +420,8 @@ static int solve_reduced(t2_sim *s, int nr, double a1, rv_err *e)
         if (info != 0)
             break;
         /* Accept the first step length of 1, 1/2, 1/4 ... that lowers the
-           residual; past 1/1024 take the full step (and let the count
-           decide). */
+           residual; if none down to 1/2048 does, take that smallest step
+           anyway (and let the iteration count decide). */
         for (;;) {
             double trial;
             for (i = 0; i < nr; i++)
@@ -574,8 +579,10 @@ int t2_sim_static(t2_sim *s, double x1, rv_err *e)
     }
     if (ng > 0) {
         form_S(s, ng);
-        if ((rc = solve_reduced(s, ng, 0.0, e)))
-            return rv_fail(e, rc, "static equilibrium: %s", e->msg);
+        if ((rc = solve_reduced(s, ng, 0.0, e))) {
+            rv_err_prefix(e, "static equilibrium: ");
+            return rc;
+        }
     }
     memcpy(s->u, s->ulin, (size_t)nt * sizeof *s->u);
     for (i = 0; i < ng; i++) {

@@ -15,9 +15,11 @@
  * stiffness.
  *
  * Support law of a voided sleeper with gap g (downward displacement y):
- *     F = max(0, k·(y − g) + c·ẏ) when y > g, else 0:
- * the dashpot acts only while the sleeper bears on the ballast, and the
- * ballast never pulls.  Supported sleepers are linear (k·y + c·ẏ).
+ *     F = max(0, k·(y − g) + s·c·ẏ) when y > g, else 0,
+ *     s = min(1, (y − g)/solver.damper_ramp):
+ * the dashpot acts only while the sleeper bears on the ballast (engaging
+ * over the first ramp of closure, so F is continuous), and the ballast
+ * never pulls.  Supported sleepers are linear (k·y + c·ẏ).
  */
 #ifndef T2_SIM_H
 #define T2_SIM_H

@@ -138,6 +138,16 @@ int main(void)
         t2_case_free(&c);
     }
 
+    rc = load("track: {support.k: 1}\n", NULL, 0, &c, &e);
+    CHECK("case: dotted key refused", rc == RV_EINPUT && strstr(e.msg, "test.yaml:1:9"),
+          "rc=%d %s", rc, e.msg);
+    t2_case_free(&c);
+
+    rc = load("vehicle: 3\n", NULL, 0, &c, &e);
+    CHECK("case: scalar where a section belongs", rc == RV_EINPUT &&
+          strstr(e.msg, "vehicle is a section"), "rc=%d %s", rc, e.msg);
+    t2_case_free(&c);
+
     rc = load("solver: {newmark: {beta: 0.1}}\n", NULL, 0, &c, &e);
     CHECK("case: conditionally stable Newmark refused", rc == RV_EINPUT &&
           strstr(e.msg, "solver.newmark.beta"), "rc=%d %s", rc, e.msg);
