@@ -16,34 +16,63 @@
 
 #define LAMB2D_PI 3.14159265358979323846
 
+/* The tuning constants below may be overridden with -D for convergence
+   studies; the defaults are the ones the accuracy figures refer to. */
+
 /* Gauss-Legendre order of every panel in both methods: exact for
    polynomials of degree 31, so a panel may span several oscillations. */
+#ifndef LAMB2D_NG
 #define LAMB2D_NG 16
+#endif
 
 /* Half-width of the Ricker wavelet's support, in units of 1/f0: at
    |t - t0| = 2/f0 the wavelet and its derivative are below 1e-15 of their
    peaks (pi^2 f0^2 t^2 = 39.5), so everything further out is dropped. */
+#ifndef LAMB2D_WIN
 #define LAMB2D_WIN 2.0
+#endif
 
 /* Method A: largest panel in the delay, in units of 1/f0.  The integrand's
    fastest part is F'(t - tau), whose spectrum is negligible above ~6 f0;
-   0.1/f0 keeps well under a period per 16-point panel. */
-#define LAMB2D_A_HMAX 0.1
+   0.25/f0 is under two periods of that per 16-point panel (0.05/f0 gives
+   the same results to 1e-12). */
+#ifndef LAMB2D_A_HMAX
+#define LAMB2D_A_HMAX 0.25
+#endif
+/* Method A: fewest panels on (x/cp, x/cs) and (x/cs, x/cR) even when they
+   are short against 1/f0: the Green's function itself varies there. */
+#ifndef LAMB2D_A_MINP
+#define LAMB2D_A_MINP 8
+#endif
 
 /* Method B: eps T (damping over the period), the Ricker cut-off in units
    of f0 (spectrum below 1e-17 of its peak there), and the wavenumber
    range kmax = KR |s|/cR + KX/x beyond which the subtracted integrand
    (O(k^-3)) is negligible. */
+#ifndef LAMB2D_B_EPST
 #define LAMB2D_B_EPST 6.0
+#endif
+#ifndef LAMB2D_B_FCUT
 #define LAMB2D_B_FCUT 6.5
+#endif
+#ifndef LAMB2D_B_KR
 #define LAMB2D_B_KR 12.0
+#endif
+#ifndef LAMB2D_B_KX
 #define LAMB2D_B_KX 60.0
+#endif
 /* Panel width in k, in units of 1/x: phase change of cos(kx) per panel. */
+#ifndef LAMB2D_B_HX
 #define LAMB2D_B_HX 6.0
+#endif
 /* Grading: panels grow by this ratio away from a near-axis singularity. */
+#ifndef LAMB2D_B_GRADE
 #define LAMB2D_B_GRADE 2.0
+#endif
 /* Room for the graded breakpoints: 3 singularities x 2 sides x levels. */
+#ifndef LAMB2D_B_MAXBP
 #define LAMB2D_B_MAXBP 512
+#endif
 
 /* Everything both methods need about the medium. */
 typedef struct {
@@ -281,10 +310,8 @@ int lamb2d_green_surface(double rho, double cp, double cs, double x,
     return LAMB2D_OK;
 }
 
-/* One panel of the convolution: nodes tau[i] with weights w[i] (map
-   Jacobian included).  Adds w g(tau) F^(deriv)(t - tau) into every output
-   sample whose window reaches the panel, and the panel's share of the
-   principal-value constant (sum of w Az/(tau - tR), seg2 panels only). */
+/* One method-A convolution in progress (lives on the caller's stack):
+   the inputs the panels need and the outputs they add into. */
 typedef struct {
     const lamb2d_problem *p;
     const lamb2d_medium *m;
@@ -295,21 +322,53 @@ typedef struct {
     double pv; /* sum over seg2 nodes of w Az/(tau - tR) */
 } lamb2d_conv;
 
+/* Adds wz F^(deriv)(t_k - tau) to oz[k] and wx F^(deriv)(t_k - tau) to
+   ox[k] for k = k0..k1.  This loop is the cost of method A, so the
+   Gaussian is stepped by recurrence, e^{-a(d+dt)^2} = e^{-a d^2}
+   e^{-a(2d dt + dt^2)}, and re-seeded with exp() every 32 samples so the
+   rounding cannot drift.  The window bounds a d^2 by ~44, so nothing
+   underflows; for coarse sampling (the step factor could overflow) every
+   value is computed directly. */
+static void lamb2d_accumulate(const lamb2d_conv *cv, double tau, double wz,
+                              double wx, size_t k0, size_t k1)
+{
+    const double a = cv->a, dt = cv->dt, qq = exp(-2.0 * a * dt * dt);
+    const int recur = cv->p->f0 * dt < 0.05;
+    double g = 0.0, q = 1.0;
+    size_t k;
+    for (k = k0; k <= k1; k++) {
+        double d = (double)k * dt - tau - cv->p->t0, u = a * d * d, f;
+        if (!recur || (k - k0) % 32 == 0) {
+            g = exp(-u);
+            if (recur)
+                q = exp(-a * (2.0 * d * dt + dt * dt));
+        }
+        f = cv->p->F0 * g *
+            (cv->deriv ? 2.0 * a * d * (2.0 * u - 3.0) : 1.0 - 2.0 * u);
+        if (cv->oz)
+            cv->oz[k] += wz * f;
+        if (cv->ox)
+            cv->ox[k] += wx * f;
+        g *= q;
+        q *= qq;
+    }
+}
+
+/* One panel of the convolution: nodes tau[i] with weights w[i] (map
+   Jacobian included).  Adds w g(tau) F^(deriv)(t - tau) into every output
+   sample whose window reaches the panel, and, on (ts, tb), the panel's
+   share of the principal-value constant, sum of w Az/(tau - tR). */
 static void lamb2d_panel(lamb2d_conv *cv, const double *tau, const double *w,
                          int seg2)
 {
-    double gz[LAMB2D_NG], gx[LAMB2D_NG], lo = tau[0], hi = tau[0];
-    double klo, khi;
-    size_t k, k0, k1;
+    double lo = tau[0], hi = tau[0], klo, khi;
+    size_t k0, k1;
     int i;
     for (i = 0; i < LAMB2D_NG; i++) {
-        lamb2d_green(cv->m, cv->x, tau[i], &gz[i], &gx[i]);
-        gz[i] *= w[i];
-        gx[i] *= w[i];
-        if (seg2)
-            cv->pv += w[i] * cv->m->az / (tau[i] - cv->tr);
         lo = fmin(lo, tau[i]);
         hi = fmax(hi, tau[i]);
+        if (seg2)
+            cv->pv += w[i] * cv->m->az / (tau[i] - cv->tr);
     }
     /* output samples with t - tau inside the wavelet's support */
     klo = ceil((lo + cv->p->t0 - cv->win) / cv->dt);
@@ -318,17 +377,10 @@ static void lamb2d_panel(lamb2d_conv *cv, const double *tau, const double *w,
         return;
     k0 = klo < 0.0 ? 0 : (size_t)klo;
     k1 = khi > (double)(cv->n - 1) ? cv->n - 1 : (size_t)khi;
-    for (k = k0; k <= k1; k++) {
-        double t = (double)k * cv->dt, sz = 0.0, sx = 0.0;
-        for (i = 0; i < LAMB2D_NG; i++) {
-            double f = lamb2d_src(cv->p, cv->a, cv->deriv, t - tau[i]);
-            sz += gz[i] * f;
-            sx += gx[i] * f;
-        }
-        if (cv->oz)
-            cv->oz[k] += sz;
-        if (cv->ox)
-            cv->ox[k] += sx;
+    for (i = 0; i < LAMB2D_NG; i++) {
+        double gz, gx;
+        lamb2d_green(cv->m, cv->x, tau[i], &gz, &gx);
+        lamb2d_accumulate(cv, tau[i], w[i] * gz, w[i] * gx, k0, k1);
     }
 }
 
@@ -385,8 +437,8 @@ static int lamb2d_method_a(const lamb2d_problem *p, double x, double dt,
     /* Segment 1, (tp, ts): tau = tp + l1 (1 - cos th)/2.  gx ~ a b has
        square-root zeros at both ends, which the map makes analytic in th. */
     np = (int)ceil(LAMB2D_PI * 0.5 * l1 / hmax);
-    if (np < 4)
-        np = 4;
+    if (np < LAMB2D_A_MINP)
+        np = LAMB2D_A_MINP;
     for (j = 0; j < np; j++) {
         double th0 = LAMB2D_PI * j / np, th1 = LAMB2D_PI * (j + 1) / np;
         for (i = 0; i < LAMB2D_NG; i++) {
@@ -401,8 +453,8 @@ static int lamb2d_method_a(const lamb2d_problem *p, double x, double dt,
        of b.  The pole at tR is an end point here; it is handled by the
        subtraction below, so no node needs to come close to it. */
     np = (int)ceil(2.0 * l2 / hmax);
-    if (np < 4)
-        np = 4;
+    if (np < LAMB2D_A_MINP)
+        np = LAMB2D_A_MINP;
     for (j = 0; j < np; j++) {
         double u0 = (double)j / np, u1 = (double)(j + 1) / np;
         for (i = 0; i < LAMB2D_NG; i++) {
@@ -462,14 +514,6 @@ int lamb2d_surface_displacement(const lamb2d_problem *p, double x, double dt,
 
 /* ------------------------------------------------------------- method B */
 
-/* Wavenumber integrals at one complex frequency s:
-     iz = int_0^inf [Kz(k) - Cz (1 - e^{-alpha k})/k] cos(kx) dk
-          + Cz/2 ln(1 + alpha^2/x^2)                 = int Kz cos(kx) dk
-     ix = int_0^inf [Kx(k) - Cx/k] sin(kx) dk + Cx pi/2 = int Kx sin(kx) dk
-   with Kz = hs2 nu_p/(mu R), Kx = k (2k^2 + hs2 - 2 nu_p nu_s)/(mu R).
-   The subtracted terms carry the slow 1/k decay (exactly the static
-   coefficients), so the remainders decay like k^-3 and can be cut at
-   kmax; e^{-alpha k} keeps the cosine one finite at k = 0. */
 static void lamb2d_sort(double *v, int nv)
 {
     int i, j;
@@ -482,6 +526,35 @@ static void lamb2d_sort(double *v, int nv)
     }
 }
 
+/* The half-space's surface kernels at real k > 0, complex s:
+   Kz = hs2 nu_p/(mu R), Kx = k (2k^2 + hs2 - 2 nu_p nu_s)/(mu R).  The
+   principal square roots are the right branches (Re nu >= 0, decay with
+   depth): for Im s > 0 the radicands stay in the upper half-plane, so the
+   cut is never crossed along the real k axis. */
+static void lamb2d_fk_kernel(const lamb2d_medium *m, double complex hs2,
+                             double complex hp2, double k,
+                             double complex *kz, double complex *kx)
+{
+    double k2 = k * k;
+    double complex np_ = csqrt(k2 + hp2), ns_ = csqrt(k2 + hs2);
+    /* nu_p nu_s - k^2, and from it R and the u_x numerator, without the
+       cancellation of the ~4k^4 terms at large k */
+    double complex dl = (k2 * (hp2 + hs2) + hp2 * hs2) / (k2 + np_ * ns_);
+    double complex r = 4.0 * k2 * hs2 + hs2 * hs2 - 4.0 * k2 * dl;
+    *kz = hs2 * np_ / (m->mu * r);
+    *kx = k * (hs2 - 2.0 * dl) / (m->mu * r);
+}
+
+/* Wavenumber integrals at one complex frequency s:
+     iz = int_0^inf Kz(k) cos(kx) dk,   ix = int_0^inf Kx(k) sin(kx) dk.
+   Both kernels decay only like 1/k, with the static coefficients Cz, Cx
+   (lamb2d.h).  Those tails are subtracted and done in closed form:
+     int_0^inf Cz (1 - e^{-alpha k})/k cos(kx) dk = Cz/2 ln(1 + alpha^2/x^2)
+     int_0^inf Cx/k sin(kx) dk                    = Cx pi/2
+   (e^{-alpha k} keeps the cosine one finite at k = 0).  The remainders
+   decay like D/k^3; they are integrated to kmax and the rest,
+   D int_kmax^inf cos(kx)/k^3 dk (resp. sin), is added from two terms of
+   its asymptotic expansion with D taken from the remainder at kmax. */
 static void lamb2d_fk_integrals(const lamb2d_medium *m, double complex s,
                                 double x, const double *gxn,
                                 const double *gwn, double complex *iz,
@@ -538,18 +611,22 @@ static void lamb2d_fk_integrals(const lamb2d_medium *m, double complex s,
             double k1 = a0 + (a1 - a0) * (j + 1) / np;
             for (i = 0; i < LAMB2D_NG; i++) {
                 double k = 0.5 * (k0 + k1) + 0.5 * (k1 - k0) * gxn[i];
-                double wq = 0.5 * (k1 - k0) * gwn[i], k2 = k * k;
-                double complex np_ = csqrt(k2 + hp2), ns_ = csqrt(k2 + hs2);
-                /* nu_p nu_s - k^2 without cancellation at large k */
-                double complex dl =
-                    (k2 * (hp2 + hs2) + hp2 * hs2) / (k2 + np_ * ns_);
-                double complex r = 4.0 * k2 * hs2 + hs2 * hs2 - 4.0 * k2 * dl;
-                double complex kz = hs2 * np_ / (m->mu * r);
-                double complex kx = k * (hs2 - 2.0 * dl) / (m->mu * r);
+                double wq = 0.5 * (k1 - k0) * gwn[i];
+                double complex kz, kx;
+                lamb2d_fk_kernel(m, hs2, hp2, k, &kz, &kx);
                 sz += wq * (kz + cz * expm1(-alpha * k) / k) * cos(k * x);
                 sx += wq * (kx - cx / k) * sin(k * x);
             }
         }
+    }
+    {
+        double complex kz, kx, dz, dx;
+        double kk = kmax, ph = kk * x, c3 = 1.0 / (x * kk * kk * kk);
+        lamb2d_fk_kernel(m, hs2, hp2, kk, &kz, &kx);
+        dz = (kz - cz / kk) * kk * kk * kk;
+        dx = (kx - cx / kk) * kk * kk * kk;
+        sz += dz * c3 * (-sin(ph) + 3.0 * cos(ph) / ph);
+        sx += dx * c3 * (cos(ph) + 3.0 * sin(ph) / ph);
     }
     *iz = sz + 0.5 * cz * log1p(alpha * alpha / (x * x));
     *ix = sx + 0.5 * LAMB2D_PI * cx;

@@ -58,8 +58,9 @@
  *       Az = -sqrt(sr^2 - sp^2) ss^2 / (pi mu Rr'(sr)) > 0,
  *       Bx = -sr (c + 2ab)|_{y=sr} / (mu Rr'(sr)) < 0,
  *   both independent of x (a plane Rayleigh wave does not spread).  These
- *   are the expressions in Miklowitz, "The theory of elastic waves and
- *   waveguides", 1978, ch. 7 (in his variables tau = cp t/x, k = cp/cs).
+ *   are the expressions of Miklowitz, "The theory of elastic waves and
+ *   waveguides", 1978, for Lamb's line-load problem (there in tau = cp t/x
+ *   and k = cp/cs; his Rayleigh delta is in tau, i.e. Bx = his * x/cp).
  *   The velocity is v = g * F' (F' analytic).  The convolution is done by
  *   composite 16-point Gauss-Legendre quadrature in the delay tau on fixed
  *   panels: a cosine map on (x/cp, x/cs) and a square map after x/cs absorb
@@ -74,20 +75,34 @@
  *   quadrature (cosine transform for u_z, sine transform for u_x).  The 1/k
  *   large-k tails are subtracted and done in closed form: their
  *   coefficients are the static ones, Cz = 1/(2 mu (1 - cs^2/cp^2)) and
- *   Cx = -1/(2 (lambda + mu)).  Then V(s) = s F^(s) u^(s) with the
- *   analytic Ricker transform, and a direct Fourier sum over omega_j =
- *   2 pi j / T followed by multiplication with exp(+eps t) (Bouchon-style
- *   complex frequency; Miklowitz ch. 4 for the transform pair).  Shares no
- *   code with method A beyond the material set-up.
+ *   Cx = -1/(2 (lambda + mu)); the O(k^-3) remainder is integrated to a
+ *   finite kmax and the rest added from its asymptotic expansion.  Then
+ *   V(s) = s F^(s) u^(s) with the analytic (two-sided) Ricker transform
+ *   F^(s) = F0 (-s^2/(2 pi^2 f0^2)) (sqrt(pi)/(pi f0))
+ *           exp(s^2/(4 pi^2 f0^2) - s t0),
+ *   a direct Fourier sum over omega_j = 2 pi j / T (T = twice the longer of
+ *   the record and the Rayleigh pulse's passage, eps T = 6), and
+ *   multiplication by exp(+eps t) (the usual complex-frequency technique).
+ *   Shares no code with method A beyond the material set-up.
  *
- * ACCURACY (measured, tests in /tmp/lamb during development, see report)
- *   Method A: quadrature error ~1e-9 relative; method B ~1e-6.  For rho =
- *   1800, cs = 142, nu = 0.3, f0 = 20 Hz, t0 = 0.06 s, x = 3, 6, 10 m,
- *   0..0.3 s, dt = 1e-4 s, A and B agree to a relative L2 error of order
- *   1e-7 on both components.  Quasi-static limit: for f0 -> 0 the
- *   difference vz(x1) - vz(x2) tends to F'(t) (1-nu)/(pi mu) ln(x2/x1) and
- *   vx to -F'(t)/(4(lambda+mu)) (Flamant).  The impulse response satisfies
- *   int gx dt + Bx = -1/(4(lambda+mu)) exactly.
+ * ACCURACY AND COST (measured with a driver outside the tree)
+ *   Method A is converged to ~1e-11 (relative L2; halving the panels or
+ *   going to 24-point rules changes nothing above that); method B to
+ *   ~3e-8 for velocity and ~5e-7 for displacement.  For rho = 1800,
+ *   cs = 142, cp = cs sqrt(2(1-nu)/(1-2nu)) = 265.66 (nu = 0.3), f0 = 20 Hz,
+ *   t0 = 0.06 s, F0 = 1 N/m, x = 3, 6, 10 m, 0..0.3 s at dt = 1e-4 s, B
+ *   matches A to a relative L2 error of 1.5e-8, 1.7e-8, 1.6e-8 (vz) and
+ *   2.9e-9, 4.5e-9, 4.3e-10 (vx), in about 3 ms (A) and 9-13 ms (B) per
+ *   receiver.  Over nu = -0.2..0.49 and x = 0.01..150 m the worst A-B
+ *   velocity difference seen is 3e-8.  Independent checks: the
+ *   closed-form identity int gx dt + Bx = -1/(4(lambda+mu)) (static u_x)
+ *   holds to 1e-14; Bx/(pi Az) equals the textbook Rayleigh H/V ratio
+ *   (2 - xi - 2 q r)/(q xi) (0.68125 at nu = 1/4) to 10 digits; gz, gx and
+ *   Bx coincide with Miklowitz's expressions; the far-field vertical
+ *   Rayleigh peak tends to 4 Az F0 pi^(3/2) f0 at t0 + x/cR; and for f0 -> 0
+ *   vz(x1) - vz(x2) -> F'(t) (1-nu)/(pi mu) ln(x2/x1) (0.4 % off at 0.1 Hz,
+ *   x = 3/10 m, error ~ f0^1.8) and vx -> -F'(t)/(4(lambda+mu)) (error
+ *   ~ f0 x/c, 2 % at 0.1 Hz, 3 m), the Flamant solution.
  *
  * STYLE: every function returns 0 on success or a LAMB2D_E* code, writes
  * through pointers, keeps no state and allocates nothing.
@@ -114,13 +129,16 @@ typedef struct {
    sqrt(1 - xi cs^2/cp^2), xi = cR^2/cs^2, found by bisection. */
 int lamb2d_rayleigh_speed(double cp, double cs, double *cr);
 
-/* Surface particle velocity at x > 0 (vz down-positive, vx +x), method A
-   (Cagniard-de Hoop Green's function convolved with F').  Either output
-   may be NULL; n == 0 is a no-op. */
+/* Surface particle velocity (m/s) at x > 0 (vz down-positive, vx +x)
+   into caller-owned arrays of n samples, method A (Cagniard-de Hoop
+   Green's function convolved with F').  Either output may be NULL (not
+   computed); n == 0 is a no-op.  Cost grows with n and with the number of
+   1/f0 periods the record spans, not with x. */
 int lamb2d_surface_velocity(const lamb2d_problem *p, double x, double dt,
                             size_t n, double *vz, double *vx);
 
-/* The same by method B (frequency-wavenumber integration). */
+/* The same by method B (frequency-wavenumber integration).  Cost grows
+   with f0 x/cR and with the record length in periods. */
 int lamb2d_surface_velocity_fk(const lamb2d_problem *p, double x, double dt,
                                size_t n, double *vz, double *vx);
 
@@ -137,8 +155,10 @@ int lamb2d_surface_displacement_fk(const lamb2d_problem *p, double x,
 int lamb2d_green_surface(double rho, double cp, double cs, double x,
                          double t, double *gz, double *gx);
 
-/* The Rayleigh-pole coefficients Az (m/(N/m), of the principal-value
-   term) and Bx (m s/(N/m)... per unit impulse, of the delta) above. */
+/* The Rayleigh-pole coefficients above, both in m per (N/m): Az of the
+   principal-value term Az/(t - x/cR) of gz, Bx of the delta
+   Bx delta(t - x/cR) of gx.  With them the far-field Rayleigh pulse is
+   vz = Az PV int F'(t - tau)/(tau - tR) dtau, vx = Bx F'(t - tR). */
 int lamb2d_rayleigh_terms(double rho, double cp, double cs, double *az,
                           double *bx);
 

@@ -1,0 +1,215 @@
+#include "g2_case.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define OFF(f) offsetof(g2_case, f)
+#define LOFF(f) offsetof(g2_layer, f)
+#define INF HUGE_VAL
+#define POS RV_KEY_MIN_EXCL
+
+#define NUM(path, field, dim, lo, hi, fl, def, unit, doc, src)                  \
+    {path, RV_KEY_NUMBER, OFF(field), dim, lo, hi, fl, NULL, 0, def, unit, doc, src, NULL}
+
+/*
+ * Default layers.  Seed 003 takes its layer data from its Table 2 ("from
+ * ref. 15"), which the text we have does not contain; these are typical
+ * values for a ballasted line on soft soil, with the soil's shear-wave speed
+ * 142 m/s (the benchmark soil of the ground-stage issues) and the seed's
+ * damping ratio 0.05.
+ */
+static const char default_layers[] =
+    "[{name: ballast, thickness: 0.35 m, E: 200 MPa, nu: 0.3, rho: 1800, damping: 0.05},"
+    " {name: sub-ballast, thickness: 0.15 m, E: 150 MPa, nu: 0.3, rho: 1900, damping: 0.05},"
+    " {name: subgrade, thickness: 1 m, E: from_support, nu: 0.35, rho: 1900, damping: 0.05},"
+    " {name: soil, thickness: auto, E: 94.4 MPa, nu: 0.3, rho: 1800, damping: 0.05}]";
+
+static const rv_key keys[] = {
+    {"name", RV_KEY_STRING, OFF(name), {0, 0, 0}, 0, 0, 0, NULL, 0, "case",
+     NULL, "case name, written into records and plot titles", "—", NULL},
+    {"ground.layers", RV_KEY_ROWS, OFF(layers), {0, 0, 0}, 0, 0, 0, NULL,
+     sizeof(g2_layer), default_layers, NULL,
+     "soil layers, top down; the last one may have thickness auto (down to "
+     "the model's bottom)", "typical ballasted line on soft soil (seed 003 "
+     "Table 2 is not in the text)", NULL},
+    {"ground.layers.*.name", RV_KEY_STRING, LOFF(name), {0, 0, 0}, 0, 0, 0, NULL,
+     0, "\"\"", NULL, "layer name (for messages)", "—", NULL},
+    {"ground.layers.*.thickness", RV_KEY_NUMBER, LOFF(thickness), RV_D_LENGTH, 0,
+     1e4, POS | RV_KEY_AUTO, NULL, 0, NULL, "m", "layer thickness", "—", NULL},
+    {"ground.layers.*.E", RV_KEY_NUMBER, LOFF(E), RV_D_PRESSURE, 0, INF,
+     POS | RV_KEY_AUTO, NULL, 0, NULL, "Pa",
+     "Young's modulus, or from_support: the subgrade modulus from "
+     "track.support.k (see ground.subgrade)", "seed 003", "from_support"},
+    {"ground.layers.*.nu", RV_KEY_NUMBER, LOFF(nu), RV_D_NONE, 0, 0.49, 0, NULL, 0,
+     NULL, "—", "Poisson's ratio (< 0.5)", "—", NULL},
+    {"ground.layers.*.rho", RV_KEY_NUMBER, LOFF(rho), RV_D_DENSITY, 0, INF, POS,
+     NULL, 0, NULL, "kg/m³", "density", "—", NULL},
+    {"ground.layers.*.damping", RV_KEY_NUMBER, LOFF(damping), RV_D_NONE, 0, 0.5, 0,
+     NULL, 0, "0.05", "—", "damping ratio (Rayleigh, fitted at ground.damping.f1/f2)",
+     "seed 003 (0.05)", NULL},
+    {"ground.receivers", RV_KEY_NUMBER_LIST, OFF(receivers), RV_D_LENGTH, 0, 1e4,
+     POS, NULL, 0, "[3 m, 6 m, 10 m, 15 m, 20 m]", "m",
+     "surface distances from the track centreline (increasing)",
+     "seed 003 (3, 6, 10 m) and beyond", NULL},
+    NUM("ground.duration", duration, RV_D_TIME, 0, 1e3, POS | RV_KEY_AUTO, "auto",
+        "s", "analysis length (auto: the load record plus the shear-wave travel "
+        "to the farthest receiver and 0.2 s)", "—"),
+    NUM("ground.dt", dt, RV_D_TIME, 0, 1, POS | RV_KEY_AUTO, "auto", "s",
+        "time step (auto: ground.cfl of the explicit stability limit)", "—"),
+    NUM("ground.width", width, RV_D_LENGTH, 0, 1e4, POS | RV_KEY_AUTO, "auto", "m",
+        "model width from the centreline (auto: the farthest receiver + 15 m)",
+        "boundary test: reflections < 2 % at the receivers"),
+    NUM("ground.depth", depth, RV_D_LENGTH, 0, 1e4, POS | RV_KEY_AUTO, "auto", "m",
+        "model depth (auto: the width)", "—"),
+    {"ground.mesh.order", RV_KEY_INT, OFF(order), {0, 0, 0}, 1, 8, 0, NULL, 0, "4",
+     NULL, "element order: GLL points per element edge minus 1 (1 bilinear, "
+     "4 spectral)", "issue 6: measured at equal accuracy", NULL},
+    NUM("ground.mesh.size", mesh_size, RV_D_LENGTH, 0, 100, POS | RV_KEY_AUTO,
+        "auto", "m", "element size (auto: from the shortest shear wavelength "
+        "and ground.mesh.points_per_wavelength)", "—"),
+    NUM("ground.mesh.points_per_wavelength", points_per_wavelength, RV_D_NONE, 2,
+        100, 0, "6", "—", "grid points per shortest shear wavelength "
+        "(element size × points = order × wavelength); a warning names meshes "
+        "below it", "Lamb test: 1 % L2 error at 6 with order 4"),
+    NUM("ground.mesh.max_frequency", max_frequency, RV_D_FREQUENCY, 0, 1e4,
+        POS | RV_KEY_AUTO, "auto", "Hz", "highest frequency to resolve (auto: "
+        "where the load spectrum has 99.9 % of its energy below)", "—"),
+    {"ground.load.rails", RV_KEY_INT, OFF(rails), {0, 0, 0}, 1, 4, 0, NULL, 0,
+     "2", NULL, "rails in the section: the line load is force × rails / "
+     "spacing", "SPEC §1", NULL},
+    {"ground.load.footprint", RV_KEY_ENUM, OFF(footprint), {0, 0, 0}, 0, 0, 0,
+     "point|sleeper", 0, "point", NULL,
+     "point: the line load at the centreline; sleeper: spread uniformly over "
+     "the sleeper's length", "seed 003 (load at the centreline)", NULL},
+    NUM("ground.sleeper.length", sleeper_length, RV_D_LENGTH, 0, 10, POS, "2.6 m",
+        "m", "sleeper length (its half is the base under one rail seat)",
+        "seed 001 Table 3, type III"),
+    NUM("ground.sleeper.width", sleeper_width, RV_D_LENGTH, 0, 2, POS, "0.3 m", "m",
+        "sleeper base width", "seed 001 Table 3, type III"),
+    NUM("ground.subgrade.fox_factor", fox_factor, RV_D_NONE, 0, 1, POS, "1", "—",
+        "Fox's depth factor IF of the settlement formula (1: foundation at the "
+        "surface)", "Bowles, Foundation Analysis and Design"),
+    NUM("ground.subgrade.compressible_depth", compressible_depth, RV_D_LENGTH, 0,
+        1e4, POS | RV_KEY_AUTO, "auto", "m", "depth H below the subgrade's top "
+        "in Steinbrenner's factor (auto: to the model's bottom)", "—"),
+    NUM("ground.damping.f1", f1, RV_D_FREQUENCY, 0, 1e4, POS, "5 Hz", "Hz",
+        "lower frequency of the Rayleigh damping fit", "band of a passage's "
+        "support force"),
+    NUM("ground.damping.f2", f2, RV_D_FREQUENCY, 0, 1e4, POS, "50 Hz", "Hz",
+        "upper frequency of the Rayleigh damping fit", "—"),
+    {"ground.boundary", RV_KEY_ENUM, OFF(boundary), {0, 0, 0}, 0, 0, 0,
+     "lysmer|viscous_spring", 0, "lysmer", NULL,
+     "lysmer: dashpots ρc_p (normal) and ρc_s (tangential); viscous_spring: "
+     "the same with springs that hold a sustained load", "Lysmer & Kuhlemeyer "
+     "1969; Liu et al. 2006", NULL},
+    NUM("ground.cfl", cfl, RV_D_NONE, 0, 1, POS, "0.8", "—",
+        "explicit scheme: fraction of the stability limit used as the time step",
+        "—"),
+    {"ground.scheme", RV_KEY_ENUM, OFF(scheme), {0, 0, 0}, 0, 0, 0,
+     "implicit|explicit", 0, "implicit", NULL,
+     "implicit: Newmark average acceleration, one factorization, dt from "
+     "ground.steps_per_period; explicit: central differences, dt from the "
+     "stability limit (thin layers make it small)", "issue 3: measured", NULL},
+    NUM("ground.steps_per_period", steps_per_period, RV_D_NONE, 4, 1e4, 0, "40",
+        "—", "implicit scheme: time steps per period of ground.mesh.max_frequency",
+        "Lamb test"),
+    NUM("track.support.k", support_k, RV_D_STIFFNESS, 0, INF, POS, "50 MN/m", "N/m",
+        "sleeper support stiffness per rail seat (subgrade modulus; a load "
+        "record's support_k_N_m takes precedence)", "seed 003"),
+};
+
+/* Only track.support.k of the track2d sections is read here; track2d checks
+   the rest. */
+static const char *const foreign[] = {"track", "vehicle", "contact", "irregularity",
+                                      "solver", "sweep", "regression", "base"};
+
+static const rv_schema schema = {keys, sizeof keys / sizeof keys[0], foreign,
+                                 sizeof foreign / sizeof foreign[0]};
+
+const rv_schema *g2_case_schema(void)
+{
+    return &schema;
+}
+
+long g2_subgrade_layer(const g2_case *c)
+{
+    const g2_layer *l = c->layers.rows;
+    size_t i;
+    for (i = 0; i < c->layers.n; i++)
+        if (isnan(l[i].E))
+            return (long)i;
+    return -1;
+}
+
+/* Steinbrenner's I1, I2 at the corner of a rectangle M = L'/B', N = H/B'. */
+static void steinbrenner(double M, double N, double *I1, double *I2)
+{
+    double a = sqrt(M * M + 1.0), b = sqrt(M * M + N * N), c = sqrt(M * M + N * N + 1.0);
+    *I1 = (M * log((1.0 + a) * b / (M * (1.0 + c))) +
+           log((M + a) * sqrt(1.0 + N * N) / (M + c))) / M_PI;
+    *I2 = N / (2.0 * M_PI) * atan(M / (N * c));
+}
+
+double g2_subgrade_modulus(double k, double nu, double L, double B, double H,
+                           double fox, double *Is_out)
+{
+    double Bp = 0.5 * B, Lp = 0.5 * L, I1, I2, Is, area = L * B;
+    steinbrenner(Lp / Bp, H / Bp, &I1, &I2);
+    Is = I1 + (1.0 - 2.0 * nu) / (1.0 - nu) * I2;
+    if (Is_out)
+        *Is_out = Is;
+    return k * Bp * (1.0 - nu * nu) * 4.0 * Is * fox / area;
+}
+
+/* Place of a row field for messages. */
+static int layer_fail(const rv_tree *t, size_t i, const char *field,
+                      rv_err *e, const char *msg)
+{
+    char path[96];
+    snprintf(path, sizeof path, "ground.layers.%zu.%s", i, field);
+    return rv_case_fail_at(t, path, e, "%s", msg);
+}
+
+static int check_layers(const rv_tree *t, g2_case *c, rv_err *e)
+{
+    const g2_layer *l = c->layers.rows;
+    size_t i, n_from = 0;
+    if (c->layers.n == 0)
+        return rv_case_fail_at(t, "ground.layers", e, "at least one layer is "
+                               "needed");
+    for (i = 0; i < c->layers.n; i++) {
+        if (isnan(l[i].thickness) && i + 1 != c->layers.n)
+            return layer_fail(t, i, "thickness", e, "only the last layer may "
+                              "be auto (reaching the model's bottom)");
+        if (isnan(l[i].E))
+            n_from++;
+    }
+    if (n_from > 1)
+        return rv_case_fail_at(t, "ground.layers", e, "only one layer can take "
+                               "its modulus from_support");
+    for (i = 1; i < c->receivers.n; i++)
+        if (!(c->receivers.v[i] > c->receivers.v[i - 1]))
+            return rv_case_fail_at(t, "ground.receivers", e, "distances must "
+                                   "increase");
+    if (!(c->f2 > c->f1))
+        return rv_case_fail_at(t, "ground.damping.f2", e, "must be above "
+                               "ground.damping.f1");
+    return RV_OK;
+}
+
+int g2_case_load(const rv_tree *t, g2_case *c, rv_err *e)
+{
+    int rc;
+    memset(c, 0, sizeof *c);
+    if ((rc = rv_case_read(&schema, t, c, e)) != RV_OK)
+        return rc;
+    return check_layers(t, c, e);
+}
+
+void g2_case_free(g2_case *c)
+{
+    if (c)
+        rv_case_free_values(&schema, c);
+}

@@ -1,0 +1,65 @@
+/*
+ * g2_case — the ground section of a case file: layers, receivers, mesh,
+ * time, load and boundary keys, and the subgrade modulus derived from the
+ * support stiffness.
+ */
+#ifndef G2_CASE_H
+#define G2_CASE_H
+
+#include "rv_case.h"
+
+enum { G2_BOUNDARY_LYSMER, G2_BOUNDARY_VISCOUS_SPRING };
+enum { G2_FOOTPRINT_POINT, G2_FOOTPRINT_SLEEPER };
+
+typedef struct g2_layer {
+    char name[RV_CASE_STRING];
+    double thickness;   /* NaN: auto (last layer: to the model's bottom) */
+    double E;           /* NaN: from_support */
+    double nu, rho, damping;
+} g2_layer;
+
+typedef struct g2_case {
+    char name[RV_CASE_STRING];
+    rv_rows layers;          /* rows of g2_layer, top down */
+    rv_list receivers;       /* surface distances, m */
+    double duration, dt;     /* NaN: auto */
+    double width, depth;     /* NaN: auto */
+    long order;              /* element order (GLL points per edge − 1) */
+    double mesh_size;        /* NaN: auto */
+    double points_per_wavelength;
+    double max_frequency;    /* NaN: auto, from the load spectrum */
+    long rails;
+    int footprint;
+    double sleeper_length, sleeper_width;
+    double fox_factor;
+    double compressible_depth; /* NaN: auto */
+    double f1, f2;           /* Rayleigh damping fit frequencies */
+    int boundary;
+    double cfl;
+    int scheme;              /* G2_SCHEME_* (g2_model.h) */
+    double steps_per_period;
+    double support_k;        /* from the case's track.support.k */
+} g2_case;
+
+const rv_schema *g2_case_schema(void);
+
+/* Read and validate the ground keys (and track.support.k) of a tree. */
+int g2_case_load(const rv_tree *t, g2_case *c, rv_err *e);
+void g2_case_free(g2_case *c);
+
+/* The layers, resolved: index of the from_support layer or -1. */
+long g2_subgrade_layer(const g2_case *c);
+
+/*
+ * Subgrade modulus from the support stiffness k (N/m per rail seat), by the
+ * elastic settlement of a rectangular foundation (the sleeper's base under
+ * one rail seat, L = sleeper_length/2 by B = sleeper_width) at its centre:
+ *     S = q·B'·(1 − ν²)·m·Is·IF / Es,   q = F/A,   A = L·B,
+ *     Is = I1 + (1 − 2ν)/(1 − ν)·I2   (Steinbrenner),  B' = B/2, m = 4,
+ * so Es = k·B'·(1 − ν²)·m·Is·IF / A.  H is the compressible depth below the
+ * subgrade's top.  Writes Is too (may be NULL).
+ */
+double g2_subgrade_modulus(double k, double nu, double L, double B, double H,
+                           double fox, double *Is);
+
+#endif

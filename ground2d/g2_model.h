@@ -1,0 +1,98 @@
+/*
+ * g2_model — the plane-strain ground section and its explicit time stepping.
+ *
+ * Half of the cross-section (x >= 0, symmetric about the track centreline,
+ * x = 0 holds u_x = 0); z is depth, positive downward.  A structured grid of
+ * rectangular spectral elements of order p: element edges follow the layer
+ * interfaces (and the sleeper's half length with the sleeper footprint), GLL
+ * nodes inside, GLL quadrature on them, so the mass matrix is diagonal.  The
+ * right side and the bottom carry Lysmer–Kuhlemeyer dashpots (ρc_p normal,
+ * ρc_s tangential, per unit length, lumped with the GLL weights) and, for
+ * the viscous-spring boundary, springs α·G/R (α_N = 1, α_T = 1/2, R the
+ * distance from the load point).  Rayleigh damping C = αM + βK per layer.
+ *
+ * Two time integrators:
+ *  - implicit: Newmark average acceleration (unconditionally stable), the
+ *    effective matrix K + Ks + a0·M + a1·C factorized once (UMFPACK), one
+ *    back-substitution per step; the step is chosen by accuracy alone;
+ *  - explicit: central differences (leapfrog) with the diagonal damping
+ *    implicit and the stiffness-proportional damping lagged half a step,
+ *      (M + dt/2·C_d) v⁺ = (M − dt/2·C_d) v⁻ + dt·(f − K u − K_β v⁻),
+ *    limited by the stability of the stiffest (thinnest) element.
+ */
+#ifndef G2_MODEL_H
+#define G2_MODEL_H
+
+#include "g2_case.h"
+#include "g2_gll.h"
+#include "rv_sparse.h"
+
+typedef struct g2_material {
+    double E, nu, rho, damping;
+    double lambda, mu, cp, cs;
+    double alpha, beta;       /* Rayleigh coefficients */
+} g2_material;
+
+typedef struct g2_model {
+    g2_gll gll;
+    int p;
+    int nex, nez;             /* elements along x and z */
+    double *xe, *ze;          /* element edges (nex + 1, nez + 1) */
+    int nx, nz;               /* nodes along x and z */
+    double *xn, *zn;          /* node coordinates along each axis */
+    int n_nodes, n_dof;
+    int *elem_mat;            /* material of each element (ix + nex·iz) */
+    size_t n_mat;
+    g2_material *mat;
+    rv_csc K, Kb;             /* stiffness; stiffness-proportional damping */
+    double *M, *C, *Ks;       /* diagonal mass, damping (αM + dashpots),
+                                 boundary springs */
+    unsigned char *fixed;     /* DOFs held (symmetry axis) */
+    double *load;             /* force per unit line load, per DOF */
+    double dt_stable;         /* explicit stability limit */
+    double cs_min;            /* slowest shear wave */
+    double width, depth;
+} g2_model;
+
+/* Mesh settings resolved by the caller (ground2d or a test). */
+typedef struct g2_mesh_opts {
+    double width, depth;      /* m */
+    double h;                 /* element size target, m */
+    int order;
+    int boundary;             /* G2_BOUNDARY_* */
+    int footprint;            /* G2_FOOTPRINT_* */
+    double footprint_half;    /* half loaded width (sleeper footprint), m */
+    double f1, f2;            /* Rayleigh fit, Hz */
+} g2_mesh_opts;
+
+/*
+ * Build the model of the layers (top down; the last fills to `depth`).
+ * layers[i].E must be resolved (no NaN).  The load vector is for a line load
+ * of 1 N/m over the full section (the half model carries half of it).
+ */
+int g2_model_build(const g2_layer *layers, size_t n_layers,
+                   const g2_mesh_opts *o, g2_model *m, rv_err *e);
+void g2_model_free(g2_model *m);
+
+/* Receivers on the surface: interpolation of the surface nodes. */
+typedef struct g2_receiver {
+    double x;
+    int node0;                /* first surface node of the element */
+    double l[G2_MAX_ORDER + 1];
+} g2_receiver;
+
+int g2_receiver_at(const g2_model *m, double x, g2_receiver *r, rv_err *e);
+
+enum { G2_SCHEME_IMPLICIT, G2_SCHEME_EXPLICIT };
+
+/*
+ * Run n steps of dt under the line load q[k] (N/m at t = k·dt), recording
+ * at every step the velocities of the receivers (vz[r·n + k], vx[r·n + k]) and
+ * optionally the peak velocity magnitude at each surface node (surface_ppv,
+ * nx values; NULL to skip).
+ */
+int g2_model_run(const g2_model *m, int scheme, double dt, size_t n, const double *q,
+                 const g2_receiver *rec, size_t n_rec, double *vz, double *vx,
+                 double *surface_ppv, int progress, rv_err *e);
+
+#endif

@@ -1,0 +1,256 @@
+#include "g2_run.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rv_fft.h"
+
+/* The line load of the record at time t: (F(t) − F(0))·rails/spacing,
+   linear between samples, the last value held after the record. */
+static double line_load(const rv_load *l, double scale, double t, size_t *hint)
+{
+    size_t i = *hint;
+    if (t <= l->t[0])
+        return 0.0;
+    if (t >= l->t[l->n - 1])
+        return scale * (l->force[l->n - 1] - l->force[0]);
+    while (i + 1 < l->n && l->t[i + 1] < t)
+        i++;
+    *hint = i;
+    {
+        double a = (t - l->t[i]) / (l->t[i + 1] - l->t[i]);
+        return scale * ((1.0 - a) * l->force[i] + a * l->force[i + 1] - l->force[0]);
+    }
+}
+
+static void say(void (*warn)(void *, const char *), void *ctx, const char *msg)
+{
+    if (warn)
+        warn(ctx, msg);
+}
+
+static int resolve_layers(const g2_case *c, const rv_tree *t, const rv_load *load,
+                          double depth, g2_setup *s, rv_err *e)
+{
+    size_t i;
+    double top = 0.0;
+    s->n_layers = c->layers.n;
+    s->layers = malloc(s->n_layers * sizeof *s->layers);
+    if (!s->layers)
+        return rv_fail(e, RV_EIO, "out of memory");
+    memcpy(s->layers, c->layers.rows, s->n_layers * sizeof *s->layers);
+    s->support_k = load && load->h.support_k_N_m > 0.0 ? load->h.support_k_N_m
+                                                       : c->support_k;
+    s->subgrade = g2_subgrade_layer(c);
+    for (i = 0; i < s->n_layers; i++) {
+        if ((long)i == s->subgrade) {
+            double H = isnan(c->compressible_depth) ? depth - top
+                                                    : c->compressible_depth;
+            if (!(H > 0.0))
+                return rv_case_fail_at(t, "ground.depth", e, "the subgrade "
+                                       "layer starts below the model's bottom");
+            s->subgrade_E = g2_subgrade_modulus(s->support_k, s->layers[i].nu,
+                                                0.5 * c->sleeper_length,
+                                                c->sleeper_width, H,
+                                                c->fox_factor, &s->subgrade_Is);
+            s->layers[i].E = s->subgrade_E;
+        }
+        if (!isnan(s->layers[i].thickness))
+            top += s->layers[i].thickness;
+    }
+    if (top >= depth)
+        return rv_case_fail_at(t, "ground.depth", e, "the layers (%g m) do not "
+                               "fit in the model's depth (%g m)", top, depth);
+    return RV_OK;
+}
+
+static double slowest_shear(const g2_layer *l, size_t n)
+{
+    size_t i;
+    double cs = HUGE_VAL;
+    for (i = 0; i < n; i++) {
+        double v = sqrt(l[i].E / (2.0 * (1.0 + l[i].nu)) / l[i].rho);
+        if (v < cs)
+            cs = v;
+    }
+    return cs;
+}
+
+int g2_setup_init(const g2_case *c, const rv_tree *t, const rv_load *load,
+                  void (*warn)(void *, const char *), void *ctx, g2_setup *s,
+                  rv_err *e)
+{
+    double xmax = c->receivers.v[c->receivers.n - 1], cs, scale, f_dom, dur;
+    char msg[512];
+    size_t k;
+    int rc;
+    memset(s, 0, sizeof *s);
+    s->mesh.width = isnan(c->width) ? xmax + 15.0 : c->width;
+    s->mesh.depth = isnan(c->depth) ? s->mesh.width : c->depth;
+    if (xmax > s->mesh.width)
+        return rv_case_fail_at(t, "ground.receivers", e, "a receiver at %g m "
+                               "lies outside the model (ground.width = %g m)",
+                               xmax, s->mesh.width);
+    if ((rc = resolve_layers(c, t, load, s->mesh.depth, s, e)))
+        return rc;
+    cs = slowest_shear(s->layers, s->n_layers);
+    scale = (double)c->rails / load->h.spacing_m;
+    /* The frequency to resolve: where the load's spectrum holds 99.9 % of
+       its energy, sampled on the record's own steps. */
+    {
+        double *q0 = malloc(load->n * sizeof *q0);
+        if (!q0)
+            return rv_fail(e, RV_EIO, "out of memory");
+        for (k = 0; k < load->n; k++)
+            q0[k] = scale * (load->force[k] - load->force[0]);
+        rc = rv_spectrum_stats(q0, load->n, (load->t[load->n - 1] - load->t[0]) /
+                               (double)(load->n - 1), 0.999, &f_dom, &s->f_max, e);
+        free(q0);
+        if (rc)
+            return rc;
+    }
+    if (!isnan(c->max_frequency))
+        s->f_max = c->max_frequency;
+    s->h = isnan(c->mesh_size) ? (double)c->order * cs / (s->f_max * c->points_per_wavelength)
+                               : c->mesh_size;
+    s->ppw = (double)c->order * cs / (s->f_max * s->h);
+    if (s->ppw < c->points_per_wavelength * (1.0 - 1e-9)) {
+        snprintf(msg, sizeof msg, "ground.mesh.size = %g m gives %.1f grid points "
+                 "per shortest shear wavelength (c_s %.0f m/s at %.0f Hz); %.0f "
+                 "are wanted: use at most %.3g m", s->h, s->ppw, cs, s->f_max,
+                 c->points_per_wavelength,
+                 (double)c->order * cs / (s->f_max * c->points_per_wavelength));
+        say(warn, ctx, msg);
+    }
+    s->mesh.h = s->h;
+    s->mesh.order = (int)c->order;
+    s->mesh.boundary = c->boundary;
+    s->mesh.footprint = c->footprint;
+    s->mesh.footprint_half = 0.5 * c->sleeper_length;
+    s->mesh.f1 = c->f1;
+    s->mesh.f2 = c->f2;
+    dur = load->t[load->n - 1] + xmax / cs + 0.2;
+    s->duration = isnan(c->duration) ? dur : c->duration;
+    return RV_OK;
+}
+
+/* Sample the load once the time step is known (needs the model). */
+static int sample_load(const g2_case *c, const rv_load *load, g2_setup *s,
+                       rv_err *e)
+{
+    size_t k, hint = 0;
+    double scale = (double)c->rails / load->h.spacing_m;
+    s->n_steps = (size_t)ceil(s->duration / s->dt - 1e-9) + 1;
+    s->q = malloc(s->n_steps * sizeof *s->q);
+    if (!s->q)
+        return rv_fail(e, RV_EIO, "out of memory");
+    s->q_peak = 0.0;
+    for (k = 0; k < s->n_steps; k++) {
+        s->q[k] = line_load(load, scale, (double)k * s->dt + load->t[0], &hint);
+        if (fabs(s->q[k]) > fabs(s->q_peak))
+            s->q_peak = s->q[k];
+    }
+    return RV_OK;
+}
+
+int g2_setup_time(const g2_case *c, const rv_tree *t, const rv_load *load,
+                  const g2_model *m, g2_setup *s, rv_err *e)
+{
+    double limit = c->scheme == G2_SCHEME_EXPLICIT
+                       ? c->cfl * m->dt_stable
+                       : 1.0 / (c->steps_per_period * s->f_max);
+    if (c->scheme == G2_SCHEME_EXPLICIT && !isnan(c->dt) && c->dt > m->dt_stable)
+        return rv_case_fail_at(t, "ground.dt", e, "%g s exceeds the explicit "
+                               "stability limit of this mesh (%.3g s)", c->dt,
+                               m->dt_stable);
+    s->dt = isnan(c->dt) ? limit : c->dt;
+    return sample_load(c, load, s, e);
+}
+
+void g2_setup_free(g2_setup *s)
+{
+    if (!s)
+        return;
+    free(s->layers);
+    free(s->q);
+    memset(s, 0, sizeof *s);
+}
+
+void g2_result_free(g2_result *r)
+{
+    if (!r)
+        return;
+    free(r->x);
+    free(r->vz);
+    free(r->vx);
+    free(r->ppv);
+    free(r->ppv_z);
+    free(r->ppv_x);
+    free(r->f_dom);
+    free(r->ar);
+    free(r->surface_ppv);
+    free(r->surface_x);
+    memset(r, 0, sizeof *r);
+}
+
+int g2_run(const g2_case *c, const g2_setup *s, const g2_model *m, int progress,
+           int want_surface, g2_result *r, rv_err *e)
+{
+    g2_receiver *rec = NULL;
+    size_t j, k, nr = c->receivers.n, n = s->n_steps;
+    int rc = RV_OK;
+    memset(r, 0, sizeof *r);
+    r->n_rec = nr;
+    r->n = n;
+    r->dt = s->dt;
+    rec = calloc(nr, sizeof *rec);
+    r->x = malloc(nr * sizeof *r->x);
+    r->vz = malloc(nr * n * sizeof *r->vz);
+    r->vx = malloc(nr * n * sizeof *r->vx);
+    r->ppv = calloc(nr, sizeof *r->ppv);
+    r->ppv_z = calloc(nr, sizeof *r->ppv_z);
+    r->ppv_x = calloc(nr, sizeof *r->ppv_x);
+    r->f_dom = calloc(nr, sizeof *r->f_dom);
+    r->ar = calloc(nr, sizeof *r->ar);
+    if (want_surface) {
+        r->n_surface = (size_t)m->nx;
+        r->surface_ppv = malloc(r->n_surface * sizeof *r->surface_ppv);
+        r->surface_x = malloc(r->n_surface * sizeof *r->surface_x);
+    }
+    if (!rec || !r->x || !r->vz || !r->vx || !r->ppv || !r->ppv_z || !r->ppv_x ||
+        !r->f_dom || !r->ar || (want_surface && (!r->surface_ppv || !r->surface_x))) {
+        rc = rv_fail(e, RV_EIO, "out of memory");
+        goto done;
+    }
+    for (j = 0; j < nr && rc == RV_OK; j++) {
+        r->x[j] = c->receivers.v[j];
+        rc = g2_receiver_at(m, r->x[j], &rec[j], e);
+    }
+    if (rc == RV_OK)
+        rc = g2_model_run(m, c->scheme, s->dt, n, s->q, rec, nr, r->vz, r->vx,
+                          r->surface_ppv, progress, e);
+    for (j = 0; j < nr && rc == RV_OK; j++) {
+        const double *vz = r->vz + j * n, *vx = r->vx + j * n;
+        for (k = 0; k < n; k++) {
+            double mag = sqrt(vz[k] * vz[k] + vx[k] * vx[k]);
+            if (mag > r->ppv[j])
+                r->ppv[j] = mag;
+            if (fabs(vz[k]) > r->ppv_z[j])
+                r->ppv_z[j] = fabs(vz[k]);
+            if (fabs(vx[k]) > r->ppv_x[j])
+                r->ppv_x[j] = fabs(vx[k]);
+        }
+        rc = rv_spectrum_stats(vz, n, s->dt, 0.999, &r->f_dom[j], NULL, e);
+    }
+    for (j = 0; j < nr && rc == RV_OK; j++)
+        r->ar[j] = r->ppv[0] > 0.0 ? r->ppv[j] / r->ppv[0] : 0.0;
+    if (want_surface && rc == RV_OK)
+        for (k = 0; k < r->n_surface; k++)
+            r->surface_x[k] = m->xn[k];
+done:
+    free(rec);
+    if (rc != RV_OK)
+        g2_result_free(r);
+    return rc;
+}

@@ -1,0 +1,58 @@
+/*
+ * g2_run — a ground2d run from a case and a load record: resolves the
+ * subgrade modulus, the frequency to resolve, the mesh, the time step and
+ * the duration; runs the model; computes PPV per receiver.
+ */
+#ifndef G2_RUN_H
+#define G2_RUN_H
+
+#include <stdio.h>
+
+#include "g2_model.h"
+#include "rv_record.h"
+
+typedef struct g2_setup {
+    g2_layer *layers;          /* resolved copy (E of the subgrade set) */
+    size_t n_layers;
+    long subgrade;             /* layer index or -1 */
+    double subgrade_E, subgrade_Is, support_k;
+    double f_max;              /* frequency resolved */
+    double h;                  /* element size */
+    double ppw;                /* points per shortest shear wavelength */
+    g2_mesh_opts mesh;
+    double dt, duration;
+    size_t n_steps;
+    double *q;                 /* line load at each step, N/m */
+    double q_peak;
+} g2_setup;
+
+typedef struct g2_result {
+    size_t n_rec, n;
+    double dt;
+    double *x;                 /* receiver distances */
+    double *vz, *vx;           /* n_rec × n velocities (m/s) */
+    double *ppv, *ppv_z, *ppv_x, *f_dom, *ar;   /* per receiver (m/s, Hz) */
+    double *surface_ppv;       /* per surface node (m/s) */
+    double *surface_x;
+    size_t n_surface;
+} g2_result;
+
+/*
+ * Resolve everything a run needs.  warn (may be NULL) is called with each
+ * warning.  The load is F(t) − F(0) of the record: the ground is in
+ * equilibrium under the track's weight at t = 0.
+ */
+int g2_setup_init(const g2_case *c, const rv_tree *t, const rv_load *load,
+                  void (*warn)(void *ctx, const char *msg), void *ctx,
+                  g2_setup *s, rv_err *e);
+void g2_setup_free(g2_setup *s);
+
+/* Choose dt from the built model's stability limit and sample the load. */
+int g2_setup_time(const g2_case *c, const rv_tree *t, const rv_load *load,
+                  const g2_model *m, g2_setup *s, rv_err *e);
+
+int g2_run(const g2_case *c, const g2_setup *s, const g2_model *m, int progress,
+           int want_surface, g2_result *r, rv_err *e);
+void g2_result_free(g2_result *r);
+
+#endif

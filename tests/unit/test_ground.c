@@ -1,0 +1,221 @@
+/*
+ * ground2d verification (issue 3): the subgrade modulus formula against the
+ * classical flexible-square factor, absorbing boundaries against a much
+ * larger domain, linearity, and convergence with mesh and time step.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "g2_model.h"
+
+/* A Ricker pulse line load (N/m), f0 peak frequency, t0 delay. */
+static void ricker(double *q, size_t n, double dt, double f0, double t0, double amp)
+{
+    size_t k;
+    for (k = 0; k < n; k++) {
+        double a = M_PI * f0 * ((double)k * dt - t0);
+        q[k] = amp * (1.0 - 2.0 * a * a) * exp(-a * a);
+    }
+}
+
+typedef struct run_out {
+    size_t n;
+    double *vz, *vx;
+} run_out;
+
+/* Homogeneous (or layered) ground, receivers at xs, Ricker load. */
+static void run_case(const g2_layer *layers, size_t nl, double width, double depth,
+                     double h, int order, int scheme, int boundary, double dt,
+                     double duration, double amp, const double *xs, size_t nr,
+                     run_out *out)
+{
+    g2_model m;
+    g2_mesh_opts o;
+    g2_receiver rec[8];
+    rv_err e;
+    size_t j, n;
+    double *q;
+    memset(&o, 0, sizeof o);
+    rv_err_clear(&e);
+    o.width = width;
+    o.depth = depth;
+    o.h = h;
+    o.order = order;
+    o.boundary = boundary;
+    o.footprint = G2_FOOTPRINT_POINT;
+    o.f1 = 5.0;
+    o.f2 = 50.0;
+    if (g2_model_build(layers, nl, &o, &m, &e) != RV_OK) {
+        printf("FAIL ground model: %s\n", e.msg);
+        exit(1);
+    }
+    if (scheme == G2_SCHEME_EXPLICIT && dt > 0.9 * m.dt_stable)
+        dt = 0.9 * m.dt_stable;
+    n = (size_t)(duration / dt) + 1;
+    q = malloc(n * sizeof *q);
+    ricker(q, n, dt, 20.0, 0.06, amp);
+    for (j = 0; j < nr; j++)
+        g2_receiver_at(&m, xs[j], &rec[j], &e);
+    out->n = n;
+    out->vz = malloc(nr * n * sizeof *out->vz);
+    out->vx = malloc(nr * n * sizeof *out->vx);
+    if (g2_model_run(&m, scheme, dt, n, q, rec, nr, out->vz, out->vx, NULL, 0, &e)) {
+        printf("FAIL ground run: %s\n", e.msg);
+        exit(1);
+    }
+    free(q);
+    g2_model_free(&m);
+}
+
+static void run_free(run_out *o)
+{
+    free(o->vz);
+    free(o->vx);
+}
+
+/* Relative L2 difference of a from b (same length). */
+static double rel_l2(const double *a, const double *b, size_t n)
+{
+    double num = 0.0, den = 0.0;
+    size_t k;
+    for (k = 0; k < n; k++) {
+        num += (a[k] - b[k]) * (a[k] - b[k]);
+        den += b[k] * b[k];
+    }
+    return sqrt(num / den);
+}
+
+static double peak(const double *a, size_t n)
+{
+    double p = 0.0;
+    size_t k;
+    for (k = 0; k < n; k++)
+        if (fabs(a[k]) > p)
+            p = fabs(a[k]);
+    return p;
+}
+
+static const g2_layer soil = {"soil", NAN, 94.4e6, 0.3, 1800.0, 0.0};
+
+static void subgrade_formula(void)
+{
+    double Is, E;
+    /* Flexible square at its centre on a deep layer: settlement
+       S = 1.12·q·B·(1 − ν²)/E (Timoshenko & Goodier; Bowles Table 5-2:
+       I1 = 0.561 at the corner, four corners at the centre). */
+    E = g2_subgrade_modulus(1.0, 0.0, 1.0, 1.0, 1e6, 1.0, &Is);
+    CHECK("subgrade: Steinbrenner factor of a deep square is 0.561", fabs(Is - 0.561) < 0.001,
+          "Is = %.5f", Is);
+    CHECK_REL("subgrade: E = k·B'·(1−ν²)·4·Is/A for a 1 m square", E, 0.5 * 4.0 * 0.5615, 0.002);
+    E = g2_subgrade_modulus(50e6, 0.35, 1.3, 0.3, 10.0, 1.0, &Is);
+    NOTE("subgrade modulus for k = 50 MN/m, half sleeper 1.3 x 0.3 m, H = 10 m: "
+         "Is = %.4f, E = %.2f MPa", Is, E / 1e6);
+    CHECK("subgrade: E is proportional to k", fabs(g2_subgrade_modulus(200e6, 0.35, 1.3, 0.3,
+          10.0, 1.0, NULL) / E - 4.0) < 1e-12, "not proportional");
+}
+
+static void boundaries(void)
+{
+    const double xs[3] = {3.0, 6.0, 10.0};
+    run_out small, large;
+    size_t j;
+    int b;
+    for (b = 0; b < 2; b++) {
+        const char *name = b ? "viscous-spring" : "Lysmer";
+        double worst = 0.0, worst_ppv = 0.0;
+        char label[160];
+        /* 25 m domain against a 70 m one: nothing returns from the large
+           domain's boundaries to the receivers within 0.4 s (a P wave needs
+           (70 + 60) m / 266 m/s = 0.49 s). */
+        run_case(&soil, 1, 25.0, 25.0, 1.9, 4, G2_SCHEME_IMPLICIT, b, 5e-4, 0.4, 1.0,
+                 xs, 3, &small);
+        run_case(&soil, 1, 70.0, 70.0, 1.9, 4, G2_SCHEME_IMPLICIT, b, 5e-4, 0.4, 1.0,
+                 xs, 3, &large);
+        for (j = 0; j < 3; j++) {
+            double d = rel_l2(small.vz + j * small.n, large.vz + j * large.n, small.n);
+            double p = fabs(peak(small.vz + j * small.n, small.n) /
+                            peak(large.vz + j * large.n, large.n) - 1.0);
+            if (d > worst)
+                worst = d;
+            if (p > worst_ppv)
+                worst_ppv = p;
+        }
+        NOTE("%s boundaries 15 m beyond the farthest receiver, against a 70 m domain: "
+             "peak vz differs by %.4f, whole record (0.4 s) by %.4f relative L2 "
+             "(worst of 3, 6, 10 m)", name, worst_ppv, worst);
+        /* The peak is the direct wave: the boundaries must not touch it. */
+        snprintf(label, sizeof label, "absorbing boundaries (%s): peak velocities "
+                 "within 1 %% of a much larger domain", name);
+        CHECK(label, worst_ppv < 0.01, "%.4f", worst_ppv);
+        /* Over the whole record: dashpots absorb body waves at normal
+           incidence exactly, but reflect part of the Rayleigh wave and of
+           oblique waves, which come back after the peak. */
+        snprintf(label, sizeof label, "absorbing boundaries (%s): whole record "
+                 "within 20 %% (relative L2) of a much larger domain", name);
+        CHECK(label, worst < 0.20, "relative L2 %.4f", worst);
+        run_free(&small);
+        run_free(&large);
+    }
+}
+
+static void linearity_and_convergence(void)
+{
+    const double xs[3] = {3.0, 6.0, 10.0};
+    run_out a, b, fine, fdt, ex;
+    size_t j, k;
+    double lin = 0.0, dmesh = 0.0, ddt = 0.0, dex = 0.0;
+    run_case(&soil, 1, 25.0, 25.0, 1.9, 4, G2_SCHEME_IMPLICIT, 0, 5e-4, 0.3, 1.0, xs, 3, &a);
+    run_case(&soil, 1, 25.0, 25.0, 1.9, 4, G2_SCHEME_IMPLICIT, 0, 5e-4, 0.3, 2.0, xs, 3, &b);
+    for (k = 0; k < 3 * a.n; k++) {
+        double d = fabs(b.vz[k] - 2.0 * a.vz[k]);
+        if (d > lin)
+            lin = d;
+    }
+    lin /= peak(a.vz, 3 * a.n);
+    CHECK("linearity: twice the load gives twice the velocity (to round-off)", lin < 1e-10,
+          "max difference %.3g of the peak", lin);
+    run_case(&soil, 1, 25.0, 25.0, 0.95, 4, G2_SCHEME_IMPLICIT, 0, 5e-4, 0.3, 1.0, xs, 3, &fine);
+    run_case(&soil, 1, 25.0, 25.0, 1.9, 4, G2_SCHEME_IMPLICIT, 0, 2.5e-4, 0.3, 1.0, xs, 3, &fdt);
+    run_case(&soil, 1, 25.0, 25.0, 1.9, 4, G2_SCHEME_EXPLICIT, 0, 1.0, 0.3, 1.0, xs, 3, &ex);
+    for (j = 0; j < 3; j++) {
+        double d1 = rel_l2(a.vz + j * a.n, fine.vz + j * fine.n, a.n);
+        double d3 = fabs(peak(ex.vz + j * ex.n, ex.n) / peak(a.vz + j * a.n, a.n) - 1.0);
+        double d2 = 0.0, den = 0.0;
+        for (k = 0; k < a.n; k++) {
+            /* fdt has twice the samples: compare at the common times */
+            double x = fdt.vz[j * fdt.n + 2 * k], y = a.vz[j * a.n + k];
+            d2 += (x - y) * (x - y);
+            den += x * x;
+        }
+        d2 = sqrt(d2 / den);
+        if (d1 > dmesh)
+            dmesh = d1;
+        if (d2 > ddt)
+            ddt = d2;
+        if (d3 > dex)
+            dex = d3;
+    }
+    NOTE("convergence (20 Hz Ricker, order 4, 6 points per wavelength at 50 Hz): "
+         "halving h changes vz by %.4f (rel. L2), halving dt by %.4f; explicit vs "
+         "implicit peak %.4f", dmesh, ddt, dex);
+    CHECK("convergence: halving the element size changes the velocities < 2 % (L2)",
+          dmesh < 0.02, "%.4f", dmesh);
+    CHECK("convergence: halving the time step changes the velocities < 2 % (L2)",
+          ddt < 0.02, "%.4f", ddt);
+    CHECK("explicit and implicit schemes agree on the peaks within 2 %", dex < 0.02,
+          "%.4f", dex);
+    run_free(&a);
+    run_free(&b);
+    run_free(&fine);
+    run_free(&fdt);
+    run_free(&ex);
+}
+
+int main(void)
+{
+    subgrade_formula();
+    boundaries();
+    linearity_and_convergence();
+    return check_exit();
+}
