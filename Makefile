@@ -61,13 +61,16 @@ sanitize:
 valgrind: all
 	@BUILD=$(BUILD) BIN=$(BIN) sh tests/run.sh valgrind
 
-# The main job: the reference case through track2d (until the ground stage
-# and the sweep join it).  Results go to results/.
-main: $(BIN)/track2d
+# The main job: the reference case through track2d and ground2d (until the
+# sweep joins them).  Results go to results/reference/.
+main: $(BIN)/track2d $(BIN)/ground2d
 	@mkdir -p results/reference
 	$(BIN)/track2d cases/reference.yaml -o results/reference/load.tsv \
-	    --history results/reference/history.tsv --history-every 10
-	@sed -n '1,9p' results/reference/load.tsv
+	    --history results/reference/track-history.tsv --history-every 10
+	$(BIN)/ground2d cases/reference.yaml --load results/reference/load.tsv \
+	    -o results/reference/ppv.tsv --history results/reference/velocity.tsv \
+	    --surface results/reference/surface.tsv
+	@cat results/reference/ppv.tsv
 
 # Speed figures (never asserted by tests): see docs/performance.md.
 bench: all

@@ -45,3 +45,20 @@ irregularity:
 
 solver:
   dt: 1e-4 s
+
+ground:                      # plane-strain section, half modelled (symmetric)
+  layers:                    # top down; seed 003's Table 2 is not in its text:
+    - {name: ballast, thickness: 0.35 m, E: 200 MPa, nu: 0.3, rho: 1800, damping: 0.05}
+    - {name: sub-ballast, thickness: 0.15 m, E: 150 MPa, nu: 0.3, rho: 1900, damping: 0.05}
+    - {name: subgrade, thickness: 1 m, E: from_support, nu: 0.35, rho: 1900, damping: 0.05}
+    - {name: soil, thickness: auto, E: 94.4 MPa, nu: 0.3, rho: 1800, damping: 0.05}
+  receivers: [3 m, 6 m, 10 m, 15 m, 20 m]
+  load:
+    rails: 2
+    footprint: point         # the line load at the centreline, as seed 003
+  sleeper: {length: 2.6 m, width: 0.3 m}   # base per rail seat: 1.3 m x 0.3 m
+  boundary: lysmer
+  scheme: implicit
+  mesh:
+    order: 4                 # spectral elements, 5 GLL points per edge
+    points_per_wavelength: 6

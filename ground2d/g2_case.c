@@ -75,7 +75,17 @@ static const rv_key keys[] = {
         "below it", "Lamb test: 1 % L2 error at 6 with order 4"),
     NUM("ground.mesh.max_frequency", max_frequency, RV_D_FREQUENCY, 0, 1e4,
         POS | RV_KEY_AUTO, "auto", "Hz", "highest frequency to resolve (auto: "
-        "where the load spectrum has 99.9 % of its energy below)", "—"),
+        "the frequency below which the spectrum of the load's rate of change "
+        "has ground.mesh.energy_share of its energy, at most "
+        "ground.mesh.frequency_cap)", "—"),
+    NUM("ground.mesh.energy_share", energy_share, RV_D_NONE, 0.5, 1, RV_KEY_MAX_EXCL,
+        "0.99", "—", "share of the load rate's spectral energy the mesh and "
+        "time step resolve", "reference case: PPV within 0.2 % of a run "
+        "resolving 49 Hz"),
+    NUM("ground.mesh.frequency_cap", frequency_cap, RV_D_FREQUENCY, 1, 1e4, 0,
+        "50 Hz", "Hz", "upper bound of the automatic max_frequency (cost grows "
+        "as its cube)", "two voids at 200 km/h: PPV changes < 0.5 % from 45 "
+        "to 60 Hz"),
     {"ground.load.rails", RV_KEY_INT, OFF(rails), {0, 0, 0}, 1, 4, 0, NULL, 0,
      "2", NULL, "rails in the section: the line load is force × rails / "
      "spacing", "SPEC §1", NULL},

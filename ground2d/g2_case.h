@@ -28,6 +28,8 @@ typedef struct g2_case {
     double mesh_size;        /* NaN: auto */
     double points_per_wavelength;
     double max_frequency;    /* NaN: auto, from the load spectrum */
+    double energy_share;     /* of the load rate's spectrum below max_frequency */
+    double frequency_cap;    /* auto max_frequency is at most this */
     long rails;
     int footprint;
     double sleeper_length, sleeper_width;

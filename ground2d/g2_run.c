@@ -96,20 +96,24 @@ int g2_setup_init(const g2_case *c, const rv_tree *t, const rv_load *load,
         return rc;
     cs = slowest_shear(s->layers, s->n_layers);
     scale = (double)c->rails / load->h.spacing_m;
-    /* The frequency to resolve: where the load's spectrum holds 99.9 % of
-       its energy, sampled on the record's own steps. */
+    /* The frequency to resolve: where the spectrum of the load's rate of
+       change holds ground.mesh.energy_share of its energy (velocities weight a load's
+       frequencies by f, so the rate, not the load, sets what matters). */
     {
         double *q0 = malloc(load->n * sizeof *q0);
         if (!q0)
             return rv_fail(e, RV_EIO, "out of memory");
-        for (k = 0; k < load->n; k++)
-            q0[k] = scale * (load->force[k] - load->force[0]);
+        for (k = 0; k + 1 < load->n; k++)
+            q0[k] = scale * (load->force[k + 1] - load->force[k]);
+        q0[load->n - 1] = 0.0;
         rc = rv_spectrum_stats(q0, load->n, (load->t[load->n - 1] - load->t[0]) /
-                               (double)(load->n - 1), 0.999, &f_dom, &s->f_max, e);
+                               (double)(load->n - 1), c->energy_share, &f_dom, &s->f_max, e);
         free(q0);
         if (rc)
             return rc;
     }
+    if (s->f_max > c->frequency_cap)
+        s->f_max = c->frequency_cap;
     if (!isnan(c->max_frequency))
         s->f_max = c->max_frequency;
     s->h = isnan(c->mesh_size) ? (double)c->order * cs / (s->f_max * c->points_per_wavelength)

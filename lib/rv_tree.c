@@ -401,6 +401,17 @@ static int set_step(rv_node *n, long i, const char *key, int last,
     return RV_OK;
 }
 
+/* The next path component as an index ("3.nu=..." gives 3), or -1. */
+static long index_prefix(const char *p)
+{
+    long v = 0;
+    if (*p < '0' || *p > '9')
+        return -1;
+    while (*p >= '0' && *p <= '9' && v < 1000000000)
+        v = 10 * v + (*p++ - '0');
+    return (*p == '.' || *p == '=') ? v : -1;
+}
+
 int rv_tree_set(rv_tree *t, const char *assignment, rv_err *e)
 {
     const char *eq = strchr(assignment, '=');
@@ -433,6 +444,16 @@ int rv_tree_set(rv_tree *t, const char *assignment, rv_err *e)
             p++;
         if (n->kind == RV_NODE_MAP) {
             i = rv_node_find(n, comp);
+            if (i < 0 && !last && index_prefix(p) >= 0) {
+                /* "a.b.0.c" where a.b is not written: its default list is
+                   not in the tree to index into. */
+                node_free(value);
+                return rv_fail(e, RV_EINPUT, "%s: \"%s\" is not in the case "
+                               "file, so it has no item %ld to change: write "
+                               "the whole list (--set '%.*s=[...]') or add it "
+                               "to the file", origin, comp, index_prefix(p),
+                               (int)(p - 1 - assignment), assignment);
+            }
         } else if (n->kind == RV_NODE_SEQ) {
             i = as_index(comp);
             if (i < 0 || (size_t)i > n->n) {

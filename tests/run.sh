@@ -39,6 +39,7 @@ if [ "$what" = valgrind ]; then
     run valgrind sh tests/valgrind.sh
 else
     run cli sh tests/cli.sh
+    run cli_ground sh tests/cli_ground.sh
 fi
 grep -E "^(FAIL|NOTE)" "$log"
 passed=$(grep -c "^PASS" "$log")

@@ -9,6 +9,7 @@ VG="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=de
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 short="--set solver.approach=1 --set solver.run_out=0"
+G2=${G2:-$BIN/ground2d}
 check() {
     name=$1; want=$2; shift 2
     $VG "$BIN/track2d" "$@" >"$tmp/out" 2>"$tmp/err"
@@ -33,3 +34,20 @@ check "singular system" 5 cases/reference.yaml --set track.unsupported.count=101
 check "missing file" 4 "$tmp/none.yaml"
 check "unwritable output" 4 cases/reference.yaml $short -o "$tmp/no/dir.tsv"
 check "usage error" 2 cases/reference.yaml --bogus
+"$BIN/track2d" cases/reference.yaml $short -o "$tmp/load.tsv" 2>/dev/null
+checkg() {
+    name=$1; want=$2; shift 2
+    $VG "$G2" "$@" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    if [ "$rc" -eq "$want" ]; then echo "PASS valgrind: $name"
+    else echo "FAIL valgrind: $name: exit $rc (want $want): $(head -c 400 "$tmp/err")"; fi
+}
+checkg "ground2d implicit with history and surface" 0 cases/reference.yaml --load "$tmp/load.tsv" \
+    --history "$tmp/gh.tsv" --surface "$tmp/gs.tsv" --set ground.duration=0.3
+checkg "ground2d explicit, viscous-spring, sleeper footprint" 0 cases/reference.yaml --load "$tmp/load.tsv" \
+    --set ground.scheme=explicit --set ground.boundary=viscous_spring --set ground.load.footprint=sleeper \
+    --set ground.duration=0.05
+printf 'garbage\n' >"$tmp/g.tsv"
+checkg "ground2d bad record" 3 cases/reference.yaml --load "$tmp/g.tsv"
+head -c 300 "$tmp/load.tsv" >"$tmp/cut.tsv"
+checkg "ground2d truncated record" 3 cases/reference.yaml --load "$tmp/cut.tsv"

@@ -8,6 +8,7 @@
 
 #include "check.h"
 #include "g2_model.h"
+#include "rv_fft.h"
 
 /* A Ricker pulse line load (N/m), f0 peak frequency, t0 delay. */
 static void ricker(double *q, size_t n, double dt, double f0, double t0, double amp)
@@ -25,6 +26,8 @@ typedef struct run_out {
 } run_out;
 
 /* Homogeneous (or layered) ground, receivers at xs, Ricker load. */
+static int footprint_case;   /* G2_FOOTPRINT_* of the next run_case */
+
 static void run_case(const g2_layer *layers, size_t nl, double width, double depth,
                      double h, int order, int scheme, int boundary, double dt,
                      double duration, double amp, const double *xs, size_t nr,
@@ -43,7 +46,8 @@ static void run_case(const g2_layer *layers, size_t nl, double width, double dep
     o.h = h;
     o.order = order;
     o.boundary = boundary;
-    o.footprint = G2_FOOTPRINT_POINT;
+    o.footprint = footprint_case;
+    o.footprint_half = 1.3;
     o.f1 = 5.0;
     o.f2 = 50.0;
     if (g2_model_build(layers, nl, &o, &m, &e) != RV_OK) {
@@ -212,9 +216,95 @@ static void linearity_and_convergence(void)
     run_free(&ex);
 }
 
+/*
+ * Far from the load the field is the Rayleigh wave, and a strip load of
+ * half width b is the point load filtered by sin(kb)/(kb), k = ω/c_R (the
+ * strip's wavenumber transform).  Apply that filter to a point-load record.
+ */
+static double strip_filtered_peak(const double *v, size_t n, double dt, double b,
+                                  double cr)
+{
+    size_t m = rv_fft_size(4 * n), k;
+    double *re = calloc(m, sizeof *re), *im = calloc(m, sizeof *im), p = 0.0;
+    memcpy(re, v, n * sizeof *re);
+    rv_fft(re, im, m, 0);
+    for (k = 1; k < m; k++) {
+        double f = (double)(k <= m / 2 ? k : m - k) / ((double)m * dt);
+        double a = 2.0 * M_PI * f * b / cr, g = sin(a) / a;
+        re[k] *= g;
+        im[k] *= g;
+    }
+    rv_fft(re, im, m, 1);
+    for (k = 0; k < n; k++)
+        if (fabs(re[k] / (double)m) > p)
+            p = fabs(re[k] / (double)m);
+    free(re);
+    free(im);
+    return p;
+}
+
+/*
+ * The sleeper footprint spreads the same line load over 0 <= x <= 1.3 m:
+ * the total force is unchanged, and the far field is the point load's
+ * filtered by the strip.
+ */
+static void footprint(void)
+{
+    const double xs[3] = {3.0, 10.0, 20.0};
+    g2_model m;
+    g2_mesh_opts o;
+    rv_err e;
+    run_out pt, sl;
+    double total = 0.0, r3, r20;
+    int i;
+    memset(&o, 0, sizeof o);
+    o.width = 25.0;
+    o.depth = 25.0;
+    o.h = 1.9;
+    o.order = 4;
+    o.footprint = G2_FOOTPRINT_SLEEPER;
+    o.footprint_half = 1.3;
+    o.f1 = 5.0;
+    o.f2 = 50.0;
+    if (g2_model_build(&soil, 1, &o, &m, &e) != RV_OK) {
+        printf("FAIL footprint model: %s\n", e.msg);
+        exit(1);
+    }
+    for (i = 0; i < m.n_dof; i++)
+        total += m.load[i];
+    CHECK("footprint: the spread load totals half the unit line load (half model)",
+          fabs(total - 0.5) < 1e-12, "total %.15g", total);
+    g2_model_free(&m);
+    footprint_case = G2_FOOTPRINT_POINT;
+    run_case(&soil, 1, 40.0, 40.0, 1.9, 4, G2_SCHEME_IMPLICIT, 0, 5e-4, 0.3, 1.0, xs, 3, &pt);
+    footprint_case = G2_FOOTPRINT_SLEEPER;
+    run_case(&soil, 1, 40.0, 40.0, 1.9, 4, G2_SCHEME_IMPLICIT, 0, 5e-4, 0.3, 1.0, xs, 3, &sl);
+    footprint_case = G2_FOOTPRINT_POINT;
+    r3 = peak(sl.vz, sl.n) / peak(pt.vz, pt.n);
+    r20 = peak(sl.vz + 2 * sl.n, sl.n) / peak(pt.vz + 2 * pt.n, pt.n);
+    {
+        /* c_R of the soil (ν = 0.3): 0.9274·c_s */
+        double cs = sqrt(94.4e6 / 2.6 / 1800.0), pred;
+        pred = strip_filtered_peak(pt.vz + 2 * pt.n, pt.n, 5e-4, 1.3, 0.9274 * cs) /
+               peak(pt.vz + 2 * pt.n, pt.n);
+        NOTE("footprint 2.6 m vs point, 20 Hz Ricker: peak vz ratio %.4f at 3 m, %.4f "
+             "at 20 m; the strip filter sin(kb)/kb predicts %.4f at 20 m", r3, r20, pred);
+        /* Body waves still contribute a little at 20 m (3 wavelengths
+           out); measured 0.4 %: 2 %. */
+        CHECK("footprint: far field equals the point load filtered by the strip "
+              "(within 2 %)", fabs(r20 / pred - 1.0) < 0.02, "ratio %.4f, predicted %.4f",
+              r20, pred);
+    }
+    CHECK("footprint: spreading lowers the peaks", r3 < 1.0 && r20 < 1.0,
+          "ratio %.4f at 3 m, %.4f at 20 m", r3, r20);
+    run_free(&pt);
+    run_free(&sl);
+}
+
 int main(void)
 {
     subgrade_formula();
+    footprint();
     boundaries();
     linearity_and_convergence();
     return check_exit();

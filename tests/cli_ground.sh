@@ -1,0 +1,136 @@
+#!/bin/sh
+# ground2d through its command line: the pipe from track2d, bad load
+# records, outputs, and the seed's trends on the reference case.
+set -u
+BIN=${BIN:-bin}
+T2="$BIN/track2d"
+G2="$BIN/ground2d"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+ref=cases/reference.yaml
+pass() { echo "PASS $1"; }
+fail() { echo "FAIL $1: $2"; }
+expect() {
+    name=$1; code=$2; pattern=$3; shift 3
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    if [ "$rc" -ne "$code" ]; then
+        fail "$name" "exit $rc, want $code; stderr: $(head -c 300 "$tmp/err")"
+    elif [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/err"; then
+        fail "$name" "stderr lacks '$pattern': $(head -c 300 "$tmp/err")"
+    else
+        pass "$name"
+    fi
+}
+# expect_in NAME CODE PATTERN INPUT CMD...: the same with stdin from INPUT
+expect_in() {
+    name=$1; code=$2; pattern=$3; input=$4; shift 4
+    "$@" <"$input" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    if [ "$rc" -ne "$code" ]; then
+        fail "$name" "exit $rc, want $code; stderr: $(head -c 300 "$tmp/err")"
+    elif [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/err"; then
+        fail "$name" "stderr lacks '$pattern': $(head -c 300 "$tmp/err")"
+    else
+        pass "$name"
+    fi
+}
+
+# --- the pipe of SPEC §1
+if $T2 "$ref" | $G2 "$ref" >"$tmp/ppv.tsv" 2>"$tmp/err"; then
+    if head -1 "$tmp/ppv.tsv" | grep -q "^# format: railvib-ppv 1$" &&
+       grep -q "^distance_m	ppv_mm_s	ppv_z_mm_s	ppv_x_mm_s	f_dom_Hz	ar$" "$tmp/ppv.tsv" &&
+       [ "$(grep -vc '^#' "$tmp/ppv.tsv")" -eq 6 ]; then
+        pass "track2d | ground2d: PPV table with five receivers"
+    else
+        fail "track2d | ground2d table" "$(cat "$tmp/ppv.tsv")"
+    fi
+else
+    fail "track2d | ground2d runs" "$(cat "$tmp/err")"
+fi
+$T2 "$ref" -o "$tmp/load.tsv" 2>/dev/null
+$G2 "$ref" --load "$tmp/load.tsv" -o "$tmp/ppv2.tsv" --history "$tmp/h.tsv" --surface "$tmp/s.tsv" 2>"$tmp/err"
+cmp -s "$tmp/ppv.tsv" "$tmp/ppv2.tsv" && pass "ground2d: --load FILE equals stdin, same bytes" ||
+    fail "ground2d --load" "differs from the pipe"
+# PPV falls with distance; ar is PPV over the first receiver's
+awk -F'\t' '!/^#/ && NR > 1 && $1 != "distance_m" {
+        if (n++ && $2 + 0 >= prev) bad = 1; prev = $2 + 0
+        if (n == 1) first = $2 + 0
+        if (($6 - $2 / first) > 1e-12 || ($2 / first - $6) > 1e-12) bad = 1 }
+    END {exit bad}' "$tmp/ppv.tsv" && pass "ground2d: PPV falls with distance; ar = PPV / PPV(first)" ||
+    fail "ground2d PPV trend" "$(cat "$tmp/ppv.tsv")"
+# ppv is the peak of the vector magnitude: at least each component's
+awk -F'\t' '!/^#/ && $1 != "distance_m" { if ($2 + 0 < $3 + 0 || $2 + 0 < $4 + 0 ||
+        $2 + 0 > sqrt($3 * $3 + $4 * $4) + 1e-9) bad = 1 } END {exit bad}' "$tmp/ppv.tsv" &&
+    pass "ground2d: vector PPV between the largest component and their norm" ||
+    fail "ground2d vector PPV" "$(cat "$tmp/ppv.tsv")"
+[ "$(head -1 "$tmp/h.tsv")" = "t_s	vz_3	vx_3	vz_6	vx_6	vz_10	vx_10	vz_15	vx_15	vz_20	vx_20" ] &&
+    pass "ground2d --history: columns t_s, vz_<d>, vx_<d>" || fail "ground2d --history" "$(head -1 "$tmp/h.tsv")"
+# the history's peak at 3 m is the table's ppv_z
+hz=$(awk -F'\t' 'NR > 1 {v = $2 < 0 ? -$2 : $2; if (v > m) m = v} END {printf "%.12g", m * 1000}' "$tmp/h.tsv")
+tz=$(awk -F'\t' '$1 == "3" {printf "%.12g", $3}' "$tmp/ppv.tsv")
+[ "$hz" = "$tz" ] && pass "ground2d: history peak equals the table's ppv_z" || fail "history vs table" "$hz vs $tz"
+head -1 "$tmp/s.tsv" | grep -q "^distance_m	ppv_mm_s$" && [ "$(wc -l <"$tmp/s.tsv")" -gt 20 ] &&
+    pass "ground2d --surface: PPV at every surface node" || fail "ground2d --surface" "$(head -3 "$tmp/s.tsv")"
+
+# --- bad load records: exit 3 and the line
+printf 'garbage\n' >"$tmp/garbage.tsv"
+expect_in "bad record: garbage" 3 "stdin:1: not a load record" "$tmp/garbage.tsv" $G2 "$ref"
+head -c 300 "$tmp/load.tsv" >"$tmp/cut.tsv"
+expect_in "bad record: truncated" 3 "stdin:[0-9]*: .*truncated" "$tmp/cut.tsv" $G2 "$ref"
+sed 's/^# format: railvib-load 1$/# format: railvib-load 2/' "$tmp/load.tsv" >"$tmp/v2.tsv"
+expect_in "bad record: wrong version" 3 "stdin:1: load record version 2" "$tmp/v2.tsv" $G2 "$ref"
+awk 'NR == 15 {print "0.0004\tnan"; next} {print}' "$tmp/load.tsv" >"$tmp/nan.tsv"
+expect_in "bad record: NaN" 3 "stdin:15: .*not two finite numbers" "$tmp/nan.tsv" $G2 "$ref"
+awk 'NR == 16 {print "0.0001\t2558"; next} {print}' "$tmp/load.tsv" >"$tmp/time.tsv"
+expect_in "bad record: time not increasing" 3 "stdin:16: time 0.0001 does not increase" "$tmp/time.tsv" $G2 "$ref"
+sed 's/^t_s	force_N$/t_s	F_N/' "$tmp/load.tsv" >"$tmp/col.tsv"
+expect_in "bad record: wrong column" 3 "stdin:10: expected the columns" "$tmp/col.tsv" $G2 "$ref"
+: >"$tmp/empty.tsv"
+expect_in "bad record: empty input" 3 "empty input" "$tmp/empty.tsv" $G2 "$ref"
+expect "bad record: missing file" 4 "cannot open" $G2 "$ref" --load "$tmp/none.tsv"
+expect "bad case: receiver outside the model" 3 "ground.receivers" $G2 "$ref" --load "$tmp/load.tsv" \
+    --set 'ground.receivers=[3, 60]' --set ground.width=40
+expect "bad case: Poisson's ratio 0.5" 3 "ground.layers.0.nu: must be <= 0.49" $G2 "$ref" --load "$tmp/load.tsv" \
+    --set ground.layers.0.nu=0.5
+expect "bad case: two from_support layers" 3 "only one layer" $G2 "$ref" --load "$tmp/load.tsv" \
+    --set ground.layers.0.E=from_support
+printf 'name: x\n' >"$tmp/bare.yaml"
+expect "bad --set into a default list explains" 3 'ground.layers=\[...\]' $G2 "$tmp/bare.yaml" \
+    --load "$tmp/load.tsv" --set ground.layers.0.nu=0.3
+expect "bad case: unknown ground key" 3 'did you mean "ground.receivers"' $G2 "$ref" --load "$tmp/load.tsv" \
+    --set 'ground.recievers=[3]'
+expect "ground2d: coarse mesh warns" 0 "points per shortest shear wavelength" $G2 "$ref" \
+    --load "$tmp/load.tsv" --set ground.mesh.size=12
+
+# --- the seed's trends (seed 003, Figures 13–16) on the reference case
+for n in 0 1 2; do
+    $T2 "$ref" --set track.unsupported.count=$n --set 'track.unsupported.gap=3 mm' |
+        $G2 "$ref" >"$tmp/trend$n.tsv" 2>/dev/null
+done
+p0=$(awk -F'\t' '$1 == "3" {print $2}' "$tmp/trend0.tsv")
+p1=$(awk -F'\t' '$1 == "3" {print $2}' "$tmp/trend1.tsv")
+p2=$(awk -F"\t" '$1 == "3" {print $2}' "$tmp/trend2.tsv")
+echo "NOTE PPV at 3 m, 50 MN/m, 100 km/h, voids 3 mm: $p0 / $p1 / $p2 mm/s for 0/1/2 voids;" \
+    "$(awk -v a="$p0" -v b="$p1" -v c="$p2" 'BEGIN {printf "+%.1f %% and +%.1f %% (seed +39.9 %% and +85 %%)", 100 * (b / a - 1), 100 * (c / a - 1)}')"
+awk -v a="$p0" -v b="$p1" -v c="$p2" 'BEGIN {exit !(b > 1.05 * a && c > b)}' &&
+    pass "trend: one void raises PPV at 3 m, two raise it more" || fail "PPV trend with voids" "$p0 $p1 $p2"
+for n in 0 1 2; do
+    awk -F'\t' '$1 == "3" {a = $2} $1 == "6" {b = $2} $1 == "10" {c = $2} END {exit !(a > b && b > c)}' \
+        "$tmp/trend$n.tsv" && pass "trend: PPV falls from 3 to 6 to 10 m ($n voids)" ||
+        fail "PPV with distance ($n voids)" "$(cat "$tmp/trend$n.tsv")"
+done
+
+# --- documentation of the keys is the schema's
+$G2 --list-keys >"$tmp/keys.md"
+if awk '/<!-- ground2d keys begin -->/ {on = 1; next} /<!-- ground2d keys end -->/ {on = 0} on' \
+    docs/case-keys.md | cmp -s - "$tmp/keys.md"; then
+    pass "docs/case-keys.md lists exactly ground2d's keys (make docs)"
+else
+    fail "docs/case-keys.md (ground2d)" "out of date: run make docs"
+fi
+# --- the reference case file's ground section equals the built-in defaults
+printf 'name: reference\n' >"$tmp/defaults.yaml"
+$G2 "$tmp/defaults.yaml" --load "$tmp/load.tsv" -o "$tmp/d.tsv" 2>/dev/null
+cmp -s "$tmp/ppv2.tsv" "$tmp/d.tsv" && pass "cases/reference.yaml ground section equals the defaults" ||
+    fail "ground defaults" "tables differ"
