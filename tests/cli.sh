@@ -8,22 +8,7 @@ tmp=$(mktemp -d)
 trap 'chmod -R u+w "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
 ref=cases/reference.yaml
 
-pass() { echo "PASS $1"; }
-fail() { echo "FAIL $1: $2"; }
-
-# expect NAME CODE PATTERN CMD...: exit code CODE and PATTERN in stderr
-expect() {
-    name=$1; code=$2; pattern=$3; shift 3
-    "$@" >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    if [ "$rc" -ne "$code" ]; then
-        fail "$name" "exit $rc, want $code; stderr: $(head -c 300 "$tmp/err")"
-    elif [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/err"; then
-        fail "$name" "stderr lacks '$pattern': $(head -c 300 "$tmp/err")"
-    else
-        pass "$name"
-    fi
-}
+. tests/lib.sh
 
 # --- the reference case end to end
 if $T2 "$ref" >"$tmp/ref.tsv" 2>"$tmp/err"; then

@@ -8,33 +8,7 @@ G2="$BIN/ground2d"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 ref=cases/reference.yaml
-pass() { echo "PASS $1"; }
-fail() { echo "FAIL $1: $2"; }
-expect() {
-    name=$1; code=$2; pattern=$3; shift 3
-    "$@" >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    if [ "$rc" -ne "$code" ]; then
-        fail "$name" "exit $rc, want $code; stderr: $(head -c 300 "$tmp/err")"
-    elif [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/err"; then
-        fail "$name" "stderr lacks '$pattern': $(head -c 300 "$tmp/err")"
-    else
-        pass "$name"
-    fi
-}
-# expect_in NAME CODE PATTERN INPUT CMD...: the same with stdin from INPUT
-expect_in() {
-    name=$1; code=$2; pattern=$3; input=$4; shift 4
-    "$@" <"$input" >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    if [ "$rc" -ne "$code" ]; then
-        fail "$name" "exit $rc, want $code; stderr: $(head -c 300 "$tmp/err")"
-    elif [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/err"; then
-        fail "$name" "stderr lacks '$pattern': $(head -c 300 "$tmp/err")"
-    else
-        pass "$name"
-    fi
-}
+. tests/lib.sh
 
 # --- the pipe of SPEC §1
 if $T2 "$ref" | $G2 "$ref" >"$tmp/ppv.tsv" 2>"$tmp/err"; then

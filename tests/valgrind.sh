@@ -9,14 +9,11 @@ VG="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=de
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 short="--set solver.approach=1 --set solver.run_out=0"
-G2=${G2:-$BIN/ground2d}
-check() {
-    name=$1; want=$2; shift 2
-    $VG "$BIN/track2d" "$@" >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    if [ "$rc" -eq "$want" ]; then echo "PASS valgrind: $name"
-    else echo "FAIL valgrind: $name: exit $rc (want $want): $(head -c 400 "$tmp/err")"; fi
-}
+. tests/lib.sh
+# check NAME CODE ARGS...: track2d under memcheck; checkg: ground2d.  A
+# memcheck error is exit 99.
+check() { n_=$1; c_=$2; shift 2; expect "valgrind: $n_" "$c_" "" $VG "$BIN/track2d" "$@"; }
+checkg() { n_=$1; c_=$2; shift 2; expect "valgrind: $n_" "$c_" "" $VG "$BIN/ground2d" "$@"; }
 check "ten_dof, two voids, history" 0 cases/reference.yaml $short \
     --set track.unsupported.count=2 --history "$tmp/h.tsv" --history-every 100 -o "$tmp/r.tsv"
 check "moving loads" 0 cases/reference.yaml $short --set vehicle.model=moving_loads
@@ -35,13 +32,6 @@ check "missing file" 4 "$tmp/none.yaml"
 check "unwritable output" 4 cases/reference.yaml $short -o "$tmp/no/dir.tsv"
 check "usage error" 2 cases/reference.yaml --bogus
 "$BIN/track2d" cases/reference.yaml $short -o "$tmp/load.tsv" 2>/dev/null
-checkg() {
-    name=$1; want=$2; shift 2
-    $VG "$G2" "$@" >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    if [ "$rc" -eq "$want" ]; then echo "PASS valgrind: $name"
-    else echo "FAIL valgrind: $name: exit $rc (want $want): $(head -c 400 "$tmp/err")"; fi
-}
 checkg "ground2d implicit with history and surface" 0 cases/reference.yaml --load "$tmp/load.tsv" \
     --history "$tmp/gh.tsv" --surface "$tmp/gs.tsv" --set ground.duration=0.3
 checkg "ground2d explicit, viscous-spring, sleeper footprint" 0 cases/reference.yaml --load "$tmp/load.tsv" \

@@ -43,4 +43,16 @@ static int check_failures;
 
 static inline int check_exit(void) { return check_failures ? 1 : 0; }
 
+/* Relative L2 difference of a from the reference b (n samples). */
+static inline double check_rel_l2(const double *a, const double *b, size_t n)
+{
+    double num = 0.0, den = 0.0;
+    size_t k;
+    for (k = 0; k < n; k++) {
+        num += (a[k] - b[k]) * (a[k] - b[k]);
+        den += b[k] * b[k];
+    }
+    return sqrt(num / den);
+}
+
 #endif

@@ -79,17 +79,6 @@ static void run_free(run_out *o)
 }
 
 /* Relative L2 difference of a from b (same length). */
-static double rel_l2(const double *a, const double *b, size_t n)
-{
-    double num = 0.0, den = 0.0;
-    size_t k;
-    for (k = 0; k < n; k++) {
-        num += (a[k] - b[k]) * (a[k] - b[k]);
-        den += b[k] * b[k];
-    }
-    return sqrt(num / den);
-}
-
 static double peak(const double *a, size_t n)
 {
     double p = 0.0;
@@ -137,7 +126,7 @@ static void boundaries(void)
         run_case(&soil, 1, 70.0, 70.0, 1.9, 4, G2_SCHEME_IMPLICIT, b, 5e-4, 0.4, 1.0,
                  xs, 3, &large);
         for (j = 0; j < 3; j++) {
-            double d = rel_l2(small.vz + j * small.n, large.vz + j * large.n, small.n);
+            double d = check_rel_l2(small.vz + j * small.n, large.vz + j * large.n, small.n);
             double p = fabs(peak(small.vz + j * small.n, small.n) /
                             peak(large.vz + j * large.n, large.n) - 1.0);
             if (d > worst)
@@ -183,7 +172,7 @@ static void linearity_and_convergence(void)
     run_case(&soil, 1, 25.0, 25.0, 1.9, 4, G2_SCHEME_IMPLICIT, 0, 2.5e-4, 0.3, 1.0, xs, 3, &fdt);
     run_case(&soil, 1, 25.0, 25.0, 1.9, 4, G2_SCHEME_EXPLICIT, 0, 1.0, 0.3, 1.0, xs, 3, &ex);
     for (j = 0; j < 3; j++) {
-        double d1 = rel_l2(a.vz + j * a.n, fine.vz + j * fine.n, a.n);
+        double d1 = check_rel_l2(a.vz + j * a.n, fine.vz + j * fine.n, a.n);
         double d3 = fabs(peak(ex.vz + j * ex.n, ex.n) / peak(a.vz + j * a.n, a.n) - 1.0);
         double d2 = 0.0, den = 0.0;
         for (k = 0; k < a.n; k++) {

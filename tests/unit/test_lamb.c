@@ -24,17 +24,6 @@ typedef struct errors {
     int dofs;
 } errors;
 
-static double rel_l2(const double *a, const double *b, size_t n)
-{
-    double num = 0.0, den = 0.0;
-    size_t k;
-    for (k = 0; k < n; k++) {
-        num += (a[k] - b[k]) * (a[k] - b[k]);
-        den += b[k] * b[k];
-    }
-    return sqrt(num / den);
-}
-
 static double peak_time(const double *v, size_t n, double dt)
 {
     size_t k, best = 0;
@@ -100,8 +89,8 @@ static void lamb(double h, int order, int scheme, double dt, errors *er)
             printf("FAIL Lamb reference\n");
             exit(1);
         }
-        er->l2z[j] = rel_l2(vz + j * n, rz, n);
-        er->l2x[j] = rel_l2(vx + j * n, rx, n);
+        er->l2z[j] = check_rel_l2(vz + j * n, rz, n);
+        er->l2x[j] = check_rel_l2(vx + j * n, rx, n);
         er->tpk[j] = peak_time(vz + j * n, n, dt);
         er->tpk_ref[j] = peak_time(rz, n, dt);
         if (er->l2z[j] > er->worst_z)

@@ -1,0 +1,27 @@
+# Shared by the shell tests: PASS/FAIL lines and an expectation on a run.
+# Needs $tmp (a scratch folder) set by the caller.
+
+pass() { echo "PASS $1"; }
+fail() { echo "FAIL $1: $2"; }
+
+# expect NAME CODE PATTERN CMD...: the command exits with CODE and its
+# stderr contains PATTERN (grep); stdin comes from $input (default /dev/null).
+expect() {
+    name=$1; code=$2; pattern=$3; shift 3
+    "$@" <"${input:-/dev/null}" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    if [ "$rc" -ne "$code" ]; then
+        fail "$name" "exit $rc, want $code; stderr: $(head -c 400 "$tmp/err")"
+    elif [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/err"; then
+        fail "$name" "stderr lacks '$pattern': $(head -c 400 "$tmp/err")"
+    else
+        pass "$name"
+    fi
+}
+
+# expect_in NAME CODE PATTERN INPUT CMD...: the same with stdin from INPUT.
+expect_in() {
+    n_=$1; c_=$2; p_=$3; input=$4; shift 4
+    expect "$n_" "$c_" "$p_" "$@"
+    input=
+}
