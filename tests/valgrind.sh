@@ -32,11 +32,13 @@ check "missing file" 4 "$tmp/none.yaml"
 check "unwritable output" 4 cases/reference.yaml $short -o "$tmp/no/dir.tsv"
 check "usage error" 2 cases/reference.yaml --bogus
 "$BIN/track2d" cases/reference.yaml $short -o "$tmp/load.tsv" 2>/dev/null
+# A small, coarse ground keeps memcheck's 30-fold slowdown affordable.
+gsmall="--set ground.mesh.max_frequency=15 --set ground.receivers=[3,6] --set ground.width=12 --set ground.depth=12"
 checkg "ground2d implicit with history and surface" 0 cases/reference.yaml --load "$tmp/load.tsv" \
-    --history "$tmp/gh.tsv" --surface "$tmp/gs.tsv" --set ground.duration=0.3
+    --history "$tmp/gh.tsv" --surface "$tmp/gs.tsv" --set ground.duration=0.3 $gsmall
 checkg "ground2d explicit, viscous-spring, sleeper footprint" 0 cases/reference.yaml --load "$tmp/load.tsv" \
     --set ground.scheme=explicit --set ground.boundary=viscous_spring --set ground.load.footprint=sleeper \
-    --set ground.duration=0.05
+    --set ground.duration=0.02 $gsmall
 printf 'garbage\n' >"$tmp/g.tsv"
 checkg "ground2d bad record" 3 cases/reference.yaml --load "$tmp/g.tsv"
 head -c 300 "$tmp/load.tsv" >"$tmp/cut.tsv"
