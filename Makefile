@@ -3,7 +3,7 @@ CC      ?= cc
 CSTD    := -std=c11 -D_DEFAULT_SOURCE
 WARN    := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
 OPT     ?= -O2 -g
-CFLAGS  += $(CSTD) $(WARN) $(OPT) -Ilib -Itrack2d -Iground2d -I/usr/include/suitesparse
+CFLAGS  += $(CSTD) $(WARN) $(OPT) -Ilib -Itrack2d -Iground2d -Ipipeline -I/usr/include/suitesparse
 LDLIBS  := -lumfpack -lamd -lsuitesparseconfig -llapack -lblas -lyaml -lm
 BUILD   ?= build
 BIN     ?= bin
@@ -11,17 +11,19 @@ BIN     ?= bin
 LIB_SRC := $(wildcard lib/*.c)
 T2_SRC  := $(filter-out track2d/main.c,$(wildcard track2d/*.c))
 G2_SRC  := $(filter-out ground2d/main.c,$(wildcard ground2d/*.c))
+PL_SRC  := $(filter-out pipeline/main.c,$(wildcard pipeline/*.c))
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 T2_OBJ  := $(T2_SRC:%.c=$(BUILD)/%.o)
 G2_OBJ  := $(G2_SRC:%.c=$(BUILD)/%.o)
+PL_OBJ  := $(PL_SRC:%.c=$(BUILD)/%.o)
 TEST_SRC := $(wildcard tests/unit/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
 .PHONY: all test clean sanitize valgrind bench docs main
 
-all: $(BIN)/track2d $(BIN)/ground2d $(TEST_BIN)
+all: $(BIN)/track2d $(BIN)/ground2d $(BIN)/pipeline $(TEST_BIN)
 
-$(BUILD)/%.o: %.c $(wildcard lib/*.h track2d/*.h ground2d/*.h)
+$(BUILD)/%.o: %.c $(wildcard lib/*.h track2d/*.h ground2d/*.h pipeline/*.h)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -c $< -o $@
 
@@ -34,6 +36,13 @@ $(BUILD)/libtrack2d.a: $(T2_OBJ)
 $(BUILD)/libground2d.a: $(G2_OBJ)
 	$(AR) rcs $@ $^
 
+$(BUILD)/libpipeline.a: $(PL_OBJ)
+	$(AR) rcs $@ $^
+
+$(BIN)/pipeline: $(BUILD)/pipeline/main.o $(BUILD)/libpipeline.a $(BUILD)/librailvib.a
+	@mkdir -p $(BIN)
+	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
+
 $(BIN)/track2d: $(BUILD)/track2d/main.o $(BUILD)/libtrack2d.a $(BUILD)/librailvib.a
 	@mkdir -p $(BIN)
 	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
@@ -42,7 +51,7 @@ $(BIN)/ground2d: $(BUILD)/ground2d/main.o $(BUILD)/libground2d.a $(BUILD)/librai
 	@mkdir -p $(BIN)
 	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
 
-TEST_LIBS := $(BUILD)/libtrack2d.a $(BUILD)/libground2d.a $(BUILD)/librailvib.a
+TEST_LIBS := $(BUILD)/libtrack2d.a $(BUILD)/libground2d.a $(BUILD)/libpipeline.a $(BUILD)/librailvib.a
 TEST_EXTRA := $(wildcard tests/unit/lamb2d.c)
 
 $(BUILD)/tests/%: tests/unit/%.c $(wildcard tests/unit/*.h) $(TEST_EXTRA) $(TEST_LIBS)

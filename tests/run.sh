@@ -40,6 +40,7 @@ if [ "$what" = valgrind ]; then
 else
     run cli sh tests/cli.sh
     run cli_ground sh tests/cli_ground.sh
+    run cli_pipeline sh tests/cli_pipeline.sh
 fi
 grep -E "^(FAIL|NOTE)" "$log"
 passed=$(grep -c "^PASS" "$log")

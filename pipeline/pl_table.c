@@ -1,0 +1,169 @@
+#include "pl_table.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rv_fmt.h"
+#include "rv_units.h"
+
+void pl_groups_free(pl_groups *gs)
+{
+    size_t i;
+    if (!gs)
+        return;
+    for (i = 0; i < gs->n; i++) {
+        free(gs->g[i].x);
+        free(gs->g[i].y);
+    }
+    free(gs->g);
+    gs->g = NULL;
+    gs->n = 0;
+}
+
+int pl_groups_add(pl_groups *gs, const char *group, double x, double y, rv_err *e)
+{
+    size_t i;
+    pl_group *g = NULL;
+    for (i = 0; i < gs->n; i++)
+        if (strcmp(gs->g[i].name, group) == 0)
+            g = &gs->g[i];
+    if (!g) {
+        pl_group *ng = realloc(gs->g, (gs->n + 1) * sizeof *ng);
+        if (!ng)
+            return rv_fail(e, RV_EIO, "out of memory");
+        gs->g = ng;
+        g = &gs->g[gs->n++];
+        memset(g, 0, sizeof *g);
+        snprintf(g->name, sizeof g->name, "%s", group);
+    }
+    if (g->n == g->cap) {
+        size_t cap = g->cap ? 2 * g->cap : 16;
+        double *nx = realloc(g->x, cap * sizeof *nx), *ny;
+        if (!nx)
+            return rv_fail(e, RV_EIO, "out of memory");
+        g->x = nx;
+        ny = realloc(g->y, cap * sizeof *ny);
+        if (!ny)
+            return rv_fail(e, RV_EIO, "out of memory");
+        g->y = ny;
+        g->cap = cap;
+    }
+    g->x[g->n] = x;
+    g->y[g->n] = y;
+    g->n++;
+    return RV_OK;
+}
+
+/* Split a line at tabs in place; returns the field count (at most cap). */
+static int split_tabs(char *line, char **fields, int cap)
+{
+    int n = 0;
+    char *p = line;
+    while (n < cap) {
+        fields[n++] = p;
+        p = strchr(p, '\t');
+        if (!p)
+            break;
+        *p++ = '\0';
+    }
+    return n;
+}
+
+int pl_groups_read(FILE *f, const char *name, pl_groups *out, rv_err *e)
+{
+    char line[4096], *fields[64];
+    long lineno = 0;
+    int ix = -1, iy = -1, ig = -1, ncol = 0, rc = RV_OK;
+    memset(out, 0, sizeof *out);
+    while (rc == RV_OK && fgets(line, sizeof line, f)) {
+        size_t len = strlen(line);
+        int nf, k;
+        double x, y;
+        lineno++;
+        if (len && line[len - 1] == '\n')
+            line[--len] = '\0';
+        else if (!feof(f))
+            return rv_fail(e, RV_EINPUT, "%s:%ld: line longer than %zu bytes", name,
+                           lineno, sizeof line - 1);
+        if (len && line[len - 1] == '\r')
+            line[--len] = '\0';
+        if (line[0] == '#' || len == 0)
+            continue;
+        nf = split_tabs(line, fields, 64);
+        if (ix < 0) {
+            for (k = 0; k < nf; k++) {
+                if (strcmp(fields[k], "x") == 0)
+                    ix = k;
+                else if (strcmp(fields[k], "y") == 0)
+                    iy = k;
+                else if (strcmp(fields[k], "group") == 0)
+                    ig = k;
+            }
+            if (ix < 0 || iy < 0) {
+                pl_groups_free(out);
+                return rv_fail(e, RV_EINPUT, "%s:%ld: the header must name the "
+                               "columns x and y (tab-separated; group optional)",
+                               name, lineno);
+            }
+            ncol = nf;
+            continue;
+        }
+        if (nf != ncol) {
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: %d fields, the header has %d", name,
+                         lineno, nf, ncol);
+            break;
+        }
+        if (rv_parse_number(fields[ix], &x) != 0 || rv_parse_number(fields[iy], &y) != 0) {
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: x and y must be finite numbers "
+                         "(\"%s\", \"%s\")", name, lineno, fields[ix], fields[iy]);
+            break;
+        }
+        rc = pl_groups_add(out, ig >= 0 ? fields[ig] : "all", x, y, e);
+    }
+    if (rc == RV_OK && ferror(f))
+        rc = rv_fail(e, RV_EIO, "%s: read error", name);
+    if (rc == RV_OK && ix < 0)
+        rc = rv_fail(e, RV_EINPUT, "%s: empty input (expected a header x, y and rows)",
+                     name);
+    if (rc == RV_OK && out->n == 0)
+        rc = rv_fail(e, RV_EINPUT, "%s: no data rows", name);
+    if (rc != RV_OK)
+        pl_groups_free(out);
+    return rc;
+}
+
+void pl_table_header(FILE *f)
+{
+    fputs("group\tmodel\ta\tb\tc\tr2\tadj_r2\trmse\tn\tx_min\tx_max\tbest\tse_a\tse_b"
+          "\tse_c\n", f);
+}
+
+static void put(FILE *f, double v)
+{
+    char buf[RV_FMT_NUM];
+    fputc('\t', f);
+    fputs(isnan(v) ? "NA" : rv_fmt_num(v, buf), f);
+}
+
+void pl_table_rows(FILE *f, const char *group, const pl_fit *fits)
+{
+    int m;
+    for (m = 0; m < PL_N_MODELS; m++) {
+        const pl_fit *p = &fits[m];
+        int k;
+        fprintf(f, "%s\t%s", group, pl_model_name(m));
+        for (k = 0; k < 3; k++)
+            put(f, p->ok ? p->par[k] : NAN);
+        put(f, p->ok ? p->r2 : NAN);
+        put(f, p->ok ? p->adj_r2 : NAN);
+        put(f, p->ok ? p->rmse : NAN);
+        fprintf(f, "\t%zu", p->n);
+        put(f, p->x_min);
+        put(f, p->x_max);
+        fprintf(f, "\t%d", p->best);
+        for (k = 0; k < 3; k++)
+            put(f, p->ok ? p->se[k] : NAN);
+        fputc('\n', f);
+    }
+}

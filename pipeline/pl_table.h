@@ -1,0 +1,38 @@
+/*
+ * pl_table — grouped x/y data read from TSV (for `pipeline fit`) and the
+ * regression table written from fits (regression.tsv's columns).
+ */
+#ifndef PL_TABLE_H
+#define PL_TABLE_H
+
+#include <stdio.h>
+
+#include "pl_fit.h"
+
+typedef struct pl_group {
+    char name[128];
+    size_t n, cap;
+    double *x, *y;
+} pl_group;
+
+typedef struct pl_groups {
+    size_t n;
+    pl_group *g;
+} pl_groups;
+
+/*
+ * Read a TSV whose header names columns x and y (and optionally group), in
+ * any order among other columns; rows group in order of first appearance.
+ * Errors name the line (RV_EINPUT).
+ */
+int pl_groups_read(FILE *f, const char *name, pl_groups *out, rv_err *e);
+void pl_groups_free(pl_groups *g);
+
+/* Add a point to the named group (created at the end if new). */
+int pl_groups_add(pl_groups *gs, const char *group, double x, double y, rv_err *e);
+
+/* The header line and one row per model of a group. */
+void pl_table_header(FILE *f);
+void pl_table_rows(FILE *f, const char *group, const pl_fit *fits);
+
+#endif
