@@ -39,7 +39,7 @@ $(BUILD)/libground2d.a: $(G2_OBJ)
 $(BUILD)/libpipeline.a: $(PL_OBJ)
 	$(AR) rcs $@ $^
 
-$(BIN)/pipeline: $(BUILD)/pipeline/main.o $(BUILD)/libpipeline.a $(BUILD)/librailvib.a
+$(BIN)/pipeline: $(BUILD)/pipeline/main.o $(BUILD)/libpipeline.a $(BUILD)/libtrack2d.a $(BUILD)/libground2d.a $(BUILD)/librailvib.a
 	@mkdir -p $(BIN)
 	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
 
@@ -51,7 +51,7 @@ $(BIN)/ground2d: $(BUILD)/ground2d/main.o $(BUILD)/libground2d.a $(BUILD)/librai
 	@mkdir -p $(BIN)
 	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
 
-TEST_LIBS := $(BUILD)/libtrack2d.a $(BUILD)/libground2d.a $(BUILD)/libpipeline.a $(BUILD)/librailvib.a
+TEST_LIBS := $(BUILD)/libpipeline.a $(BUILD)/libtrack2d.a $(BUILD)/libground2d.a $(BUILD)/librailvib.a
 TEST_EXTRA := $(wildcard tests/unit/lamb2d.c)
 
 $(BUILD)/tests/%: tests/unit/%.c $(wildcard tests/unit/*.h) $(TEST_EXTRA) $(TEST_LIBS)

@@ -212,6 +212,14 @@ static int check_unknown(const rv_schema *s, const rv_node *n,
         snprintf(child, sizeof child, "%s%s%s", path, *path ? "." : "", name);
         if (!*path && is_foreign(s, name))
             continue;
+        if (n->kind == RV_NODE_MAP && (name[0] == '\0' || strchr(name, '.'))) {
+            char where[WHERE];
+            const rv_node pos = {RV_NODE_SCALAR, n->items[i]->origin, n->key_line[i],
+                                 n->key_col[i], NULL, 0, 0, NULL, NULL, NULL, NULL};
+            return rv_fail(e, RV_EINPUT, "%s: key \"%s\": a key is one name; write "
+                           "nested sections (a: {b: 1}), not dots or an empty key",
+                           rv_node_where(&pos, where, sizeof where), name);
+        }
         if (!path_known(s, child, &leaf)) {
             char sug[128], sib[1024], where[WHERE];
             const rv_node pos = {RV_NODE_SCALAR, n->items[i]->origin,

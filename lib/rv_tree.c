@@ -165,15 +165,6 @@ static rv_node *build(build_ctx *c, yaml_node_t *y, int depth)
                         "name, not a list or mapping", c->origin, kl, kc);
                 goto fail;
             }
-            {
-                const char *kt = (const char *)k->data.scalar.value;
-                if (kt[0] == '\0' || strchr(kt, '.')) {
-                    rv_fail(c->e, RV_EINPUT, "%s:%d:%d: key \"%s\": a key is "
-                            "one name; write nested sections (a: {b: 1}), not "
-                            "dots or an empty key", c->origin, kl, kc, kt);
-                    goto fail;
-                }
-            }
             if (rv_node_find(n, (const char *)k->data.scalar.value) >= 0) {
                 rv_fail(c->e, RV_EINPUT, "%s:%d:%d: duplicate key \"%s\"",
                         c->origin, kl, kc, (const char *)k->data.scalar.value);
@@ -490,4 +481,184 @@ const char *rv_node_where(const rv_node *node, char *buf, size_t n)
     else
         snprintf(buf, n, "%s", node->origin);
     return buf;
+}
+
+static rv_node *node_copy(const rv_node *n)
+{
+    rv_node *c = node_new(n->kind, n->origin, n->line, n->col);
+    size_t i;
+    if (!c)
+        return NULL;
+    c->is_null = n->is_null;
+    if (n->text && !(c->text = strdup(n->text))) {
+        node_free(c);
+        return NULL;
+    }
+    for (i = 0; i < n->n; i++) {
+        rv_node *child = node_copy(n->items[i]);
+        if (!child || node_append(c, n->kind == RV_NODE_MAP ? n->keys[i] : NULL,
+                                  n->kind == RV_NODE_MAP ? n->key_line[i] : 0,
+                                  n->kind == RV_NODE_MAP ? n->key_col[i] : 0,
+                                  child) != 0) {
+            node_free(child);
+            node_free(c);
+            return NULL;
+        }
+    }
+    return c;
+}
+
+static int merge_into(rv_node *dst, const rv_node *src, rv_err *e)
+{
+    size_t i;
+    for (i = 0; i < src->n; i++) {
+        long at = rv_node_find(dst, src->keys[i]);
+        const rv_node *v = src->items[i];
+        if (at >= 0 && dst->items[at]->kind == RV_NODE_MAP && v->kind == RV_NODE_MAP) {
+            int rc = merge_into(dst->items[at], v, e);
+            if (rc)
+                return rc;
+            continue;
+        }
+        {
+            rv_node *c = node_copy(v);
+            if (!c)
+                return rv_fail(e, RV_EIO, "out of memory");
+            if (at >= 0) {
+                node_free(dst->items[at]);
+                dst->items[at] = c;
+            } else if (node_append(dst, src->keys[i], src->key_line[i],
+                                   src->key_col[i], c) != 0) {
+                node_free(c);
+                return rv_fail(e, RV_EIO, "out of memory");
+            }
+        }
+    }
+    return RV_OK;
+}
+
+int rv_tree_merge(rv_tree *dst, const rv_node *src, rv_err *e)
+{
+    if (!src || src->kind != RV_NODE_MAP || dst->root->kind != RV_NODE_MAP)
+        return rv_fail(e, RV_EINPUT, "internal: merging a non-mapping");
+    return merge_into(dst->root, src, e);
+}
+
+/* Point nodes at dst's own copies of the origins they name. */
+static void repoint(rv_node *n, const char *old, const char *new_origin)
+{
+    size_t i;
+    if (n->origin == old)
+        n->origin = new_origin;
+    for (i = 0; i < n->n; i++)
+        repoint(n->items[i], old, new_origin);
+}
+
+int rv_tree_adopt_origins(rv_tree *dst, const rv_tree *src, rv_err *e)
+{
+    size_t i;
+    for (i = 0; i < src->n_origins; i++) {
+        const char *mine = add_origin(dst, src->origins[i]);
+        if (!mine)
+            return rv_fail(e, RV_EIO, "out of memory");
+        repoint(dst->root, src->origins[i], mine);
+    }
+    return RV_OK;
+}
+
+void rv_tree_remove(rv_tree *t, const char *key)
+{
+    long at = rv_node_find(t->root, key);
+    size_t i;
+    if (at < 0)
+        return;
+    node_free(t->root->items[at]);
+    free(t->root->keys[at]);
+    for (i = (size_t)at; i + 1 < t->root->n; i++) {
+        t->root->items[i] = t->root->items[i + 1];
+        t->root->keys[i] = t->root->keys[i + 1];
+        t->root->key_line[i] = t->root->key_line[i + 1];
+        t->root->key_col[i] = t->root->key_col[i + 1];
+    }
+    t->root->n--;
+}
+
+/* A double-quoted YAML scalar with the escapes it needs. */
+static size_t quote(const char *s, char *buf, size_t size)
+{
+    size_t n = 0;
+#define PUT(c) do { if (n + 1 < size) buf[n] = (c); n++; } while (0)
+    PUT('"');
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\') {
+            PUT('\\');
+            PUT((char)c);
+        } else if (c < 0x20) {
+            char hex[8];
+            int k;
+            snprintf(hex, sizeof hex, "\\x%02x", c);
+            for (k = 0; hex[k]; k++)
+                PUT(hex[k]);
+        } else {
+            PUT((char)c);
+        }
+    }
+    PUT('"');
+#undef PUT
+    if (size)
+        buf[n < size ? n : size - 1] = '\0';
+    return n;
+}
+
+int rv_node_flow(const rv_node *n, char *buf, size_t size)
+{
+    size_t used = 0, i;
+    if (n->kind == RV_NODE_SCALAR) {
+        used = n->is_null ? (size_t)snprintf(buf, size, "null") : quote(n->text, buf, size);
+        return used < size ? 0 : -1;
+    }
+    used += (size_t)snprintf(buf, size, "%c", n->kind == RV_NODE_MAP ? '{' : '[');
+    for (i = 0; i < n->n && used < size; i++) {
+        if (i)
+            used += (size_t)snprintf(buf + used, size - used, ", ");
+        if (n->kind == RV_NODE_MAP && used < size) {
+            used += quote(n->keys[i], buf + used, size - used);
+            if (used < size)
+                used += (size_t)snprintf(buf + used, size - used, ": ");
+        }
+        if (used < size && rv_node_flow(n->items[i], buf + used, size - used) != 0)
+            return -1;
+        used += strlen(buf + used);
+    }
+    if (used < size)
+        used += (size_t)snprintf(buf + used, size - used, "%c",
+                                 n->kind == RV_NODE_MAP ? '}' : ']');
+    return used < size ? 0 : -1;
+}
+
+static int write_node(const rv_node *n, FILE *f, int indent)
+{
+    size_t i;
+    char buf[65536];
+    for (i = 0; i < n->n; i++) {
+        const rv_node *v = n->items[i];
+        quote(n->keys[i], buf, sizeof buf);
+        fprintf(f, "%*s%s:", indent, "", buf);
+        if (v->kind == RV_NODE_MAP && v->n > 0) {
+            fputc('\n', f);
+            if (write_node(v, f, indent + 2) != 0)
+                return -1;
+        } else {
+            if (rv_node_flow(v, buf, sizeof buf) != 0)
+                return -1;
+            fprintf(f, " %s\n", buf);
+        }
+    }
+    return 0;
+}
+
+int rv_tree_write(const rv_tree *t, FILE *f)
+{
+    return write_node(t->root, f, 0) == 0 && !ferror(f) ? RV_OK : RV_EIO;
 }

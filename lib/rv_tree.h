@@ -9,6 +9,7 @@
 #define RV_TREE_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "rv_err.h"
 
@@ -62,6 +63,30 @@ long rv_node_find(const rv_node *map, const char *key);
 
 /* "origin:line:col" of a node, or the origin alone when no line is known. */
 const char *rv_node_where(const rv_node *node, char *buf, size_t n);
+
+/*
+ * Merge src's entries into dst (both mappings): mappings merge key by key,
+ * anything else in src replaces dst's value.  Nodes are copied (their places
+ * are kept, pointing at origins owned by src's tree, which must outlive dst
+ * or be added with rv_tree_adopt_origins).
+ */
+int rv_tree_merge(rv_tree *dst, const rv_node *src, rv_err *e);
+
+/* Make dst own copies of src's origin strings (after a merge). */
+int rv_tree_adopt_origins(rv_tree *dst, const rv_tree *src, rv_err *e);
+
+/* Remove a top-level key if present. */
+void rv_tree_remove(rv_tree *t, const char *key);
+
+/*
+ * Write the tree as YAML that reads back to the same values: block
+ * mappings, flow sequences, every scalar double-quoted (railvib's readers
+ * take quoted numbers and words alike).
+ */
+int rv_tree_write(const rv_tree *t, FILE *f);
+
+/* A node as one line of flow YAML (for --set values), into buf. */
+int rv_node_flow(const rv_node *n, char *buf, size_t size);
 
 void rv_tree_free(rv_tree **t);
 

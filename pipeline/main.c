@@ -1,18 +1,27 @@
 /*
  * pipeline — sweeps over the two stages, regressions, tables and plots
- * (SPEC §4).  This build provides `pipeline fit`.
+ * (SPEC §4).
  */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "pl_collect.h"
 #include "pl_table.h"
 #include "rv_cli.h"
 #include "rv_out.h"
 
 static const char usage[] =
-    "usage: pipeline fit FILE [-o OUT]\n"
+    "usage: pipeline SWEEP -o DIR [-j N] [--set PATH=VALUE ...]\n"
+    "       pipeline fit FILE [-o OUT]\n"
+    "\n"
+    "pipeline SWEEP runs track2d and ground2d for every combination of the\n"
+    "sweep file's `sweep` lists (on top of its case, or of `base: FILE`), N\n"
+    "at a time, into DIR/runs/NNNN/ (case.yaml, load.tsv, ppv.tsv, log.txt),\n"
+    "then writes DIR/runs.tsv, DIR/regression.tsv, DIR/regression.md and\n"
+    "DIR/plots/.  Runs whose case is unchanged are reused, so a sweep\n"
+    "resumes; failed runs are reported and the others go on.\n"
     "\n"
     "Fits y = f(x) with the linear, quadratic, power, exponential and\n"
     "logarithmic models to a TSV whose header names columns x, y and,\n"
@@ -21,8 +30,77 @@ static const char usage[] =
     "(NA where a coefficient is unused or a model cannot be fitted; best = 1\n"
     "on the model with the highest adjusted R^2).  FILE - reads stdin.\n"
     "\n"
-    "options: -o/--output FILE, -q, --help, --version\n"
-    "exit codes: 0 ok, 2 usage, 3 invalid input, 4 I/O\n";
+    "options: -o/--output FILE or DIR, -j/--jobs N, --set, --progress,\n"
+    "         --no-progress, -q, --help, --version\n"
+    "exit codes: 0 ok (every run), 2 usage, 3 invalid input, 4 I/O,\n"
+    "            5 numerical failure (of a run: the first failed run's code)\n";
+
+/* The case name of a sweep, for titles. */
+static void sweep_title(const pl_sweep *s, char *buf, size_t size)
+{
+    const rv_node *n = rv_tree_get(s->base, "name");
+    snprintf(buf, size, "%s", n && n->kind == RV_NODE_SCALAR ? n->text : "sweep");
+}
+
+static int run_sweep(const rv_cli *cli, const char *path, int jobs, rv_err *e)
+{
+    pl_sweep s;
+    pl_run_status *st = NULL;
+    pl_results res;
+    char bindir[4096], title[256];
+    size_t r, failed = 0;
+    int rc, first_code = 0;
+    memset(&res, 0, sizeof res);
+    if (!cli->output)
+        return rv_fail(e, RV_EUSAGE, "pipeline SWEEP needs -o DIR");
+    if ((rc = pl_bindir(bindir, sizeof bindir, e)) ||
+        (rc = pl_sweep_load(path, cli->sets, cli->n_sets, &s, e)))
+        return rc;
+    st = calloc(s.n_runs, sizeof *st);
+    if (!st) {
+        pl_sweep_free(&s);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    /* Check every run's case before starting any. */
+    for (r = 0; r < s.n_runs && rc == RV_OK; r++) {
+        char *text = NULL;
+        rc = pl_sweep_case(&s, r, &text, e);
+        free(text);
+    }
+    if (rc == RV_OK)
+        rc = pl_exec_runs(&s, cli->output, bindir, jobs, cli->progress, st, e);
+    for (r = 0; r < s.n_runs && rc == RV_OK; r++) {
+        if (st[r].state != PL_RUN_FAILED)
+            continue;
+        {
+            char vals[2048];
+            size_t a, used = 0;
+            vals[0] = '\0';
+            for (a = 0; a < s.n_axes && used < sizeof vals; a++)
+                used += (size_t)snprintf(vals + used, sizeof vals - used, "%s%s=%s",
+                                         a ? ", " : "", s.axes[a].path,
+                                         s.axes[a].label[pl_sweep_index(&s, r, a)]);
+            fprintf(stderr, "pipeline: run %zu (%s) failed with exit code %d: %s\n",
+                    r + 1, vals, st[r].exit_code, st[r].message);
+        }
+        if (!failed++)
+            first_code = st[r].exit_code;
+    }
+    sweep_title(&s, title, sizeof title);
+    if (rc == RV_OK && failed < s.n_runs)
+        rc = pl_collect(&s, cli->output, st, &res, e);
+    if (rc == RV_OK && failed < s.n_runs)
+        rc = pl_write_outputs(&s, &res, cli->output, title, e);
+    if (rc == RV_OK && failed) {
+        rc = first_code >= 2 && first_code <= 5 ? first_code : RV_ENUM;
+        rv_fail(e, rc, "%zu of %zu runs failed (see above and their log.txt)", failed,
+                s.n_runs);
+    }
+    pl_results_free(&res);
+    free(st);
+    pl_sweep_free(&s);
+    return rc;
+}
 
 static int fit_file(const rv_cli *cli, const char *path, rv_err *e)
 {
@@ -67,9 +145,27 @@ int main(int argc, char **argv)
 {
     rv_cli cli;
     rv_err e;
+    const char *jobs_s = NULL;
+    long jobs = 1;
     int rc;
+    const rv_cli_opt extra[] = {{"jobs", 1, &jobs_s, NULL}, {NULL, 0, NULL, NULL}};
+    char **args = malloc(((size_t)argc + 1) * sizeof *args);
+    int k, n = 0;
     rv_err_clear(&e);
-    rc = rv_cli_parse(&cli, "pipeline", argc, argv, NULL, &e);
+    if (!args)
+        return RV_EIO;
+    /* -j N is the short form of --jobs N. */
+    for (k = 0; k < argc; k++)
+        args[n++] = strcmp(argv[k], "-j") == 0 ? (char *)"--jobs" : argv[k];
+    args[n] = NULL;
+    rc = rv_cli_parse(&cli, "pipeline", n, args, extra, &e);
+    if (rc == RV_OK && jobs_s) {
+        char *end;
+        jobs = strtol(jobs_s, &end, 10);
+        if (*end || jobs < 1 || jobs > 256)
+            rc = rv_fail(&e, RV_EUSAGE, "-j needs a whole number from 1 to 256, got "
+                         "\"%s\"", jobs_s);
+    }
     if (rc == RV_OK && cli.help) {
         fputs(usage, stdout);
     } else if (rc == RV_OK && cli.version) {
@@ -77,11 +173,16 @@ int main(int argc, char **argv)
     } else if (rc == RV_OK && cli.n_positional == 2 &&
                strcmp(cli.positional[0], "fit") == 0) {
         rc = fit_file(&cli, cli.positional[1], &e);
+    } else if (rc == RV_OK && cli.n_positional == 1 &&
+               strcmp(cli.positional[0], "fit") != 0) {
+        rc = run_sweep(&cli, cli.positional[0], (int)jobs, &e);
     } else if (rc == RV_OK) {
-        rc = rv_fail(&e, RV_EUSAGE, "expected: pipeline fit FILE (see --help)");
+        rc = rv_fail(&e, RV_EUSAGE, "expected: pipeline SWEEP -o DIR, or pipeline fit "
+                     "FILE (see --help)");
     }
     if (rc != RV_OK)
         rv_cli_report("pipeline", &e);
     rv_cli_free(&cli);
+    free(args);
     return rc;
 }

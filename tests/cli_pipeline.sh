@@ -34,4 +34,88 @@ printf 'x\ty\n50\t-1\n100\t2\n150\t3\n' >"$tmp/neg.tsv"
 expect "pipeline fit: power and exponential skipped on y <= 0, with a warning" 0 "power needs y > 0" \
     $PL fit "$tmp/neg.tsv"
 expect "pipeline fit: missing file" 4 "cannot open" $PL fit "$tmp/none.tsv"
-expect "pipeline: no subcommand is a usage error" 2 "expected: pipeline fit" $PL
+expect "pipeline: no subcommand is a usage error" 2 "expected: pipeline SWEEP -o DIR" $PL
+
+# --- sweeps (small and coarse: these test the machinery, not the physics)
+cat >"$tmp/sweep.yaml" <<YAML
+base: $(pwd)/cases/reference.yaml
+name: test sweep
+sweep:
+  track.support.k: [50 MN/m, 200 MN/m]
+  track.unsupported.count: [0, 1]
+solver: {approach: 2 m, run_out: 1 m}
+ground:
+  receivers: [3 m, 6 m]
+  width: 15 m
+  depth: 15 m
+  mesh: {max_frequency: 15 Hz}
+YAML
+out1="$tmp/out one"
+if $PL "$tmp/sweep.yaml" -o "$out1" -j 1 2>"$tmp/err"; then
+    pass "pipeline SWEEP: runs into a folder whose name has a space"
+else
+    fail "pipeline SWEEP runs" "$(cat "$tmp/err")"
+fi
+head -1 "$out1/runs.tsv" | grep -q "^track.support.k	track.unsupported.count	peak_force_N	peak_sleeper_displacement_m	ppv_3_mm_s	ppv_6_mm_s$" &&
+    [ "$(sed -n 2p "$out1/runs.tsv" | cut -f1-2)" = "50000000	0" ] &&
+    [ "$(sed -n 5p "$out1/runs.tsv" | cut -f1-2)" = "200000000	1" ] &&
+    [ "$(wc -l <"$out1/runs.tsv")" -eq 5 ] &&
+    pass "runs.tsv: a column per swept path (SI), runs in the sweep's order" ||
+    fail "runs.tsv" "$(cat "$out1/runs.tsv")"
+# a run's table row equals its own outputs
+p=$(sed -n 's/^# peak_force_N: //p' "$out1/runs/0002/load.tsv")
+[ "$(sed -n 3p "$out1/runs.tsv" | cut -f3)" = "$p" ] &&
+    pass "runs.tsv: peak force is the run's load record's" || fail "runs.tsv peak" "$p"
+grep -q "^track.unsupported.count=1;distance_m=3	power	" "$out1/regression.tsv" &&
+    [ "$(awk -F'\t' '$12 == 1' "$out1/regression.tsv" | wc -l)" -eq 4 ] &&
+    pass "regression.tsv: groups by the other swept path and the receiver, one best each" ||
+    fail "regression.tsv" "$(cat "$out1/regression.tsv")"
+grep -q "^## unsupported.count=1, 6 m" "$out1/regression.md" && grep -q "PPV = " "$out1/regression.md" &&
+    pass "regression.md: readable equations per condition and distance" ||
+    fail "regression.md" "$(head -20 "$out1/regression.md")"
+ok=1
+for f in ppv_vs_k_3m ppv_vs_k_6m force_vs_k ppv_vs_distance; do
+    for x in png svg; do [ -s "$out1/plots/$f.$x" ] || ok=0; done
+done
+[ $ok -eq 1 ] && pass "plots: PNG and SVG of PPV vs k per distance, force vs k, PPV vs distance" ||
+    fail "plots" "$(ls "$out1/plots")"
+# determinism across -j
+out2="$tmp/out2"
+$PL "$tmp/sweep.yaml" -o "$out2" -j 2 2>/dev/null
+cmp -s "$out1/runs.tsv" "$out2/runs.tsv" && cmp -s "$out1/regression.tsv" "$out2/regression.tsv" &&
+    cmp -s "$out1/regression.md" "$out2/regression.md" &&
+    pass "pipeline: -j 1 and -j 2 give byte-identical tables" || fail "determinism across -j" "tables differ"
+# resume: nothing re-runs when nothing changed; a changed value re-runs only its runs
+touch "$tmp/marker"
+sleep 1
+$PL "$tmp/sweep.yaml" -o "$out1" -j 2 2>/dev/null
+[ -z "$(find "$out1/runs" -name load.tsv -newer "$tmp/marker")" ] &&
+    pass "pipeline: a second run reuses every finished run" || fail "resume" "runs were redone"
+sed 's/\[50 MN\/m, 200 MN\/m\]/[50 MN\/m, 150 MN\/m]/' "$tmp/sweep.yaml" >"$tmp/sweep2.yaml"
+$PL "$tmp/sweep2.yaml" -o "$out1" -j 2 2>/dev/null
+n=$(find "$out1/runs" -name load.tsv -newer "$tmp/marker" | wc -l)
+[ "$n" -eq 2 ] && pass "pipeline: a changed stiffness re-runs only its two runs" ||
+    fail "partial re-run" "$n runs redone"
+# a failing run is reported; the others finish; the exit code says so
+cat >"$tmp/fails.yaml" <<YAML
+base: $(pwd)/cases/reference.yaml
+sweep:
+  track.sleepers: [101, 40]
+solver: {approach: 2 m, run_out: 1 m}
+ground: {receivers: [3 m], width: 12 m, depth: 12 m, mesh: {max_frequency: 10 Hz}}
+YAML
+expect "pipeline: a failed run is reported with its values and message" 3 \
+    "run 2 (track.sleepers=40) failed with exit code 3: track2d: .*too short" \
+    $PL "$tmp/fails.yaml" -o "$tmp/fails"
+[ "$(sed -n 2p "$tmp/fails/runs.tsv" | cut -f2)" != "NA" ] && [ "$(sed -n 3p "$tmp/fails/runs.tsv" | cut -f2)" = "NA" ] &&
+    pass "pipeline: the other runs finish; the failed one is NA" || fail "failed run rows" "$(cat "$tmp/fails/runs.tsv")"
+# a typo is refused before any run starts
+printf 'base: %s/cases/reference.yaml\nsweep:\n  track.suport.k: [1]\n' "$(pwd)" >"$tmp/typo.yaml"
+expect "pipeline: a swept path that is no key is refused" 3 'track.suport.k" is not a case key' \
+    $PL "$tmp/typo.yaml" -o "$tmp/typo"
+printf 'base: %s/cases/reference.yaml\nsweep:\n  track.support.k: [50 MN/m, 5 kg]\n' "$(pwd)" >"$tmp/unit.yaml"
+expect "pipeline: a wrong unit in a sweep list names the place" 3 "unit.yaml:3:30: sweep.track.support.k: wrong dimension" \
+    $PL "$tmp/unit.yaml" -o "$tmp/unit"
+[ ! -e "$tmp/typo/runs" ] && [ ! -e "$tmp/unit/runs" ] && pass "pipeline: nothing runs before the sweep is valid" ||
+    fail "nothing runs" "$(ls "$tmp/typo" "$tmp/unit" 2>&1)"
+expect "pipeline: SWEEP needs -o" 2 "needs -o DIR" $PL "$tmp/sweep.yaml"

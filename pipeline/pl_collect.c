@@ -1,0 +1,601 @@
+#include "pl_collect.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <spawn.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include "pl_fit.h"
+#include "pl_table.h"
+#include "rv_fmt.h"
+#include "rv_out.h"
+#include "rv_record.h"
+#include "rv_units.h"
+
+extern char **environ;
+
+void pl_results_free(pl_results *r)
+{
+    if (!r)
+        return;
+    free(r->rec);
+    free(r->peak_force);
+    free(r->peak_disp);
+    free(r->ppv);
+    memset(r, 0, sizeof *r);
+}
+
+/* Read a PPV table: distances and vector PPV (mm/s). */
+static int read_ppv(const char *path, double **dist, double **ppv, size_t *n, rv_err *e)
+{
+    FILE *f = fopen(path, "rb");
+    char line[1024];
+    size_t cap = 0;
+    int header = 0;
+    *dist = *ppv = NULL;
+    *n = 0;
+    if (!f)
+        return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
+    while (fgets(line, sizeof line, f)) {
+        double d, p;
+        if (line[0] == '#')
+            continue;
+        if (!header) {
+            header = strncmp(line, "distance_m\tppv_mm_s", 19) == 0;
+            if (!header)
+                break;
+            continue;
+        }
+        if (sscanf(line, "%lf\t%lf", &d, &p) != 2)
+            break;
+        if (*n == cap) {
+            cap = cap ? 2 * cap : 16;
+            *dist = realloc(*dist, cap * sizeof **dist);
+            *ppv = realloc(*ppv, cap * sizeof **ppv);
+            if (!*dist || !*ppv) {
+                fclose(f);
+                return rv_fail(e, RV_EIO, "out of memory");
+            }
+        }
+        (*dist)[*n] = d;
+        (*ppv)[*n] = p;
+        (*n)++;
+    }
+    fclose(f);
+    if (!header || *n == 0) {
+        free(*dist);
+        free(*ppv);
+        *dist = *ppv = NULL;
+        return rv_fail(e, RV_EINPUT, "%s: not a PPV table", path);
+    }
+    return RV_OK;
+}
+
+int pl_collect(const pl_sweep *s, const char *dir, const pl_run_status *st,
+               pl_results *res, rv_err *e)
+{
+    size_t r, j;
+    int rc = RV_OK;
+    memset(res, 0, sizeof *res);
+    res->n_runs = s->n_runs;
+    res->peak_force = malloc(s->n_runs * sizeof *res->peak_force);
+    res->peak_disp = malloc(s->n_runs * sizeof *res->peak_disp);
+    if (!res->peak_force || !res->peak_disp)
+        return rv_fail(e, RV_EIO, "out of memory");
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
+        char rd[4096], path[4200];
+        double *dist, *ppv;
+        size_t n;
+        rv_load l;
+        FILE *f;
+        res->peak_force[r] = res->peak_disp[r] = NAN;
+        if (st[r].state == PL_RUN_FAILED)
+            continue;
+        pl_run_dir(dir, r, rd, sizeof rd);
+        snprintf(path, sizeof path, "%s/load.tsv", rd);
+        if (!(f = fopen(path, "rb")))
+            return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
+        rc = rv_load_read(f, path, &l, e);
+        fclose(f);
+        if (rc)
+            break;
+        res->peak_force[r] = l.h.peak_force_N;
+        res->peak_disp[r] = l.h.peak_sleeper_displacement_m;
+        rv_load_free(&l);
+        snprintf(path, sizeof path, "%s/ppv.tsv", rd);
+        if ((rc = read_ppv(path, &dist, &ppv, &n, e)))
+            break;
+        if (!res->rec) {
+            res->n_rec = n;
+            res->rec = dist;
+            res->ppv = malloc(s->n_runs * n * sizeof *res->ppv);
+            if (!res->ppv) {
+                free(ppv);
+                return rv_fail(e, RV_EIO, "out of memory");
+            }
+            for (j = 0; j < s->n_runs * n; j++)
+                res->ppv[j] = NAN;
+        } else {
+            int same = n == res->n_rec;
+            for (j = 0; same && j < n; j++)
+                same = dist[j] == res->rec[j];
+            free(dist);
+            if (!same) {
+                free(ppv);
+                return rv_fail(e, RV_EINPUT, "run %zu has other receivers than run 1: "
+                               "sweeping ground.receivers is not supported", r + 1);
+            }
+        }
+        for (j = 0; j < n; j++)
+            res->ppv[r * res->n_rec + j] = ppv[j];
+        free(ppv);
+    }
+    return rc;
+}
+
+static void put_num(FILE *f, double v)
+{
+    char buf[RV_FMT_NUM];
+    fputs(isnan(v) ? "NA" : rv_fmt_num(v, buf), f);
+}
+
+static int write_runs(const pl_sweep *s, const pl_results *res, FILE *f)
+{
+    size_t a, r, j;
+    for (a = 0; a < s->n_axes; a++)
+        fprintf(f, "%s\t", s->axes[a].path);
+    fputs("peak_force_N\tpeak_sleeper_displacement_m", f);
+    for (j = 0; j < res->n_rec; j++)
+        fprintf(f, "\tppv_%g_mm_s", res->rec[j]);
+    fputc('\n', f);
+    for (r = 0; r < s->n_runs; r++) {
+        for (a = 0; a < s->n_axes; a++) {
+            size_t i = pl_sweep_index(s, r, a);
+            if (s->axes[a].numeric)
+                put_num(f, s->axes[a].si[i]);
+            else
+                fputs(s->axes[a].label[i], f);
+            fputc('\t', f);
+        }
+        put_num(f, res->peak_force[r]);
+        fputc('\t', f);
+        put_num(f, res->peak_disp[r]);
+        for (j = 0; j < res->n_rec; j++) {
+            fputc('\t', f);
+            put_num(f, res->ppv ? res->ppv[r * res->n_rec + j] : NAN);
+        }
+        fputc('\n', f);
+    }
+    return RV_OK;
+}
+
+/* The regression's x of a run: stiffness in MN/m, else SI. */
+static double x_of(const pl_sweep *s, size_t r)
+{
+    const pl_axis *ax = &s->axes[s->x_axis];
+    double v = ax->si[pl_sweep_index(s, r, (size_t)s->x_axis)];
+    return rv_dim_equal(ax->dim, RV_DIM_STIFFNESS) ? v / 1e6 : v;
+}
+
+static const char *x_unit(const pl_sweep *s)
+{
+    return rv_dim_equal(s->axes[s->x_axis].dim, RV_DIM_STIFFNESS) ? "MN/m" : "SI";
+}
+
+/* Group of run r among the group_by axes: a number in mixed radix. */
+static size_t group_of(const pl_sweep *s, size_t r)
+{
+    size_t g = 0, k;
+    for (k = 0; k < s->n_group_by; k++)
+        g = g * s->axes[s->group_by[k]].n + pl_sweep_index(s, r, (size_t)s->group_by[k]);
+    return g;
+}
+
+static size_t n_groups(const pl_sweep *s)
+{
+    size_t n = 1, k;
+    for (k = 0; k < s->n_group_by; k++)
+        n *= s->axes[s->group_by[k]].n;
+    return n;
+}
+
+/* "path=label;..." of group g (full paths: unambiguous) or short form. */
+static void group_name(const pl_sweep *s, size_t g, int full, char *buf, size_t size)
+{
+    size_t k, used = 0, idx[PL_MAX_PATHS];
+    for (k = s->n_group_by; k-- > 0;) {
+        idx[k] = g % s->axes[s->group_by[k]].n;
+        g /= s->axes[s->group_by[k]].n;
+    }
+    buf[0] = '\0';
+    for (k = 0; k < s->n_group_by && used < size; k++) {
+        const pl_axis *ax = &s->axes[s->group_by[k]];
+        const char *name = ax->path;
+        if (!full) {
+            /* The last two components read well: unsupported.count, speed. */
+            const char *p = ax->path + strlen(ax->path);
+            int dots = 0;
+            while (p > ax->path && !(p[-1] == '.' && ++dots == 2))
+                p--;
+            name = p;
+        }
+        used += (size_t)snprintf(buf + used, size - used, "%s%s=%s", used ? (full ? ";" : ", ") : "",
+                                 name, ax->label[idx[k]]);
+    }
+}
+
+/* " + 1.23" or " − 1.23": a term with its sign, for readable equations. */
+static const char *term(double v, char *buf, size_t size)
+{
+    snprintf(buf, size, " %s %.4g", v < 0 ? "−" : "+", fabs(v));
+    return buf;
+}
+
+static void equation(const pl_fit *f, const char *xu, char *buf, size_t size)
+{
+    const double *p = f->par;
+    char t1[64], t2[64];
+    switch (f->model) {
+    case PL_LINEAR:
+        snprintf(buf, size, "PPV = %.4g%s·k", p[0], term(p[1], t1, sizeof t1));
+        break;
+    case PL_QUADRATIC:
+        snprintf(buf, size, "PPV = %.4g%s·k%s·k²", p[0], term(p[1], t1, sizeof t1),
+                 term(p[2], t2, sizeof t2));
+        break;
+    case PL_POWER:
+        snprintf(buf, size, "PPV = %.4g·k^%.4g", p[0], p[1]);
+        break;
+    case PL_EXPONENTIAL:
+        snprintf(buf, size, "PPV = %.4g·e^(%.4g·k)", p[0], p[1]);
+        break;
+    default:
+        snprintf(buf, size, "PPV = %.4g%s·ln k", p[0], term(p[1], t1, sizeof t1));
+        break;
+    }
+    (void)xu;
+}
+
+static void cell(FILE *f, double v, const char *fmt)
+{
+    if (isnan(v))
+        fputs(" — |", f);
+    else {
+        fputc(' ', f);
+        fprintf(f, fmt, v);
+        fputs(" |", f);
+    }
+}
+
+/* Fit every group and receiver; fits[g·n_rec + j][model]. */
+static int fit_groups(const pl_sweep *s, const pl_results *res, pl_fit (*fits)[PL_N_MODELS],
+                      int *fitted, rv_err *e)
+{
+    size_t ng = n_groups(s), g, j, r;
+    double *x = malloc(s->n_runs * sizeof *x), *y = malloc(s->n_runs * sizeof *y);
+    if (!x || !y) {
+        free(x);
+        free(y);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    for (g = 0; g < ng; g++)
+        for (j = 0; j < res->n_rec; j++) {
+            size_t n = 0;
+            rv_err fe;
+            for (r = 0; r < s->n_runs; r++)
+                if (group_of(s, r) == g && !isnan(res->ppv[r * res->n_rec + j])) {
+                    x[n] = x_of(s, r);
+                    y[n] = res->ppv[r * res->n_rec + j];
+                    n++;
+                }
+            rv_err_clear(&fe);
+            fitted[g * res->n_rec + j] =
+                n > 0 && pl_fit_all(x, y, n, fits[g * res->n_rec + j], &fe) == RV_OK;
+        }
+    free(x);
+    free(y);
+    return RV_OK;
+}
+
+static int write_regression(const pl_sweep *s, const pl_results *res,
+                            pl_fit (*fits)[PL_N_MODELS], const int *fitted, FILE *tsv,
+                            FILE *md, const char *title)
+{
+    size_t ng = n_groups(s), g, j;
+    int m;
+    const char *xu = x_unit(s);
+    pl_table_header(tsv);
+    fprintf(md, "# PPV regressions: %s\n\n", title);
+    fprintf(md, "PPV in mm/s as a function of k = %s in %s, per receiver and "
+            "condition. Best model: highest adjusted R² (models with no residual "
+            "degree of freedom are not ranked). Each equation holds for k within "
+            "its range.\n", s->axes[s->x_axis].path, xu);
+    for (g = 0; g < ng; g++) {
+        char gname[1024], sname[1024];
+        group_name(s, g, 1, gname, sizeof gname);
+        group_name(s, g, 0, sname, sizeof sname);
+        for (j = 0; j < res->n_rec; j++) {
+            char grp[1200];
+            const pl_fit *f = fits[g * res->n_rec + j];
+            snprintf(grp, sizeof grp, "%s%sdistance_m=%g", gname, *gname ? ";" : "",
+                     res->rec[j]);
+            fprintf(md, "\n## %s%s%g m\n\n", sname, *sname ? ", " : "", res->rec[j]);
+            if (!fitted[g * res->n_rec + j]) {
+                fprintf(md, "No model could be fitted (too few successful runs).\n");
+                continue;
+            }
+            fprintf(md, "| model | equation | R² | adj. R² | RMSE [mm/s] | n | k range [%s] | best |\n",
+                    xu);
+            fprintf(md, "|---|---|---|---|---|---|---|---|\n");
+            pl_table_rows(tsv, grp, f);
+            for (m = 0; m < PL_N_MODELS; m++) {
+                char eq[256];
+                if (!f[m].ok) {
+                    fprintf(md, "| %s | — (%s) | | | | | | |\n", pl_model_name(m), f[m].why);
+                    continue;
+                }
+                equation(&f[m], xu, eq, sizeof eq);
+                fprintf(md, "| %s | %s |", pl_model_name(m), eq);
+                cell(md, f[m].r2, "%.4f");
+                cell(md, f[m].adj_r2, "%.4f");
+                cell(md, f[m].rmse, "%.3g");
+                fprintf(md, " %zu | %g–%g | %s |\n", f[m].n, f[m].x_min, f[m].x_max,
+                        f[m].best ? "**best**" : "");
+            }
+        }
+    }
+    return RV_OK;
+}
+
+static int run_gnuplot(const char *script, rv_err *e)
+{
+    char *argv[] = {(char *)"gnuplot", (char *)script, NULL};
+    pid_t pid;
+    int status, rc;
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, argv, environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0)
+        return rv_fail(e, RV_EIO, "cannot start gnuplot: %s (install gnuplot-nox)",
+                       strerror(rc));
+    if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return rv_fail(e, RV_EIO, "gnuplot failed on %s", script);
+    return RV_OK;
+}
+
+/* gnuplot-safe text (no quotes). */
+static void safe(char *s)
+{
+    for (; *s; s++)
+        if (*s == '"' || *s == '\\')
+            *s = '\'';
+}
+
+static int plot_ppv_vs_k(const pl_sweep *s, const pl_results *res,
+                         pl_fit (*fits)[PL_N_MODELS], const int *fitted,
+                         const char *pdir, const char *title, rv_err *e)
+{
+    size_t ng = n_groups(s), g, j, r;
+    int rc = RV_OK;
+    for (j = 0; j < res->n_rec && rc == RV_OK; j++) {
+        char data[4200], gp[4200], ttl[512];
+        FILE *d, *f;
+        snprintf(data, sizeof data, "%s/ppv_vs_k_%gm.dat", pdir, res->rec[j]);
+        snprintf(gp, sizeof gp, "%s/ppv_vs_k_%gm.gp", pdir, res->rec[j]);
+        if (!(d = fopen(data, "w")))
+            return rv_fail(e, RV_EIO, "%s: cannot write: %s", data, strerror(errno));
+        for (g = 0; g < ng; g++) {
+            for (r = 0; r < s->n_runs; r++)
+                if (group_of(s, r) == g)
+                    fprintf(d, "%.17g %.17g\n", x_of(s, r), res->ppv[r * res->n_rec + j]);
+            fputs("\n\n", d);
+        }
+        fclose(d);
+        if (!(f = fopen(gp, "w")))
+            return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
+        snprintf(ttl, sizeof ttl, "%s: PPV at %g m", title, res->rec[j]);
+        safe(ttl);
+        fprintf(f, "set title \"%s\"\nset xlabel \"support stiffness k [%s]\"\n"
+                "set ylabel \"PPV [mm/s]\"\nset key outside right\nset grid\n",
+                ttl, x_unit(s));
+        fprintf(f, "do for [term in \"pngcairo svg\"] {\n"
+                "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
+                "set output \"%s/ppv_vs_k_%gm.svg\" } "
+                "else { set terminal pngcairo size 900,560; set output \"%s/ppv_vs_k_%gm.png\" }\n"
+                "  plot ", pdir, res->rec[j], pdir, res->rec[j]);
+        for (g = 0; g < ng; g++) {
+            char name[1024];
+            const pl_fit *fit = fits[g * res->n_rec + j];
+            int m;
+            group_name(s, g, 0, name, sizeof name);
+            safe(name);
+            fprintf(f, "%s\"%s\" index %zu with points pt 7 lc %zu title \"%s\"",
+                    g ? ", \\\n    " : "", data, g, g + 1, *name ? name : "runs");
+            for (m = 0; m < PL_N_MODELS && fitted[g * res->n_rec + j]; m++) {
+                char expr[512];
+                const double *p = fit[m].par;
+                if (!fit[m].best)
+                    continue;
+                switch (m) {
+                case PL_LINEAR:
+                    snprintf(expr, sizeof expr, "%.17g + %.17g*x", p[0], p[1]);
+                    break;
+                case PL_QUADRATIC:
+                    snprintf(expr, sizeof expr, "%.17g + %.17g*x + %.17g*x**2", p[0], p[1], p[2]);
+                    break;
+                case PL_POWER:
+                    snprintf(expr, sizeof expr, "%.17g*x**%.17g", p[0], p[1]);
+                    break;
+                case PL_EXPONENTIAL:
+                    snprintf(expr, sizeof expr, "%.17g*exp(%.17g*x)", p[0], p[1]);
+                    break;
+                default:
+                    snprintf(expr, sizeof expr, "%.17g + %.17g*log(x)", p[0], p[1]);
+                }
+                fprintf(f, ", \\\n    [%.17g:%.17g] %s with lines lc %zu title \"%s fit\"",
+                        fit[m].x_min, fit[m].x_max, expr, g + 1, pl_model_name(m));
+            }
+        }
+        fputs("\n}\n", f);
+        fclose(f);
+        rc = run_gnuplot(gp, e);
+    }
+    return rc;
+}
+
+/* PPV against distance, one line per run (planners' attenuation view). */
+static int plot_ppv_vs_distance(const pl_sweep *s, const pl_results *res,
+                                const char *pdir, const char *title, rv_err *e)
+{
+    char data[4200], gp[4200], ttl[512];
+    FILE *d, *f;
+    size_t r, j;
+    snprintf(data, sizeof data, "%s/ppv_vs_distance.dat", pdir);
+    snprintf(gp, sizeof gp, "%s/ppv_vs_distance.gp", pdir);
+    if (!(d = fopen(data, "w")))
+        return rv_fail(e, RV_EIO, "%s: cannot write: %s", data, strerror(errno));
+    for (r = 0; r < s->n_runs; r++) {
+        for (j = 0; j < res->n_rec; j++)
+            fprintf(d, "%.17g %.17g\n", res->rec[j], res->ppv[r * res->n_rec + j]);
+        fputs("\n\n", d);
+    }
+    fclose(d);
+    if (!(f = fopen(gp, "w")))
+        return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
+    snprintf(ttl, sizeof ttl, "%s: PPV with distance (%zu runs)", title, s->n_runs);
+    safe(ttl);
+    fprintf(f, "set title \"%s\"\nset xlabel \"distance from the track centreline [m]\"\n"
+            "set ylabel \"PPV [mm/s]\"\nset logscale y\nset grid\nunset key\n"
+            "do for [term in \"pngcairo svg\"] {\n"
+            "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
+            "set output \"%s/ppv_vs_distance.svg\" } "
+            "else { set terminal pngcairo size 900,560; set output \"%s/ppv_vs_distance.png\" }\n"
+            "  plot for [i=0:%zu] \"%s\" index i with linespoints pt 7 ps 0.6\n}\n",
+            ttl, pdir, pdir, s->n_runs - 1, data);
+    fclose(f);
+    return run_gnuplot(gp, e);
+}
+
+/* Peak adjacent support force against stiffness, per condition. */
+static int plot_force(const pl_sweep *s, const pl_results *res, const char *pdir,
+                      const char *title, rv_err *e)
+{
+    char data[4200], gp[4200], ttl[512];
+    FILE *d, *f;
+    size_t ng = n_groups(s), g, r;
+    snprintf(data, sizeof data, "%s/force_vs_k.dat", pdir);
+    snprintf(gp, sizeof gp, "%s/force_vs_k.gp", pdir);
+    if (!(d = fopen(data, "w")))
+        return rv_fail(e, RV_EIO, "%s: cannot write: %s", data, strerror(errno));
+    for (g = 0; g < ng; g++) {
+        for (r = 0; r < s->n_runs; r++)
+            if (group_of(s, r) == g)
+                fprintf(d, "%.17g %.17g %.17g\n", x_of(s, r), res->peak_force[r] / 1e3,
+                        res->peak_disp[r] * 1e3);
+        fputs("\n\n", d);
+    }
+    fclose(d);
+    if (!(f = fopen(gp, "w")))
+        return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
+    snprintf(ttl, sizeof ttl, "%s: peak support force of the sleeper next to the voids", title);
+    safe(ttl);
+    fprintf(f, "set title \"%s\"\nset xlabel \"support stiffness k [%s]\"\n"
+            "set ylabel \"peak support force per rail seat [kN]\"\nset key outside right\n"
+            "set grid\ndo for [term in \"pngcairo svg\"] {\n"
+            "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
+            "set output \"%s/force_vs_k.svg\" } "
+            "else { set terminal pngcairo size 900,560; set output \"%s/force_vs_k.png\" }\n"
+            "  plot ", ttl, x_unit(s), pdir, pdir);
+    for (g = 0; g < ng; g++) {
+        char name[1024];
+        group_name(s, g, 0, name, sizeof name);
+        safe(name);
+        fprintf(f, "%s\"%s\" index %zu using 1:2 with linespoints pt 7 lc %zu title \"%s\"",
+                g ? ", \\\n    " : "", data, g, g + 1, *name ? name : "runs");
+    }
+    fputs("\n}\n", f);
+    fclose(f);
+    return run_gnuplot(gp, e);
+}
+
+static int write_file_atomic(const char *path, int (*fn)(void *, FILE *), void *ctx, rv_err *e)
+{
+    rv_out o;
+    int rc = rv_out_open(&o, path, e);
+    if (rc)
+        return rc;
+    fn(ctx, o.f);
+    return rv_out_commit(&o, e);
+}
+
+typedef struct out_ctx {
+    const pl_sweep *s;
+    const pl_results *res;
+} out_ctx;
+
+static int runs_cb(void *ctx, FILE *f)
+{
+    out_ctx *c = ctx;
+    return write_runs(c->s, c->res, f);
+}
+
+int pl_write_outputs(const pl_sweep *s, const pl_results *res, const char *dir,
+                     const char *title, rv_err *e)
+{
+    char path[4200], pdir[2048], mdp[4200];
+    out_ctx c = {s, res};
+    size_t ng = n_groups(s), nfit = ng * (res->n_rec ? res->n_rec : 1);
+    pl_fit (*fits)[PL_N_MODELS] = calloc(nfit, sizeof *fits);
+    int *fitted = calloc(nfit, sizeof *fitted);
+    rv_out tsv, md;
+    int rc;
+    if (!fits || !fitted) {
+        free(fits);
+        free(fitted);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    if (strlen(dir) > 1900) {
+        free(fits);
+        free(fitted);
+        return rv_fail(e, RV_EIO, "%.40s...: output folder name too long", dir);
+    }
+    snprintf(path, sizeof path, "%s/runs.tsv", dir);
+    rc = write_file_atomic(path, runs_cb, &c, e);
+    if (rc == RV_OK && res->n_rec > 0 && s->x_axis >= 0) {
+        rc = fit_groups(s, res, fits, fitted, e);
+        snprintf(path, sizeof path, "%s/regression.tsv", dir);
+        snprintf(mdp, sizeof mdp, "%s/regression.md", dir);
+        if (rc == RV_OK && (rc = rv_out_open(&tsv, path, e)) == RV_OK) {
+            if ((rc = rv_out_open(&md, mdp, e)) == RV_OK) {
+                write_regression(s, res, fits, fitted, tsv.f, md.f, title);
+                rc = rv_out_finish(&tsv, e);
+                if (rc == RV_OK)
+                    rc = rv_out_commit(&md, e);
+                else
+                    rv_out_abort(&md);
+                if (rc == RV_OK)
+                    rc = rv_out_commit(&tsv, e);
+            } else {
+                rv_out_abort(&tsv);
+            }
+        }
+    }
+    snprintf(pdir, sizeof pdir, "%s/plots", dir);
+    if (rc == RV_OK && mkdir(pdir, 0755) != 0 && errno != EEXIST)
+        rc = rv_fail(e, RV_EIO, "%s: cannot create: %s", pdir, strerror(errno));
+    if (rc == RV_OK && res->n_rec > 0 && s->x_axis >= 0)
+        rc = plot_ppv_vs_k(s, res, fits, fitted, pdir, title, e);
+    if (rc == RV_OK && s->x_axis >= 0)
+        rc = plot_force(s, res, pdir, title, e);
+    if (rc == RV_OK && res->n_rec > 0)
+        rc = plot_ppv_vs_distance(s, res, pdir, title, e);
+    free(fits);
+    free(fitted);
+    return rc;
+}

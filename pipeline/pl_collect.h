@@ -1,0 +1,25 @@
+/*
+ * pl_collect — a finished sweep's tables and plots (SPEC §4): runs.tsv,
+ * regression.tsv, regression.md and plots/ (gnuplot, PNG and SVG).
+ */
+#ifndef PL_COLLECT_H
+#define PL_COLLECT_H
+
+#include "pl_exec.h"
+
+typedef struct pl_results {
+    size_t n_runs, n_rec;
+    double *rec;             /* receiver distances, m */
+    double *peak_force, *peak_disp;   /* per run, NaN if it failed */
+    double *ppv;             /* n_runs × n_rec, mm/s */
+} pl_results;
+
+int pl_collect(const pl_sweep *s, const char *dir, const pl_run_status *st,
+               pl_results *res, rv_err *e);
+void pl_results_free(pl_results *r);
+
+/* Write runs.tsv, regression.tsv, regression.md and plots/ into dir. */
+int pl_write_outputs(const pl_sweep *s, const pl_results *res, const char *dir,
+                     const char *title, rv_err *e);
+
+#endif

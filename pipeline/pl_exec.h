@@ -1,0 +1,32 @@
+/*
+ * pl_exec — runs a sweep's stages: for each run a folder DIR/runs/NNNN with
+ * its resolved case.yaml, then `track2d case.yaml -o load.tsv` and
+ * `ground2d case.yaml --load load.tsv -o ppv.tsv --history velocity.tsv`,
+ * up to `jobs` runs at a time.  Programs are spawned with argument vectors
+ * (no shell); their messages go to the run's log.txt.  A run whose
+ * case.yaml is unchanged and whose outputs exist is reused, so an
+ * interrupted sweep resumes.
+ */
+#ifndef PL_EXEC_H
+#define PL_EXEC_H
+
+#include "pl_sweep.h"
+
+enum { PL_RUN_OK, PL_RUN_REUSED, PL_RUN_FAILED };
+
+typedef struct pl_run_status {
+    int state;          /* PL_RUN_* */
+    int exit_code;      /* of the stage that failed */
+    char message[512];  /* its last message */
+} pl_run_status;
+
+/* The folder of the programs (that of the running executable). */
+int pl_bindir(char *buf, size_t size, rv_err *e);
+
+/* Folder of run r (0-based) under dir. */
+void pl_run_dir(const char *dir, size_t r, char *buf, size_t size);
+
+int pl_exec_runs(const pl_sweep *s, const char *dir, const char *bindir, int jobs,
+                 int progress, pl_run_status *st, rv_err *e);
+
+#endif

@@ -1,0 +1,261 @@
+#include "pl_sweep.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "g2_case.h"
+#include "t2_case.h"
+
+void pl_sweep_free(pl_sweep *s)
+{
+    size_t a, i;
+    if (!s)
+        return;
+    for (a = 0; a < s->n_axes; a++) {
+        for (i = 0; i < s->axes[a].n; i++) {
+            free(s->axes[a].flow[i]);
+            free(s->axes[a].label[i]);
+        }
+        free(s->axes[a].flow);
+        free(s->axes[a].label);
+        free(s->axes[a].si);
+    }
+    rv_tree_free(&s->base);
+    memset(s, 0, sizeof *s);
+}
+
+/* The key of a path in either stage's schema ("*" matches an index). */
+static const rv_key *find_key(const char *path)
+{
+    const rv_schema *sch[2] = {t2_case_schema(), g2_case_schema()};
+    size_t k, i;
+    for (k = 0; k < 2; k++)
+        for (i = 0; i < sch[k]->n_keys; i++) {
+            const char *p = sch[k]->keys[i].path, *q = path;
+            while (*p && *q) {
+                if (*p == '*') {
+                    p++;
+                    while (*q >= '0' && *q <= '9')
+                        q++;
+                } else if (*p == *q) {
+                    p++;
+                    q++;
+                } else {
+                    break;
+                }
+            }
+            if (!*p && !*q)
+                return &sch[k]->keys[i];
+        }
+    return NULL;
+}
+
+static int read_axis(const rv_node *list, const char *path, pl_axis *ax, rv_err *e)
+{
+    const rv_key *k = find_key(path);
+    size_t i;
+    char where[512], buf[4096];
+    snprintf(ax->path, sizeof ax->path, "%s", path);
+    if (!k)
+        return rv_fail(e, RV_EINPUT, "%s: sweep: \"%s\" is not a case key of "
+                       "track2d or ground2d", rv_node_where(list, where, sizeof where),
+                       path);
+    if (list->kind != RV_NODE_SEQ || list->n == 0)
+        return rv_fail(e, RV_EINPUT, "%s: sweep.%s: expected a list of values, e.g. "
+                       "[50 MN/m, 100 MN/m]", rv_node_where(list, where, sizeof where),
+                       path);
+    ax->n = list->n;
+    ax->flow = calloc(ax->n, sizeof *ax->flow);
+    ax->label = calloc(ax->n, sizeof *ax->label);
+    ax->si = malloc(ax->n * sizeof *ax->si);
+    if (!ax->flow || !ax->label || !ax->si)
+        return rv_fail(e, RV_EIO, "out of memory");
+    ax->numeric = k->kind == RV_KEY_NUMBER || k->kind == RV_KEY_INT;
+    ax->dim = k->dim;
+    for (i = 0; i < ax->n; i++) {
+        const rv_node *v = list->items[i];
+        char why[256];
+        if (rv_node_flow(v, buf, sizeof buf) != 0)
+            return rv_fail(e, RV_EINPUT, "sweep.%s: value %zu is too long", path, i);
+        ax->flow[i] = strdup(buf);
+        ax->label[i] = strdup(v->kind == RV_NODE_SCALAR ? v->text : buf);
+        if (!ax->flow[i] || !ax->label[i])
+            return rv_fail(e, RV_EIO, "out of memory");
+        ax->si[i] = NAN;
+        if (ax->numeric && v->kind == RV_NODE_SCALAR &&
+            rv_quantity_parse(v->text, k->kind == RV_KEY_INT ? RV_DIM_NONE : k->dim,
+                              &ax->si[i], why, sizeof why, NULL) != 0)
+            return rv_fail(e, RV_EINPUT, "%s: sweep.%s: %s",
+                           rv_node_where(v, where, sizeof where), path, why);
+    }
+    return RV_OK;
+}
+
+/* Resolve `base:` and merge the sweep file's own sections over it. */
+static int resolve_base(const char *path, rv_tree *sw, rv_tree **out, rv_err *e)
+{
+    const rv_node *b = rv_tree_get(sw, "base");
+    int rc;
+    if (!b) {
+        rc = rv_tree_load_string("{}", path, out, e);
+    } else {
+        char file[4096], where[512];
+        const char *slash = strrchr(path, '/');
+        if (b->kind != RV_NODE_SCALAR || b->is_null)
+            return rv_fail(e, RV_EINPUT, "%s: base: expected a file name",
+                           rv_node_where(b, where, sizeof where));
+        if (b->text[0] == '/' || !slash)
+            snprintf(file, sizeof file, "%s", b->text);
+        else
+            snprintf(file, sizeof file, "%.*s/%s", (int)(slash - path), path, b->text);
+        rc = rv_tree_load_file(file, out, e);
+        if (rc)
+            rv_err_prefix(e, "%s: base: ", rv_node_where(b, where, sizeof where));
+    }
+    if (rc)
+        return rc;
+    if ((rc = rv_tree_merge(*out, sw->root, e)) ||
+        (rc = rv_tree_adopt_origins(*out, sw, e)))
+        return rc;
+    rv_tree_remove(*out, "base");
+    rv_tree_remove(*out, "sweep");
+    return RV_OK;
+}
+
+static int axis_of(const pl_sweep *s, const char *path)
+{
+    size_t a;
+    for (a = 0; a < s->n_axes; a++)
+        if (strcmp(s->axes[a].path, path) == 0)
+            return (int)a;
+    return -1;
+}
+
+static int read_regression(const rv_tree *sw, pl_sweep *s, rv_err *e)
+{
+    const rv_node *x = rv_tree_get(sw, "regression.x");
+    const rv_node *g = rv_tree_get(sw, "regression.group_by");
+    const rv_node *r = rv_tree_get(sw, "regression");
+    char where[512];
+    size_t a, i;
+    if (r && r->kind == RV_NODE_MAP)
+        for (i = 0; i < r->n; i++)
+            if (strcmp(r->keys[i], "x") != 0 && strcmp(r->keys[i], "group_by") != 0)
+                return rv_fail(e, RV_EINPUT, "%s: unknown key \"regression.%s\" "
+                               "(known here: x, group_by)",
+                               rv_node_where(r->items[i], where, sizeof where), r->keys[i]);
+    s->x_axis = axis_of(s, x && x->kind == RV_NODE_SCALAR ? x->text : "track.support.k");
+    if (x && s->x_axis < 0)
+        return rv_fail(e, RV_EINPUT, "%s: regression.x: \"%s\" is not a swept path",
+                       rv_node_where(x, where, sizeof where),
+                       x->kind == RV_NODE_SCALAR ? x->text : "?");
+    if (g) {
+        if (g->kind != RV_NODE_SEQ)
+            return rv_fail(e, RV_EINPUT, "%s: regression.group_by: expected a list "
+                           "of swept paths", rv_node_where(g, where, sizeof where));
+        for (i = 0; i < g->n; i++) {
+            int ax = g->items[i]->kind == RV_NODE_SCALAR ? axis_of(s, g->items[i]->text) : -1;
+            if (ax < 0)
+                return rv_fail(e, RV_EINPUT, "%s: regression.group_by: not a swept path",
+                               rv_node_where(g->items[i], where, sizeof where));
+            s->group_by[s->n_group_by++] = ax;
+        }
+    } else {
+        for (a = 0; a < s->n_axes; a++)
+            if ((int)a != s->x_axis)
+                s->group_by[s->n_group_by++] = (int)a;
+    }
+    return RV_OK;
+}
+
+int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
+                  pl_sweep *s, rv_err *e)
+{
+    rv_tree *sw = NULL;
+    const rv_node *list;
+    size_t i;
+    int rc;
+    memset(s, 0, sizeof *s);
+    if ((rc = rv_tree_load_file(path, &sw, e)))
+        return rc;
+    for (i = 0; i < n_sets && rc == RV_OK; i++)
+        rc = rv_tree_set(sw, sets[i], e);
+    list = rv_tree_get(sw, "sweep");
+    if (rc == RV_OK && (!list || list->kind != RV_NODE_MAP || list->n == 0))
+        rc = rv_fail(e, RV_EINPUT, "%s: no sweep section (sweep: {PATH: [values], "
+                     "...})", path);
+    if (rc == RV_OK && list->n > PL_MAX_PATHS)
+        rc = rv_fail(e, RV_EINPUT, "%s: at most %d swept paths", path, PL_MAX_PATHS);
+    s->n_runs = 1;
+    for (i = 0; rc == RV_OK && i < list->n; i++) {
+        rc = read_axis(list->items[i], list->keys[i], &s->axes[i], e);
+        s->n_axes = i + 1;
+        s->n_runs *= s->axes[i].n;
+    }
+    if (rc == RV_OK && s->n_runs > 100000)
+        rc = rv_fail(e, RV_EINPUT, "%s: the sweep has %zu runs; at most 100000", path,
+                     s->n_runs);
+    if (rc == RV_OK)
+        rc = read_regression(sw, s, e);
+    if (rc == RV_OK)
+        rc = resolve_base(path, sw, &s->base, e);
+    rv_tree_free(&sw);
+    if (rc)
+        pl_sweep_free(s);
+    return rc;
+}
+
+size_t pl_sweep_index(const pl_sweep *s, size_t r, size_t a)
+{
+    size_t stride = 1, k;
+    for (k = s->n_axes; k-- > a + 1;)
+        stride *= s->axes[k].n;
+    return (r / stride) % s->axes[a].n;
+}
+
+int pl_sweep_case(const pl_sweep *s, size_t r, char **out, rv_err *e)
+{
+    rv_tree *t = NULL;
+    t2_case tc;
+    g2_case gc;
+    char *text = NULL;
+    size_t len = 0, a;
+    FILE *f;
+    int rc;
+    *out = NULL;
+    if ((rc = rv_tree_load_string("{}", "sweep", &t, e)) ||
+        (rc = rv_tree_merge(t, s->base->root, e)) ||
+        (rc = rv_tree_adopt_origins(t, s->base, e))) {
+        rv_tree_free(&t);
+        return rc;
+    }
+    for (a = 0; a < s->n_axes && rc == RV_OK; a++) {
+        char assign[8192];
+        snprintf(assign, sizeof assign, "%s=%s", s->axes[a].path,
+                 s->axes[a].flow[pl_sweep_index(s, r, a)]);
+        rc = rv_tree_set(t, assign, e);
+    }
+    /* Both stages must accept the case before anything runs. */
+    if (rc == RV_OK && (rc = t2_case_load(t, &tc, e)) == RV_OK)
+        t2_case_free(&tc);
+    if (rc == RV_OK && (rc = g2_case_load(t, &gc, e)) == RV_OK)
+        g2_case_free(&gc);
+    if (rc == RV_OK) {
+        f = open_memstream(&text, &len);
+        if (!f)
+            rc = rv_fail(e, RV_EIO, "out of memory");
+        else {
+            rc = rv_tree_write(t, f);
+            fclose(f);
+        }
+    }
+    rv_tree_free(&t);
+    if (rc) {
+        free(text);
+        rv_err_prefix(e, "run %zu: ", r + 1);
+        return rc;
+    }
+    *out = text;
+    return RV_OK;
+}

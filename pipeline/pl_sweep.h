@@ -1,0 +1,50 @@
+/*
+ * pl_sweep — a sweep file: a case (optionally on top of `base: OTHER.yaml`,
+ * relative to the sweep file) with a `sweep` section mapping case paths to
+ * lists of values, whose cartesian product gives the runs (the first path
+ * varies slowest), and a `regression` section (x, default
+ * track.support.k; group_by, default every other swept path).
+ */
+#ifndef PL_SWEEP_H
+#define PL_SWEEP_H
+
+#include "rv_tree.h"
+#include "rv_units.h"
+
+#define PL_MAX_PATHS 16
+
+typedef struct pl_axis {
+    char path[256];
+    size_t n;
+    char **flow;       /* each value as flow YAML (for --set) */
+    char **label;      /* as written, for tables and legends */
+    double *si;        /* SI value, NaN when not a number */
+    rv_dim dim;        /* of the key, if known */
+    int numeric;
+} pl_axis;
+
+typedef struct pl_sweep {
+    rv_tree *base;     /* the resolved case without sweep/base */
+    size_t n_axes;
+    pl_axis axes[PL_MAX_PATHS];
+    size_t n_runs;
+    int x_axis;        /* axis of regression.x, or -1 */
+    int group_by[PL_MAX_PATHS];
+    size_t n_group_by;
+} pl_sweep;
+
+/* Read a sweep file (after its --set overrides in `sets`). */
+int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
+                  pl_sweep *s, rv_err *e);
+void pl_sweep_free(pl_sweep *s);
+
+/* The value index of axis a in run r. */
+size_t pl_sweep_index(const pl_sweep *s, size_t r, size_t a);
+
+/*
+ * The resolved case of run r as YAML text (malloc'd, *out), validated by
+ * both stages' schemas so a typo fails before any run starts.
+ */
+int pl_sweep_case(const pl_sweep *s, size_t r, char **out, rv_err *e);
+
+#endif
