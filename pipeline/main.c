@@ -14,6 +14,8 @@
 
 static const char usage[] =
     "usage: pipeline SWEEP -o DIR [-j N] [--set PATH=VALUE ...]\n"
+    "       pipeline --emit-jobs SWEEP -o DIR\n"
+    "       pipeline merge DIR\n"
     "       pipeline fit FILE [-o OUT]\n"
     "\n"
     "pipeline SWEEP runs track2d and ground2d for every combination of the\n"
@@ -22,6 +24,10 @@ static const char usage[] =
     "then writes DIR/runs.tsv, DIR/regression.tsv, DIR/regression.md and\n"
     "DIR/plots/.  Runs whose case is unchanged are reused, so a sweep\n"
     "resumes; failed runs are reported and the others go on.\n"
+    "\n"
+    "--emit-jobs prepares DIR the same way and prints one shell command per\n"
+    "run instead of running them (for GNU Parallel or a Slurm array); when\n"
+    "they have run, `pipeline merge DIR` builds the same tables and plots.\n"
     "\n"
     "Fits y = f(x) with the linear, quadratic, power, exponential and\n"
     "logarithmic models to a TSV whose header names columns x, y and,\n"
@@ -42,19 +48,59 @@ static void sweep_title(const pl_sweep *s, char *buf, size_t size)
     snprintf(buf, size, "%s", n && n->kind == RV_NODE_SCALAR ? n->text : "sweep");
 }
 
-static int run_sweep(const rv_cli *cli, const char *path, int jobs, rv_err *e)
+/* Report failed runs, then build the tables and plots of what finished. */
+static int finish(const pl_sweep *s, const char *dir, const pl_run_status *st,
+                  rv_err *e)
+{
+    pl_results res;
+    char title[256];
+    size_t r, failed = 0;
+    int rc = RV_OK, first_code = 0;
+    memset(&res, 0, sizeof res);
+    for (r = 0; r < s->n_runs; r++) {
+        char vals[2048];
+        size_t a, used = 0;
+        if (st[r].state != PL_RUN_FAILED)
+            continue;
+        vals[0] = '\0';
+        for (a = 0; a < s->n_axes && used < sizeof vals; a++)
+            used += (size_t)snprintf(vals + used, sizeof vals - used, "%s%s=%s",
+                                     a ? ", " : "", s->axes[a].path,
+                                     s->axes[a].label[pl_sweep_index(s, r, a)]);
+        fprintf(stderr, "pipeline: run %zu (%s) failed with exit code %d: %s\n", r + 1,
+                vals, st[r].exit_code, st[r].message);
+        if (!failed++)
+            first_code = st[r].exit_code;
+    }
+    sweep_title(s, title, sizeof title);
+    if (failed < s->n_runs)
+        rc = pl_collect(s, dir, st, &res, e);
+    if (rc == RV_OK && failed < s->n_runs)
+        rc = pl_write_outputs(s, &res, dir, title, e);
+    if (rc == RV_OK && failed) {
+        rc = first_code >= 2 && first_code <= 5 ? first_code : RV_ENUM;
+        rv_fail(e, rc, "%zu of %zu runs failed (see above and their log.txt)", failed,
+                s->n_runs);
+    }
+    pl_results_free(&res);
+    return rc;
+}
+
+/* mode 0: run; 1: emit jobs; 2: merge (path is the output folder). */
+static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode, rv_err *e)
 {
     pl_sweep s;
     pl_run_status *st = NULL;
-    pl_results res;
-    char bindir[4096], title[256];
-    size_t r, failed = 0;
-    int rc, first_code = 0;
-    memset(&res, 0, sizeof res);
-    if (!cli->output)
+    char bindir[4096], spec[4200];
+    const char *dir = mode == 2 ? path : cli->output;
+    size_t r;
+    int rc;
+    if (!dir)
         return rv_fail(e, RV_EUSAGE, "pipeline SWEEP needs -o DIR");
+    if (mode == 2)
+        snprintf(spec, sizeof spec, "%s/sweep.yaml", path);
     if ((rc = pl_bindir(bindir, sizeof bindir, e)) ||
-        (rc = pl_sweep_load(path, cli->sets, cli->n_sets, &s, e)))
+        (rc = pl_sweep_load(mode == 2 ? spec : path, cli->sets, cli->n_sets, &s, e)))
         return rc;
     st = calloc(s.n_runs, sizeof *st);
     if (!st) {
@@ -67,36 +113,18 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, rv_err *e)
         rc = pl_sweep_case(&s, r, &text, e);
         free(text);
     }
-    if (rc == RV_OK)
-        rc = pl_exec_runs(&s, cli->output, bindir, jobs, cli->progress, st, e);
-    for (r = 0; r < s.n_runs && rc == RV_OK; r++) {
-        if (st[r].state != PL_RUN_FAILED)
-            continue;
-        {
-            char vals[2048];
-            size_t a, used = 0;
-            vals[0] = '\0';
-            for (a = 0; a < s.n_axes && used < sizeof vals; a++)
-                used += (size_t)snprintf(vals + used, sizeof vals - used, "%s%s=%s",
-                                         a ? ", " : "", s.axes[a].path,
-                                         s.axes[a].label[pl_sweep_index(&s, r, a)]);
-            fprintf(stderr, "pipeline: run %zu (%s) failed with exit code %d: %s\n",
-                    r + 1, vals, st[r].exit_code, st[r].message);
-        }
-        if (!failed++)
-            first_code = st[r].exit_code;
+    if (rc == RV_OK && mode == 0) {
+        rc = pl_exec_runs(&s, dir, bindir, jobs, cli->progress, st, e);
+        if (rc == RV_OK)
+            rc = finish(&s, dir, st, e);
+    } else if (rc == RV_OK && mode == 1) {
+        rc = pl_prepare_all(&s, dir, NULL, e);
+        if (rc == RV_OK)
+            pl_emit_jobs(&s, dir, bindir, stdout);
+    } else if (rc == RV_OK) {
+        pl_scan_runs(&s, dir, st);
+        rc = finish(&s, dir, st, e);
     }
-    sweep_title(&s, title, sizeof title);
-    if (rc == RV_OK && failed < s.n_runs)
-        rc = pl_collect(&s, cli->output, st, &res, e);
-    if (rc == RV_OK && failed < s.n_runs)
-        rc = pl_write_outputs(&s, &res, cli->output, title, e);
-    if (rc == RV_OK && failed) {
-        rc = first_code >= 2 && first_code <= 5 ? first_code : RV_ENUM;
-        rv_fail(e, rc, "%zu of %zu runs failed (see above and their log.txt)", failed,
-                s.n_runs);
-    }
-    pl_results_free(&res);
     free(st);
     pl_sweep_free(&s);
     return rc;
@@ -148,7 +176,9 @@ int main(int argc, char **argv)
     const char *jobs_s = NULL;
     long jobs = 1;
     int rc;
-    const rv_cli_opt extra[] = {{"jobs", 1, &jobs_s, NULL}, {NULL, 0, NULL, NULL}};
+    int emit = 0;
+    const rv_cli_opt extra[] = {{"jobs", 1, &jobs_s, NULL}, {"emit-jobs", 0, NULL, &emit},
+                                {NULL, 0, NULL, NULL}};
     char **args = malloc(((size_t)argc + 1) * sizeof *args);
     int k, n = 0;
     rv_err_clear(&e);
@@ -173,9 +203,12 @@ int main(int argc, char **argv)
     } else if (rc == RV_OK && cli.n_positional == 2 &&
                strcmp(cli.positional[0], "fit") == 0) {
         rc = fit_file(&cli, cli.positional[1], &e);
+    } else if (rc == RV_OK && cli.n_positional == 2 &&
+               strcmp(cli.positional[0], "merge") == 0) {
+        rc = run_sweep(&cli, cli.positional[1], (int)jobs, 2, &e);
     } else if (rc == RV_OK && cli.n_positional == 1 &&
                strcmp(cli.positional[0], "fit") != 0) {
-        rc = run_sweep(&cli, cli.positional[0], (int)jobs, &e);
+        rc = run_sweep(&cli, cli.positional[0], (int)jobs, emit ? 1 : 0, &e);
     } else if (rc == RV_OK) {
         rc = rv_fail(&e, RV_EUSAGE, "expected: pipeline SWEEP -o DIR, or pipeline fit "
                      "FILE (see --help)");

@@ -178,6 +178,108 @@ static void last_message(const char *dir, size_t r, char *buf, size_t size)
     buf[strcspn(buf, "\n")] = '\0';
 }
 
+static int write_spec(const pl_sweep *s, const char *dir, rv_err *e)
+{
+    char path[4200];
+    rv_out o;
+    int rc;
+    snprintf(path, sizeof path, "%s/sweep.yaml", dir);
+    if ((rc = rv_out_open(&o, path, e)))
+        return rc;
+    fputs("# The sweep as pipeline resolved it (base merged in): `pipeline merge`\n"
+          "# reads it back.\n", o.f);
+    rv_tree_write(s->spec, o.f);
+    return rv_out_commit(&o, e);
+}
+
+int pl_prepare_all(const pl_sweep *s, const char *dir, int *reuse, rv_err *e)
+{
+    size_t r;
+    int rc = mkdirs(dir, e);
+    if (rc == RV_OK)
+        rc = write_spec(s, dir, e);
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
+        int reused = 0;
+        rc = prepare(s, dir, r, &reused, e);
+        if (reuse)
+            reuse[r] = reused;
+    }
+    return rc;
+}
+
+/* Print a word single-quoted for a POSIX shell. */
+static void shell_word(FILE *f, const char *w)
+{
+    fputc('\'', f);
+    for (; *w; w++) {
+        if (*w == '\'')
+            fputs("'\\''", f);
+        else
+            fputc(*w, f);
+    }
+    fputc('\'', f);
+}
+
+void pl_emit_jobs(const pl_sweep *s, const char *dir, const char *bindir, FILE *f)
+{
+    size_t r;
+    for (r = 0; r < s->n_runs; r++) {
+        char rd[4096], prog[4200], p[4200];
+        pl_run_dir(dir, r, rd, sizeof rd);
+        snprintf(prog, sizeof prog, "%s/track2d", bindir);
+        shell_word(f, prog);
+        snprintf(p, sizeof p, "%s/case.yaml", rd);
+        fputc(' ', f);
+        shell_word(f, p);
+        fputs(" -o ", f);
+        snprintf(p, sizeof p, "%s/load.tsv", rd);
+        shell_word(f, p);
+        fputs(" --no-progress 2>>", f);
+        snprintf(p, sizeof p, "%s/log.txt", rd);
+        shell_word(f, p);
+        fputs(" && ", f);
+        snprintf(prog, sizeof prog, "%s/ground2d", bindir);
+        shell_word(f, prog);
+        snprintf(p, sizeof p, "%s/case.yaml", rd);
+        fputc(' ', f);
+        shell_word(f, p);
+        fputs(" --load ", f);
+        snprintf(p, sizeof p, "%s/load.tsv", rd);
+        shell_word(f, p);
+        fputs(" --history ", f);
+        snprintf(p, sizeof p, "%s/velocity.tsv", rd);
+        shell_word(f, p);
+        fputs(" -o ", f);
+        snprintf(p, sizeof p, "%s/ppv.tsv", rd);
+        shell_word(f, p);
+        fputs(" --no-progress 2>>", f);
+        snprintf(p, sizeof p, "%s/log.txt", rd);
+        shell_word(f, p);
+        fputc('\n', f);
+    }
+}
+
+void pl_scan_runs(const pl_sweep *s, const char *dir, pl_run_status *st)
+{
+    size_t r;
+    memset(st, 0, s->n_runs * sizeof *st);
+    for (r = 0; r < s->n_runs; r++) {
+        char rd[4096], a[4200], b[4200];
+        pl_run_dir(dir, r, rd, sizeof rd);
+        snprintf(a, sizeof a, "%s/load.tsv", rd);
+        snprintf(b, sizeof b, "%s/ppv.tsv", rd);
+        if (exists(a) && exists(b)) {
+            st[r].state = PL_RUN_REUSED;
+        } else {
+            st[r].state = PL_RUN_FAILED;
+            st[r].exit_code = RV_ENUM;
+            last_message(dir, r, st[r].message, sizeof st[r].message);
+            if (!st[r].message[0])
+                snprintf(st[r].message, sizeof st[r].message, "no outputs (not run?)");
+        }
+    }
+}
+
 typedef struct slot {
     pid_t pid;
     size_t run;
@@ -193,6 +295,10 @@ int pl_exec_runs(const pl_sweep *s, const char *dir, const char *bindir, int job
     if (!sl)
         return rv_fail(e, RV_EIO, "out of memory");
     memset(st, 0, s->n_runs * sizeof *st);
+    if ((rc = mkdirs(dir, e)) || (rc = write_spec(s, dir, e))) {
+        free(sl);
+        return rc;
+    }
     while (done < s->n_runs) {
         /* Fill the free slots with the next runs. */
         for (i = 0; i < jobs && next < s->n_runs && rc == RV_OK; i++) {

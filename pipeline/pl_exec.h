@@ -26,6 +26,17 @@ int pl_bindir(char *buf, size_t size, rv_err *e);
 /* Folder of run r (0-based) under dir. */
 void pl_run_dir(const char *dir, size_t r, char *buf, size_t size);
 
+/* Create DIR/runs/NNNN with case.yaml for every run and DIR/sweep.yaml;
+   reuse[r] (may be NULL) says which runs are already complete. */
+int pl_prepare_all(const pl_sweep *s, const char *dir, int *reuse, rv_err *e);
+
+/* One shell command per run (for GNU Parallel or a Slurm array), paths
+   single-quoted. */
+void pl_emit_jobs(const pl_sweep *s, const char *dir, const char *bindir, FILE *f);
+
+/* States of the runs of a folder from their files (for merge). */
+void pl_scan_runs(const pl_sweep *s, const char *dir, pl_run_status *st);
+
 int pl_exec_runs(const pl_sweep *s, const char *dir, const char *bindir, int jobs,
                  int progress, pl_run_status *st, rv_err *e);
 

@@ -22,6 +22,7 @@ void pl_sweep_free(pl_sweep *s)
         free(s->axes[a].si);
     }
     rv_tree_free(&s->base);
+    rv_tree_free(&s->spec);
     memset(s, 0, sizeof *s);
 }
 
@@ -119,8 +120,18 @@ static int resolve_base(const char *path, rv_tree *sw, rv_tree **out, rv_err *e)
         (rc = rv_tree_adopt_origins(*out, sw, e)))
         return rc;
     rv_tree_remove(*out, "base");
-    rv_tree_remove(*out, "sweep");
     return RV_OK;
+}
+
+/* A copy of a tree (for the case without its sweep section). */
+static int tree_copy(const rv_tree *src, rv_tree **out, rv_err *e)
+{
+    int rc = rv_tree_load_string("{}", "sweep", out, e);
+    if (rc == RV_OK && (rc = rv_tree_merge(*out, src->root, e)) == RV_OK)
+        rc = rv_tree_adopt_origins(*out, src, e);
+    if (rc)
+        rv_tree_free(out);
+    return rc;
 }
 
 static int axis_of(const pl_sweep *s, const char *path)
@@ -199,7 +210,9 @@ int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
     if (rc == RV_OK)
         rc = read_regression(sw, s, e);
     if (rc == RV_OK)
-        rc = resolve_base(path, sw, &s->base, e);
+        rc = resolve_base(path, sw, &s->spec, e);
+    if (rc == RV_OK && (rc = tree_copy(s->spec, &s->base, e)) == RV_OK)
+        rv_tree_remove(s->base, "sweep");
     rv_tree_free(&sw);
     if (rc)
         pl_sweep_free(s);

@@ -25,6 +25,8 @@ typedef struct pl_axis {
 
 typedef struct pl_sweep {
     rv_tree *base;     /* the resolved case without sweep/base */
+    rv_tree *spec;     /* the resolved sweep file: base merged in, no base key
+                          (what DIR/sweep.yaml holds) */
     size_t n_axes;
     pl_axis axes[PL_MAX_PATHS];
     size_t n_runs;

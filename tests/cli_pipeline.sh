@@ -119,3 +119,26 @@ expect "pipeline: a wrong unit in a sweep list names the place" 3 "unit.yaml:3:3
 [ ! -e "$tmp/typo/runs" ] && [ ! -e "$tmp/unit/runs" ] && pass "pipeline: nothing runs before the sweep is valid" ||
     fail "nothing runs" "$(ls "$tmp/typo" "$tmp/unit" 2>&1)"
 expect "pipeline: SWEEP needs -o" 2 "needs -o DIR" $PL "$tmp/sweep.yaml"
+
+# --- the same sweep as jobs for GNU Parallel, then merged
+out3="$tmp/out 'three'"
+if $PL --emit-jobs "$tmp/sweep.yaml" -o "$out3" >"$tmp/jobs.sh" 2>"$tmp/err"; then
+    [ "$(wc -l <"$tmp/jobs.sh")" -eq 4 ] && [ -s "$out3/runs/0004/case.yaml" ] && [ -s "$out3/sweep.yaml" ] &&
+        [ ! -e "$out3/runs/0001/load.tsv" ] &&
+        pass "pipeline --emit-jobs: one command per run, cases prepared, nothing run" ||
+        fail "emit-jobs" "$(cat "$tmp/jobs.sh")"
+else
+    fail "pipeline --emit-jobs" "$(cat "$tmp/err")"
+fi
+if command -v parallel >/dev/null 2>&1; then
+    parallel --will-cite -j 2 <"$tmp/jobs.sh"
+    $PL merge "$out3" 2>"$tmp/err"
+    # out1 was re-run with 150 MN/m since; out2 is the original sweep
+    cmp -s "$out2/runs.tsv" "$out3/runs.tsv" && cmp -s "$out2/regression.tsv" "$out3/regression.tsv" &&
+        cmp -s "$out2/regression.md" "$out3/regression.md" &&
+        pass "GNU Parallel + pipeline merge: tables identical to a plain run (folder name with a quote)" ||
+        fail "parallel + merge" "$(cat "$tmp/err"; diff "$out2/runs.tsv" "$out3/runs.tsv")"
+else
+    fail "GNU Parallel" "not installed (setup.sh installs it)"
+fi
+expect "pipeline merge: a folder without sweep.yaml" 4 "sweep.yaml: cannot open" $PL merge "$tmp/none"
