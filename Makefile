@@ -70,16 +70,17 @@ sanitize:
 valgrind: all
 	@BUILD=$(BUILD) BIN=$(BIN) sh tests/run.sh valgrind
 
-# The main job: the reference case through track2d and ground2d (until the
-# sweep joins them).  Results go to results/reference/.
-main: $(BIN)/track2d $(BIN)/ground2d
+# The main job: the seed's sweep through both stages, with its tables and
+# plots in results/seed-sweep/ (and the reference case alone in
+# results/reference/).
+main: all
 	@mkdir -p results/reference
-	$(BIN)/track2d cases/reference.yaml -o results/reference/load.tsv \
-	    --history results/reference/track-history.tsv --history-every 10
+	$(BIN)/track2d cases/reference.yaml -o results/reference/load.tsv
 	$(BIN)/ground2d cases/reference.yaml --load results/reference/load.tsv \
 	    -o results/reference/ppv.tsv --history results/reference/velocity.tsv \
 	    --surface results/reference/surface.tsv
-	@cat results/reference/ppv.tsv
+	$(BIN)/pipeline cases/seed-sweep.yaml -o results/seed-sweep -j 2
+	@echo "tables: results/seed-sweep/runs.tsv, regression.tsv, regression.md; plots: results/seed-sweep/plots/"
 
 # Speed figures (never asserted by tests): see docs/performance.md.
 bench: all

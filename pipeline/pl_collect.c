@@ -6,8 +6,10 @@
 #include <spawn.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "pl_fit.h"
 #include "pl_table.h"
@@ -377,74 +379,126 @@ static void safe(char *s)
             *s = '\'';
 }
 
+/* A label usable in a file name: letters, digits, '.', '-'; others '_'. */
+static void file_label(const char *in, char *out, size_t size)
+{
+    size_t n = 0;
+    for (; *in && n + 1 < size; in++)
+        out[n++] = ((*in >= 'a' && *in <= 'z') || (*in >= 'A' && *in <= 'Z') ||
+                    (*in >= '0' && *in <= '9') || *in == '.' || *in == '-')
+                       ? *in
+                       : '_';
+    out[n] = '\0';
+}
+
+/* The best model's curve as a gnuplot expression. */
+static void curve(const pl_fit *fit, char *expr, size_t size)
+{
+    const double *p = fit->par;
+    switch (fit->model) {
+    case PL_LINEAR:
+        snprintf(expr, size, "%.17g + %.17g*x", p[0], p[1]);
+        break;
+    case PL_QUADRATIC:
+        snprintf(expr, size, "%.17g + %.17g*x + %.17g*x**2", p[0], p[1], p[2]);
+        break;
+    case PL_POWER:
+        snprintf(expr, size, "%.17g*x**%.17g", p[0], p[1]);
+        break;
+    case PL_EXPONENTIAL:
+        snprintf(expr, size, "%.17g*exp(%.17g*x)", p[0], p[1]);
+        break;
+    default:
+        snprintf(expr, size, "%.17g + %.17g*log(x)", p[0], p[1]);
+    }
+}
+
+/*
+ * PPV against the regression's x, one plot per receiver and per combination
+ * of the grouping paths after the first (a "panel"), one series per value
+ * of the first grouping path (the seed's Figure 16: 0/1/2 unsupported
+ * sleepers), each with its best-fitting curve.
+ */
 static int plot_ppv_vs_k(const pl_sweep *s, const pl_results *res,
                          pl_fit (*fits)[PL_N_MODELS], const int *fitted,
                          const char *pdir, const char *title, rv_err *e)
 {
-    size_t ng = n_groups(s), g, j, r;
+    size_t ng = n_groups(s), j, r, panel, series;
+    size_t n_series = s->n_group_by ? s->axes[s->group_by[0]].n : 1;
+    size_t n_panels = ng / n_series;
     int rc = RV_OK;
     for (j = 0; j < res->n_rec && rc == RV_OK; j++) {
-        char data[4200], gp[4200], ttl[512];
-        FILE *d, *f;
-        snprintf(data, sizeof data, "%s/ppv_vs_k_%gm.dat", pdir, res->rec[j]);
-        snprintf(gp, sizeof gp, "%s/ppv_vs_k_%gm.gp", pdir, res->rec[j]);
-        if (!(d = fopen(data, "w")))
-            return rv_fail(e, RV_EIO, "%s: cannot write: %s", data, strerror(errno));
-        for (g = 0; g < ng; g++) {
-            for (r = 0; r < s->n_runs; r++)
-                if (group_of(s, r) == g)
-                    fprintf(d, "%.17g %.17g\n", x_of(s, r), res->ppv[r * res->n_rec + j]);
-            fputs("\n\n", d);
-        }
-        fclose(d);
-        if (!(f = fopen(gp, "w")))
-            return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
-        snprintf(ttl, sizeof ttl, "%s: PPV at %g m", title, res->rec[j]);
-        safe(ttl);
-        fprintf(f, "set title \"%s\"\nset xlabel \"support stiffness k [%s]\"\n"
-                "set ylabel \"PPV [mm/s]\"\nset key outside right\nset grid\n",
-                ttl, x_unit(s));
-        fprintf(f, "do for [term in \"pngcairo svg\"] {\n"
-                "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
-                "set output \"%s/ppv_vs_k_%gm.svg\" } "
-                "else { set terminal pngcairo size 900,560; set output \"%s/ppv_vs_k_%gm.png\" }\n"
-                "  plot ", pdir, res->rec[j], pdir, res->rec[j]);
-        for (g = 0; g < ng; g++) {
-            char name[1024];
-            const pl_fit *fit = fits[g * res->n_rec + j];
-            int m;
-            group_name(s, g, 0, name, sizeof name);
-            safe(name);
-            fprintf(f, "%s\"%s\" index %zu with points pt 7 lc %zu title \"%s\"",
-                    g ? ", \\\n    " : "", data, g, g + 1, *name ? name : "runs");
-            for (m = 0; m < PL_N_MODELS && fitted[g * res->n_rec + j]; m++) {
-                char expr[512];
-                const double *p = fit[m].par;
-                if (!fit[m].best)
-                    continue;
-                switch (m) {
-                case PL_LINEAR:
-                    snprintf(expr, sizeof expr, "%.17g + %.17g*x", p[0], p[1]);
-                    break;
-                case PL_QUADRATIC:
-                    snprintf(expr, sizeof expr, "%.17g + %.17g*x + %.17g*x**2", p[0], p[1], p[2]);
-                    break;
-                case PL_POWER:
-                    snprintf(expr, sizeof expr, "%.17g*x**%.17g", p[0], p[1]);
-                    break;
-                case PL_EXPONENTIAL:
-                    snprintf(expr, sizeof expr, "%.17g*exp(%.17g*x)", p[0], p[1]);
-                    break;
-                default:
-                    snprintf(expr, sizeof expr, "%.17g + %.17g*log(x)", p[0], p[1]);
-                }
-                fprintf(f, ", \\\n    [%.17g:%.17g] %s with lines lc %zu title \"%s fit\"",
-                        fit[m].x_min, fit[m].x_max, expr, g + 1, pl_model_name(m));
+        for (panel = 0; panel < n_panels && rc == RV_OK; panel++) {
+            char base[4200], data[4300], gp[4300], ttl[1536], pname[1024], flab[1024];
+            FILE *d, *f;
+            /* The panel's name: the group name without the series path. */
+            pname[0] = '\0';
+            if (n_panels > 1) {
+                char full[1024], *comma;
+                group_name(s, panel, 0, full, sizeof full);  /* series 0 */
+                comma = strstr(full, ", ");
+                snprintf(pname, sizeof pname, "%s", comma ? comma + 2 : full);
             }
+            file_label(pname, flab, sizeof flab);
+            snprintf(base, sizeof base, "%s/ppv_vs_k_%gm%s%s", pdir, res->rec[j],
+                     *flab ? "_" : "", flab);
+            snprintf(data, sizeof data, "%s.dat", base);
+            snprintf(gp, sizeof gp, "%s.gp", base);
+            if (!(d = fopen(data, "w")))
+                return rv_fail(e, RV_EIO, "%s: cannot write: %s", data, strerror(errno));
+            for (series = 0; series < n_series; series++) {
+                size_t g = series * n_panels + panel;
+                for (r = 0; r < s->n_runs; r++)
+                    if (group_of(s, r) == g)
+                        fprintf(d, "%.17g %.17g\n", x_of(s, r), res->ppv[r * res->n_rec + j]);
+                fputs("\n\n", d);
+            }
+            fclose(d);
+            if (!(f = fopen(gp, "w")))
+                return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
+            snprintf(ttl, sizeof ttl, "%s: PPV at %g m%s%s", title, res->rec[j],
+                     *pname ? ", " : "", pname);
+            safe(ttl);
+            fprintf(f, "set title \"%s\"\nset xlabel \"support stiffness k [%s]\"\n"
+                    "set ylabel \"PPV [mm/s]\"\nset key outside right\nset grid\n",
+                    ttl, x_unit(s));
+            fprintf(f, "do for [term in \"pngcairo svg\"] {\n"
+                    "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
+                    "set output \"%s.svg\" } "
+                    "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n"
+                    "  plot ", base, base);
+            for (series = 0; series < n_series; series++) {
+                size_t g = series * n_panels + panel;
+                const pl_fit *fit = fits[g * res->n_rec + j];
+                char name[1024];
+                int m;
+                if (s->n_group_by) {
+                    const pl_axis *ax = &s->axes[s->group_by[0]];
+                    const char *p = ax->path + strlen(ax->path);
+                    int dots = 0;
+                    while (p > ax->path && !(p[-1] == '.' && ++dots == 2))
+                        p--;
+                    snprintf(name, sizeof name, "%s=%s", p, ax->label[series]);
+                } else {
+                    snprintf(name, sizeof name, "runs");
+                }
+                safe(name);
+                fprintf(f, "%s\"%s\" index %zu with points pt 7 ps 1.2 lc %zu title \"%s\"",
+                        series ? ", \\\n    " : "", data, series, series + 1, name);
+                for (m = 0; m < PL_N_MODELS && fitted[g * res->n_rec + j]; m++) {
+                    char expr[512];
+                    if (!fit[m].best)
+                        continue;
+                    curve(&fit[m], expr, sizeof expr);
+                    fprintf(f, ", \\\n    [%.17g:%.17g] %s with lines lw 2 lc %zu title "
+                            "\"  %s fit\"", fit[m].x_min, fit[m].x_max, expr, series + 1,
+                            pl_model_name(m));
+                }
+            }
+            fputs("\n}\n", f);
+            fclose(f);
+            rc = run_gnuplot(gp, e);
         }
-        fputs("\n}\n", f);
-        fclose(f);
-        rc = run_gnuplot(gp, e);
     }
     return rc;
 }
@@ -524,6 +578,27 @@ static int plot_force(const pl_sweep *s, const pl_results *res, const char *pdir
     return run_gnuplot(gp, e);
 }
 
+/* Remove the previous plots (a changed sweep must not leave stale ones). */
+static void clear_plots(const char *pdir)
+{
+    DIR *d = opendir(pdir);
+    struct dirent *ent;
+    if (!d)
+        return;
+    while ((ent = readdir(d))) {
+        const char *n = ent->d_name;
+        size_t len = strlen(n);
+        char path[4200];
+        int ours = len > 4 && (strcmp(n + len - 4, ".png") == 0 || strcmp(n + len - 4, ".svg") == 0 ||
+                               strcmp(n + len - 4, ".dat") == 0 || strcmp(n + len - 3, ".gp") == 0);
+        if (!ours)
+            continue;
+        snprintf(path, sizeof path, "%s/%s", pdir, n);
+        unlink(path);
+    }
+    closedir(d);
+}
+
 static int write_file_atomic(const char *path, int (*fn)(void *, FILE *), void *ctx, rv_err *e)
 {
     rv_out o;
@@ -589,6 +664,8 @@ int pl_write_outputs(const pl_sweep *s, const pl_results *res, const char *dir,
     snprintf(pdir, sizeof pdir, "%s/plots", dir);
     if (rc == RV_OK && mkdir(pdir, 0755) != 0 && errno != EEXIST)
         rc = rv_fail(e, RV_EIO, "%s: cannot create: %s", pdir, strerror(errno));
+    if (rc == RV_OK)
+        clear_plots(pdir);
     if (rc == RV_OK && res->n_rec > 0 && s->x_axis >= 0)
         rc = plot_ppv_vs_k(s, res, fits, fitted, pdir, title, e);
     if (rc == RV_OK && s->x_axis >= 0)
