@@ -220,41 +220,40 @@ static void shell_word(FILE *f, const char *w)
     fputc('\'', f);
 }
 
+/* One stage's command: program, case, then option/file pairs (NULL-ended,
+   a NULL file means a bare option), and its stderr appended to the log. */
+static void emit_stage(FILE *f, const char *bindir, const char *prog, const char *rd,
+                       const char *const *words)
+{
+    char p[4200];
+    size_t k;
+    snprintf(p, sizeof p, "%s/%s", bindir, prog);
+    shell_word(f, p);
+    snprintf(p, sizeof p, "%s/case.yaml", rd);
+    fputc(' ', f);
+    shell_word(f, p);
+    for (k = 0; words[k]; k += 2) {
+        fprintf(f, " %s ", words[k]);
+        snprintf(p, sizeof p, "%s/%s", rd, words[k + 1]);
+        shell_word(f, p);
+    }
+    fputs(" --no-progress 2>>", f);
+    snprintf(p, sizeof p, "%s/log.txt", rd);
+    shell_word(f, p);
+}
+
 void pl_emit_jobs(const pl_sweep *s, const char *dir, const char *bindir, FILE *f)
 {
+    static const char *const track[] = {"-o", "load.tsv", NULL};
+    static const char *const ground[] = {"--load", "load.tsv", "--history", "velocity.tsv",
+                                         "-o", "ppv.tsv", NULL};
     size_t r;
     for (r = 0; r < s->n_runs; r++) {
-        char rd[4096], prog[4200], p[4200];
+        char rd[4096];
         pl_run_dir(dir, r, rd, sizeof rd);
-        snprintf(prog, sizeof prog, "%s/track2d", bindir);
-        shell_word(f, prog);
-        snprintf(p, sizeof p, "%s/case.yaml", rd);
-        fputc(' ', f);
-        shell_word(f, p);
-        fputs(" -o ", f);
-        snprintf(p, sizeof p, "%s/load.tsv", rd);
-        shell_word(f, p);
-        fputs(" --no-progress 2>>", f);
-        snprintf(p, sizeof p, "%s/log.txt", rd);
-        shell_word(f, p);
+        emit_stage(f, bindir, "track2d", rd, track);
         fputs(" && ", f);
-        snprintf(prog, sizeof prog, "%s/ground2d", bindir);
-        shell_word(f, prog);
-        snprintf(p, sizeof p, "%s/case.yaml", rd);
-        fputc(' ', f);
-        shell_word(f, p);
-        fputs(" --load ", f);
-        snprintf(p, sizeof p, "%s/load.tsv", rd);
-        shell_word(f, p);
-        fputs(" --history ", f);
-        snprintf(p, sizeof p, "%s/velocity.tsv", rd);
-        shell_word(f, p);
-        fputs(" -o ", f);
-        snprintf(p, sizeof p, "%s/ppv.tsv", rd);
-        shell_word(f, p);
-        fputs(" --no-progress 2>>", f);
-        snprintf(p, sizeof p, "%s/log.txt", rd);
-        shell_word(f, p);
+        emit_stage(f, bindir, "ground2d", rd, ground);
         fputc('\n', f);
     }
 }
