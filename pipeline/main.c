@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "pl_assess.h"
 #include "pl_collect.h"
 #include "pl_table.h"
 #include "rv_cli.h"
@@ -76,7 +77,7 @@ static int finish(const pl_sweep *s, const char *dir, const pl_run_status *st,
     if (failed < s->n_runs)
         rc = pl_collect(s, dir, st, &res, e);
     if (rc == RV_OK && failed < s->n_runs)
-        rc = pl_write_outputs(s, &res, dir, title, e);
+        rc = pl_write_outputs(s, &res, dir, st, title, e);
     if (rc == RV_OK && failed) {
         rc = first_code >= 2 && first_code <= 5 ? first_code : RV_ENUM;
         rv_fail(e, rc, "%zu of %zu runs failed (see above and their log.txt)", failed,
@@ -107,7 +108,11 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode, rv
         pl_sweep_free(&s);
         return rv_fail(e, RV_EIO, "out of memory");
     }
-    /* Check every run's case before starting any. */
+    /* Check the criteria and every run's case before starting any. */
+    {
+        pl_criteria c;
+        rc = pl_criteria_read(&s, &c, e);
+    }
     for (r = 0; r < s.n_runs && rc == RV_OK; r++) {
         char *text = NULL;
         rc = pl_sweep_case(&s, r, &text, e);

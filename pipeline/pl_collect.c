@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "pl_assess.h"
 #include "pl_fit.h"
 #include "pl_table.h"
 #include "rv_fmt.h"
@@ -28,22 +29,26 @@ void pl_results_free(pl_results *r)
     free(r->peak_force);
     free(r->peak_disp);
     free(r->ppv);
+    free(r->ppv_comp);
+    free(r->f_dom);
     memset(r, 0, sizeof *r);
 }
 
-/* Read a PPV table: distances and vector PPV (mm/s). */
-static int read_ppv(const char *path, double **dist, double **ppv, size_t *n, rv_err *e)
+/* Read a PPV table: distances, vector PPV, larger component (mm/s) and
+   dominant frequency. */
+static int read_ppv(const char *path, double **dist, double **ppv, double **comp,
+                    double **fd, size_t *n, rv_err *e)
 {
     FILE *f = fopen(path, "rb");
     char line[1024];
     size_t cap = 0;
     int header = 0;
-    *dist = *ppv = NULL;
+    *dist = *ppv = *comp = *fd = NULL;
     *n = 0;
     if (!f)
         return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
     while (fgets(line, sizeof line, f)) {
-        double d, p;
+        double d, p, pz, px, fdom;
         if (line[0] == '#')
             continue;
         if (!header) {
@@ -52,26 +57,32 @@ static int read_ppv(const char *path, double **dist, double **ppv, size_t *n, rv
                 break;
             continue;
         }
-        if (sscanf(line, "%lf\t%lf", &d, &p) != 2)
+        if (sscanf(line, "%lf\t%lf\t%lf\t%lf\t%lf", &d, &p, &pz, &px, &fdom) != 5)
             break;
         if (*n == cap) {
             cap = cap ? 2 * cap : 16;
             *dist = realloc(*dist, cap * sizeof **dist);
             *ppv = realloc(*ppv, cap * sizeof **ppv);
-            if (!*dist || !*ppv) {
+            *comp = realloc(*comp, cap * sizeof **comp);
+            *fd = realloc(*fd, cap * sizeof **fd);
+            if (!*dist || !*ppv || !*comp || !*fd) {
                 fclose(f);
                 return rv_fail(e, RV_EIO, "out of memory");
             }
         }
         (*dist)[*n] = d;
         (*ppv)[*n] = p;
+        (*comp)[*n] = pz > px ? pz : px;
+        (*fd)[*n] = fdom;
         (*n)++;
     }
     fclose(f);
     if (!header || *n == 0) {
         free(*dist);
         free(*ppv);
-        *dist = *ppv = NULL;
+        free(*comp);
+        free(*fd);
+        *dist = *ppv = *comp = *fd = NULL;
         return rv_fail(e, RV_EINPUT, "%s: not a PPV table", path);
     }
     return RV_OK;
@@ -90,7 +101,7 @@ int pl_collect(const pl_sweep *s, const char *dir, const pl_run_status *st,
         return rv_fail(e, RV_EIO, "out of memory");
     for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
         char rd[4096], path[4200];
-        double *dist, *ppv;
+        double *dist, *ppv, *comp, *fd;
         size_t n;
         rv_load l;
         FILE *f;
@@ -109,18 +120,22 @@ int pl_collect(const pl_sweep *s, const char *dir, const pl_run_status *st,
         res->peak_disp[r] = l.h.peak_sleeper_displacement_m;
         rv_load_free(&l);
         snprintf(path, sizeof path, "%s/ppv.tsv", rd);
-        if ((rc = read_ppv(path, &dist, &ppv, &n, e)))
+        if ((rc = read_ppv(path, &dist, &ppv, &comp, &fd, &n, e)))
             break;
         if (!res->rec) {
             res->n_rec = n;
             res->rec = dist;
             res->ppv = malloc(s->n_runs * n * sizeof *res->ppv);
-            if (!res->ppv) {
+            res->ppv_comp = malloc(s->n_runs * n * sizeof *res->ppv_comp);
+            res->f_dom = malloc(s->n_runs * n * sizeof *res->f_dom);
+            if (!res->ppv || !res->ppv_comp || !res->f_dom) {
                 free(ppv);
+                free(comp);
+                free(fd);
                 return rv_fail(e, RV_EIO, "out of memory");
             }
             for (j = 0; j < s->n_runs * n; j++)
-                res->ppv[j] = NAN;
+                res->ppv[j] = res->ppv_comp[j] = res->f_dom[j] = NAN;
         } else {
             int same = n == res->n_rec;
             for (j = 0; same && j < n; j++)
@@ -128,13 +143,20 @@ int pl_collect(const pl_sweep *s, const char *dir, const pl_run_status *st,
             free(dist);
             if (!same) {
                 free(ppv);
+                free(comp);
+                free(fd);
                 return rv_fail(e, RV_EINPUT, "run %zu has other receivers than run 1: "
                                "sweeping ground.receivers is not supported", r + 1);
             }
         }
-        for (j = 0; j < n; j++)
+        for (j = 0; j < n; j++) {
             res->ppv[r * res->n_rec + j] = ppv[j];
+            res->ppv_comp[r * res->n_rec + j] = comp[j];
+            res->f_dom[r * res->n_rec + j] = fd[j];
+        }
         free(ppv);
+        free(comp);
+        free(fd);
     }
     return rc;
 }
@@ -621,7 +643,7 @@ static int runs_cb(void *ctx, FILE *f)
 }
 
 int pl_write_outputs(const pl_sweep *s, const pl_results *res, const char *dir,
-                     const char *title, rv_err *e)
+                     const pl_run_status *st, const char *title, rv_err *e)
 {
     char path[4200], pdir[2048], mdp[4200];
     out_ctx c = {s, res};
@@ -672,6 +694,8 @@ int pl_write_outputs(const pl_sweep *s, const pl_results *res, const char *dir,
         rc = plot_force(s, res, pdir, title, e);
     if (rc == RV_OK && res->n_rec > 0)
         rc = plot_ppv_vs_distance(s, res, pdir, title, e);
+    if (rc == RV_OK && res->n_rec > 0)
+        rc = pl_assess_write(s, res, dir, st, title, e);
     free(fits);
     free(fitted);
     return rc;

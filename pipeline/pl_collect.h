@@ -11,15 +11,18 @@ typedef struct pl_results {
     size_t n_runs, n_rec;
     double *rec;             /* receiver distances, m */
     double *peak_force, *peak_disp;   /* per run, NaN if it failed */
-    double *ppv;             /* n_runs × n_rec, mm/s */
+    double *ppv;             /* n_runs × n_rec, mm/s (vector PPV) */
+    double *ppv_comp;        /* the larger of the vertical and horizontal PPV */
+    double *f_dom;           /* dominant frequency, Hz */
 } pl_results;
 
 int pl_collect(const pl_sweep *s, const char *dir, const pl_run_status *st,
                pl_results *res, rv_err *e);
 void pl_results_free(pl_results *r);
 
-/* Write runs.tsv, regression.tsv, regression.md and plots/ into dir. */
+/* Write runs.tsv, regression.tsv, regression.md, assessment.tsv,
+   assessment.md and plots/ into dir. */
 int pl_write_outputs(const pl_sweep *s, const pl_results *res, const char *dir,
-                     const char *title, rv_err *e);
+                     const pl_run_status *st, const char *title, rv_err *e);
 
 #endif

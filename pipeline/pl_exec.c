@@ -78,6 +78,20 @@ static int exists(const char *path)
     return stat(path, &st) == 0;
 }
 
+/* A run is complete when every output of its stages is there. */
+static int run_complete(const char *rd)
+{
+    static const char *const outputs[] = {"load.tsv", "ppv.tsv", "surface.tsv"};
+    char path[4200];
+    size_t i;
+    for (i = 0; i < sizeof outputs / sizeof outputs[0]; i++) {
+        snprintf(path, sizeof path, "%s/%s", rd, outputs[i]);
+        if (!exists(path))
+            return 0;
+    }
+    return 1;
+}
+
 /* Write case.yaml; says whether the run's outputs can be reused. */
 static int prepare(const pl_sweep *s, const char *dir, size_t r, int *reuse, rv_err *e)
 {
@@ -89,10 +103,7 @@ static int prepare(const pl_sweep *s, const char *dir, size_t r, int *reuse, rv_
         return rc;
     snprintf(path, sizeof path, "%s/case.yaml", rd);
     if (file_equals(path, text)) {
-        char a[4200], b[4200];
-        snprintf(a, sizeof a, "%s/load.tsv", rd);
-        snprintf(b, sizeof b, "%s/ppv.tsv", rd);
-        *reuse = exists(a) && exists(b);
+        *reuse = run_complete(rd);
         if (*reuse) {
             free(text);
             return RV_OK;
@@ -103,6 +114,8 @@ static int prepare(const pl_sweep *s, const char *dir, size_t r, int *reuse, rv_
     snprintf(path, sizeof path, "%s/load.tsv", rd);
     unlink(path);
     snprintf(path, sizeof path, "%s/ppv.tsv", rd);
+    unlink(path);
+    snprintf(path, sizeof path, "%s/surface.tsv", rd);
     unlink(path);
     snprintf(path, sizeof path, "%s/log.txt", rd);
     unlink(path);
@@ -121,6 +134,7 @@ static int spawn_stage(const char *dir, const char *bindir, size_t r, int stage,
                        pid_t *pid, rv_err *e)
 {
     char rd[4096], prog[4200], cs[4200], load[4200], ppv[4200], hist[4200], log[4200];
+    char surf[4200];
     char *argv[16];
     posix_spawn_file_actions_t fa;
     int rc, k = 0;
@@ -129,6 +143,7 @@ static int spawn_stage(const char *dir, const char *bindir, size_t r, int stage,
     snprintf(load, sizeof load, "%s/load.tsv", rd);
     snprintf(ppv, sizeof ppv, "%s/ppv.tsv", rd);
     snprintf(hist, sizeof hist, "%s/velocity.tsv", rd);
+    snprintf(surf, sizeof surf, "%s/surface.tsv", rd);
     snprintf(log, sizeof log, "%s/log.txt", rd);
     snprintf(prog, sizeof prog, "%s/%s", bindir, stage == 0 ? "track2d" : "ground2d");
     argv[k++] = prog;
@@ -138,6 +153,8 @@ static int spawn_stage(const char *dir, const char *bindir, size_t r, int stage,
         argv[k++] = load;
         argv[k++] = (char *)"--history";
         argv[k++] = hist;
+        argv[k++] = (char *)"--surface";
+        argv[k++] = surf;
     }
     argv[k++] = (char *)"-o";
     argv[k++] = stage == 0 ? load : ppv;
@@ -246,7 +263,7 @@ void pl_emit_jobs(const pl_sweep *s, const char *dir, const char *bindir, FILE *
 {
     static const char *const track[] = {"-o", "load.tsv", NULL};
     static const char *const ground[] = {"--load", "load.tsv", "--history", "velocity.tsv",
-                                         "-o", "ppv.tsv", NULL};
+                                         "--surface", "surface.tsv", "-o", "ppv.tsv", NULL};
     size_t r;
     for (r = 0; r < s->n_runs; r++) {
         char rd[4096];
@@ -263,11 +280,9 @@ void pl_scan_runs(const pl_sweep *s, const char *dir, pl_run_status *st)
     size_t r;
     memset(st, 0, s->n_runs * sizeof *st);
     for (r = 0; r < s->n_runs; r++) {
-        char rd[4096], a[4200], b[4200];
+        char rd[4096];
         pl_run_dir(dir, r, rd, sizeof rd);
-        snprintf(a, sizeof a, "%s/load.tsv", rd);
-        snprintf(b, sizeof b, "%s/ppv.tsv", rd);
-        if (exists(a) && exists(b)) {
+        if (run_complete(rd)) {
             st[r].state = PL_RUN_REUSED;
         } else {
             st[r].state = PL_RUN_FAILED;

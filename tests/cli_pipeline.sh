@@ -142,3 +142,27 @@ else
     fail "GNU Parallel" "not installed (setup.sh installs it)"
 fi
 expect "pipeline merge: a folder without sweep.yaml" 4 "sweep.yaml: cannot open" $PL merge "$tmp/none"
+
+# --- assessment
+head -1 "$out2/assessment.tsv" | grep -q "^track.support.k	track.unsupported.count	run	bs5228_level_3_mm_s	din4150_line1_3	din4150_line2_3	din4150_line3_3	bs5228_level_6_mm_s.*beyond_0.14_mm_s_m	beyond_0.3_mm_s_m	beyond_1_mm_s_m	beyond_10_mm_s_m$" &&
+    [ "$(wc -l <"$out2/assessment.tsv")" -eq 5 ] &&
+    pass "assessment.tsv: BS 5228-2 level and DIN 4150-3 lines per receiver, distances per level" ||
+    fail "assessment.tsv" "$(head -2 "$out2/assessment.tsv")"
+# the BS level at 3 m is the highest default level below the run's PPV
+awk -F'\t' 'NR == FNR {if (FNR > 1) p[FNR] = $5; next}
+            FNR > 1 {want = 0; split("0.14 0.3 1 10", L, " "); for (i = 1; i <= 4; i++) if (p[FNR] >= L[i]) want = L[i];
+                     if ($4 + 0 != want + 0) bad = 1} END {exit bad}' "$out2/runs.tsv" "$out2/assessment.tsv" &&
+    pass "assessment: the level reported is the highest the PPV reaches" ||
+    fail "assessment levels" "$(cut -f4 "$out2/assessment.tsv")"
+ls "$out2/plots/assessment_10mm_s.png" "$out2/plots/assessment_0.3mm_s.svg" >/dev/null 2>&1 &&
+    grep -q "^| 1 | 50 MN/m | 0 |" "$out2/assessment.md" &&
+    pass "assessment: a table (Markdown) and a plot per level" || fail "assessment outputs" "$(ls "$out2/plots")"
+sed 's/^name: test sweep$/name: test sweep\nassessment: {levels: [0.5 mm\/s, 5 mm\/s]}/' "$tmp/sweep.yaml" >"$tmp/levels.yaml"
+$PL "$tmp/levels.yaml" -o "$out2" -j 2 2>/dev/null
+head -1 "$out2/assessment.tsv" | grep -q "beyond_0.5_mm_s_m	beyond_5_mm_s_m$" &&
+    pass "assessment.levels from the sweep file replace the defaults" || fail "assessment.levels" "$(head -1 "$out2/assessment.tsv")"
+printf 'base: %s/cases/reference.yaml\nsweep: {track.support.k: [50 MN/m]}\nassessment: {levels: [1 mm]}\n' "$(pwd)" >"$tmp/badlev.yaml"
+expect "assessment.levels: a wrong unit is refused" 3 "assessment.levels.0: wrong dimension" \
+    $PL "$tmp/badlev.yaml" -o "$tmp/badlev"
+[ ! -e "$tmp/badlev/runs" ] && pass "assessment.levels are checked before any run" ||
+    fail "criteria checked first" "runs were made"
