@@ -181,10 +181,14 @@ static int plot_beyond(const pl_sweep *s, const pl_criteria *c, const double *be
         fclose(d);
         if (!(f = fopen(gp, "w")))
             return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
-        snprintf(ttl, sizeof ttl, "%s: PPV below %g mm/s beyond this distance%s", title,
-                 c->levels[k], left_out ? "\\n(runs still above it at the model's edge not shown)"
-                                        : "");
-        safe_text(ttl);
+        {
+            char t1[256];
+            snprintf(t1, sizeof t1, "%s", title);
+            safe_text(t1);
+            snprintf(ttl, sizeof ttl, "%s: PPV below %g mm/s beyond this distance%s", t1,
+                     c->levels[k],
+                     left_out ? "\\n(runs still above it at the model's edge not shown)" : "");
+        }
         fprintf(f, "set title \"%s\"\nset xlabel \"%s [%s]\"\n"
                 "set ylabel \"distance from the track centreline [m]\"\nset key outside right\n"
                 "set grid\nset yrange [0:%s]\nset xrange [%.17g:%.17g]\n%s"

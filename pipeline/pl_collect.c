@@ -600,6 +600,171 @@ static int plot_force(const pl_sweep *s, const pl_results *res, const char *pdir
     return run_gnuplot(gp, e);
 }
 
+/* y of run r for the "versus a swept path" plots. */
+typedef double (*y_of_run)(const pl_results *res, size_t r);
+static double y_force(const pl_results *res, size_t r) { return res->peak_force[r] / 1e3; }
+static double y_disp(const pl_results *res, size_t r) { return res->peak_disp[r] * 1e3; }
+static double y_ppv0(const pl_results *res, size_t r) { return res->ppv[r * res->n_rec]; }
+
+/* A short name of a path: its last two components. */
+static const char *short_path(const char *path)
+{
+    const char *p = path + strlen(path);
+    int dots = 0;
+    while (p > path && !(p[-1] == '.' && ++dots == 2))
+        p--;
+    return p;
+}
+
+/*
+ * A quantity against swept path A: one plot per value of the regression's
+ * x (a panel), one line per combination of the other swept paths.
+ */
+static int plot_vs_axis(const pl_sweep *s, const pl_results *res, size_t A, y_of_run y,
+                        const char *qname, const char *ylabel, const char *pdir,
+                        const char *title, rv_err *e)
+{
+    const pl_axis *ax = &s->axes[A];
+    size_t np = (s->x_axis >= 0 && (size_t)s->x_axis != A) ? s->axes[s->x_axis].n : 1;
+    size_t panel, r, a;
+    int rc = RV_OK;
+    for (panel = 0; panel < np && rc == RV_OK; panel++) {
+        char base[4200], data[4300], gp[4300], ttl[1024], lab[256], flab[256];
+        FILE *d, *f;
+        size_t n_lines = 0, line, *key = malloc(s->n_runs * sizeof *key);
+        size_t *first = malloc(s->n_runs * sizeof *first);
+        if (!key || !first) {
+            free(key);
+            free(first);
+            return rv_fail(e, RV_EIO, "out of memory");
+        }
+        lab[0] = '\0';
+        if (np > 1)
+            snprintf(lab, sizeof lab, "%s=%s", short_path(s->axes[s->x_axis].path),
+                     s->axes[s->x_axis].label[panel]);
+        file_label(lab, flab, sizeof flab);
+        snprintf(base, sizeof base, "%s/%s_vs_%s%s%s", pdir, qname, short_path(ax->path),
+                 *flab ? "_" : "", flab);
+        /* A line is a combination of the paths other than A and the panel's. */
+        for (r = 0; r < s->n_runs; r++) {
+            size_t k = 0, l;
+            if (np > 1 && pl_sweep_index(s, r, (size_t)s->x_axis) != panel) {
+                key[r] = (size_t)-1;
+                continue;
+            }
+            for (a = 0; a < s->n_axes; a++)
+                if (a != A && (np == 1 || a != (size_t)s->x_axis))
+                    k = k * s->axes[a].n + pl_sweep_index(s, r, a);
+            for (l = 0; l < n_lines && key[first[l]] != k; l++)
+                ;
+            if (l == n_lines)
+                first[n_lines++] = r;
+            key[r] = k;
+        }
+        snprintf(data, sizeof data, "%s.dat", base);
+        snprintf(gp, sizeof gp, "%s.gp", base);
+        if (!(d = fopen(data, "w"))) {
+            free(key);
+            free(first);
+            return rv_fail(e, RV_EIO, "%s: cannot write: %s", data, strerror(errno));
+        }
+        for (line = 0; line < n_lines; line++) {
+            for (r = 0; r < s->n_runs; r++)
+                if (key[r] == key[first[line]])
+                    fprintf(d, "%.17g %.17g\n", ax->si[pl_sweep_index(s, r, A)], y(res, r));
+            fputs("\n\n", d);
+        }
+        fclose(d);
+        if (!(f = fopen(gp, "w"))) {
+            free(key);
+            free(first);
+            return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
+        }
+        {
+            char t1[256], t2[512];
+            snprintf(t1, sizeof t1, "%s", title);
+            snprintf(t2, sizeof t2, "%s%s%s", ylabel, *lab ? ", " : "", lab);
+            safe(t1);
+            safe(t2);
+            snprintf(ttl, sizeof ttl, "%s\\n%s", t1, t2);
+        }
+        {
+            int kmh = rv_dim_equal(ax->dim, RV_DIM_SPEED), mm = rv_dim_equal(ax->dim, RV_DIM_LENGTH);
+            fprintf(f, "set title \"%s\"\nset xlabel \"%s [%s]\"\nset ylabel \"%s\"\n"
+                    "set key outside right\nset grid\nset xtics (", ttl, ax->path,
+                    kmh ? "km/h" : mm ? "mm" : "SI", ylabel);
+            for (a = 0; a < ax->n; a++)
+                fprintf(f, "%s\"%s\" %.17g", a ? ", " : "", ax->label[a], ax->si[a]);
+            fprintf(f, ")\ndo for [term in \"pngcairo svg\"] {\n"
+                    "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
+                    "set output \"%s.svg\" } "
+                    "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n  plot ",
+                    base, base);
+        }
+        for (line = 0; line < n_lines; line++) {
+            char name[1024];
+            size_t used = 0;
+            name[0] = '\0';
+            for (a = 0; a < s->n_axes && used < sizeof name; a++)
+                if (a != A && (np == 1 || a != (size_t)s->x_axis))
+                    used += (size_t)snprintf(name + used, sizeof name - used, "%s%s=%s",
+                                             used ? ", " : "", short_path(s->axes[a].path),
+                                             s->axes[a].label[pl_sweep_index(s, first[line], a)]);
+            safe(name);
+            fprintf(f, "%s\"%s\" index %zu with linespoints pt 7 lc %zu title \"%s\"",
+                    line ? ", \\\n    " : "", data, line, line + 1, *name ? name : "runs");
+        }
+        fputs("\n}\n", f);
+        fclose(f);
+        free(key);
+        free(first);
+        rc = run_gnuplot(gp, e);
+    }
+    return rc;
+}
+
+/* Velocity histories at the receivers of run r (from its velocity.tsv). */
+static int plot_history(const pl_sweep *s, const pl_results *res, const char *dir,
+                        size_t r, const char *pdir, const char *title, rv_err *e)
+{
+    char rd[4096], vel[4200], gp[4300], base[4200], ttl[1024], vals[512];
+    FILE *f;
+    size_t j, a, used = 0;
+    pl_run_dir(dir, r, rd, sizeof rd);
+    snprintf(vel, sizeof vel, "%s/velocity.tsv", rd);
+    snprintf(base, sizeof base, "%s/velocity_run%04zu", pdir, r + 1);
+    snprintf(gp, sizeof gp, "%s.gp", base);
+    vals[0] = '\0';
+    for (a = 0; a < s->n_axes && used < sizeof vals; a++)
+        used += (size_t)snprintf(vals + used, sizeof vals - used, "%s%s=%s", a ? ", " : "",
+                                 short_path(s->axes[a].path),
+                                 s->axes[a].label[pl_sweep_index(s, r, a)]);
+    if (!(f = fopen(gp, "w")))
+        return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
+    {
+        char t1[256];
+        snprintf(t1, sizeof t1, "%s", title);
+        safe(t1);
+        safe(vals);
+        /* Two lines: gnuplot reads \n in a double-quoted string. */
+        snprintf(ttl, sizeof ttl, "%s, run %zu: vertical velocity at the receivers\\n%s", t1,
+                 r + 1, vals);
+    }
+    fprintf(f, "set title \"%s\"\nset xlabel \"time [s]\"\nset ylabel \"vertical velocity "
+            "(down +) [mm/s]\"\nset key outside right\nset grid\n"
+            "do for [term in \"pngcairo svg\"] {\n"
+            "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
+            "set output \"%s.svg\" } "
+            "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n  plot ",
+            ttl, base, base);
+    for (j = 0; j < res->n_rec; j++)
+        fprintf(f, "%s\"%s\" using 1:($%zu*1000) every ::1 with lines lw 1.5 title \"%g m\"",
+                j ? ", \\\n    " : "", vel, 2 + 2 * j, res->rec[j]);
+    fputs("\n}\n", f);
+    fclose(f);
+    return run_gnuplot(gp, e);
+}
+
 /* Remove the previous plots (a changed sweep must not leave stale ones). */
 static void clear_plots(const char *pdir)
 {
@@ -694,6 +859,39 @@ int pl_write_outputs(const pl_sweep *s, const pl_results *res, const char *dir,
         rc = plot_force(s, res, pdir, title, e);
     if (rc == RV_OK && res->n_rec > 0)
         rc = plot_ppv_vs_distance(s, res, pdir, title, e);
+    /* Force, displacement and PPV against every other numeric swept path. */
+    {
+        size_t a;
+        for (a = 0; a < s->n_axes && rc == RV_OK; a++) {
+            char pl[128];
+            if (!s->axes[a].numeric || (int)a == s->x_axis)
+                continue;
+            rc = plot_vs_axis(s, res, a, y_force, "force",
+                              "peak support force per rail seat [kN]", pdir, title, e);
+            if (rc == RV_OK)
+                rc = plot_vs_axis(s, res, a, y_disp, "displacement",
+                                  "peak sleeper displacement [mm]", pdir, title, e);
+            snprintf(pl, sizeof pl, "PPV at %g m [mm/s]", res->n_rec ? res->rec[0] : 0.0);
+            if (rc == RV_OK && res->n_rec > 0)
+                rc = plot_vs_axis(s, res, a, y_ppv0, "ppv", pl, pdir, title, e);
+        }
+    }
+    /* Velocity histories: the first run and the one with the largest PPV. */
+    if (rc == RV_OK && res->n_rec > 0) {
+        size_t r, best = (size_t)-1, first = (size_t)-1;
+        for (r = 0; r < s->n_runs; r++) {
+            if (st[r].state == PL_RUN_FAILED)
+                continue;
+            if (first == (size_t)-1)
+                first = r;
+            if (best == (size_t)-1 || res->ppv[r * res->n_rec] > res->ppv[best * res->n_rec])
+                best = r;
+        }
+        if (first != (size_t)-1)
+            rc = plot_history(s, res, dir, first, pdir, title, e);
+        if (rc == RV_OK && best != (size_t)-1 && best != first)
+            rc = plot_history(s, res, dir, best, pdir, title, e);
+    }
     if (rc == RV_OK && res->n_rec > 0)
         rc = pl_assess_write(s, res, dir, st, title, e);
     free(fits);

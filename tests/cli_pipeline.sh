@@ -77,7 +77,11 @@ ok=1
 for f in ppv_vs_k_3m ppv_vs_k_6m force_vs_k ppv_vs_distance; do
     for x in png svg; do [ -s "$out1/plots/$f.$x" ] || ok=0; done
 done
-[ $ok -eq 1 ] && pass "plots: PNG and SVG of PPV vs k per distance, force vs k, PPV vs distance" ||
+for f in force_vs_unsupported.count_support.k_50_MN_m displacement_vs_unsupported.count_support.k_200_MN_m \
+         ppv_vs_unsupported.count_support.k_50_MN_m velocity_run0001; do
+    for x in png svg; do [ -s "$out1/plots/$f.$x" ] || ok=0; done
+done
+[ $ok -eq 1 ] && pass "plots: PNG and SVG of PPV vs k per distance, force, displacement and PPV vs the other swept paths, velocity histories, PPV vs distance" ||
     fail "plots" "$(ls "$out1/plots")"
 # determinism across -j
 out2="$tmp/out2"
