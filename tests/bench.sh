@@ -23,3 +23,8 @@ median=$(for i in 1 2 3 4 5; do cut -d' ' -f1 "$tmp/g$i"; done | sort -g | sed -
 mem=$(for i in 1 2 3 4 5; do cut -d' ' -f2 "$tmp/g$i"; done | sort -g | sed -n 3p)
 echo "ground2d reference run: median $median s wall of 5 runs, peak memory $mem KiB"
 echo "  last run: $(sed 's/^ground2d: //' "$tmp/gs5")"
+
+# The whole reference sweep with -j 2 (fresh folder: no reuse).
+rm -rf "$tmp/sweep"
+/usr/bin/time -f "%e %M" -o "$tmp/sw" "$BIN/pipeline" cases/seed-sweep.yaml -o "$tmp/sweep" -j 2 2>/dev/null
+echo "seed sweep (72 runs, -j 2): $(cut -d' ' -f1 "$tmp/sw") s wall, pipeline process peak memory $(cut -d' ' -f2 "$tmp/sw") KiB"

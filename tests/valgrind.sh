@@ -43,3 +43,17 @@ printf 'garbage\n' >"$tmp/g.tsv"
 checkg "ground2d bad record" 3 cases/reference.yaml --load "$tmp/g.tsv"
 head -c 300 "$tmp/load.tsv" >"$tmp/cut.tsv"
 checkg "ground2d truncated record" 3 cases/reference.yaml --load "$tmp/cut.tsv"
+
+# pipeline under memcheck (the stages it spawns run natively)
+checkp() { n_=$1; c_=$2; shift 2; expect "valgrind: $n_" "$c_" "" $VG "$BIN/pipeline" "$@"; }
+printf 'group\tx\ty\na\t50\t1\na\t100\t2.1\na\t150\t2.9\na\t200\t4.2\n' >"$tmp/fit.tsv"
+checkp "pipeline fit" 0 fit "$tmp/fit.tsv"
+cat >"$tmp/sw.yaml" <<YAML
+base: $(pwd)/cases/reference.yaml
+sweep: {track.support.k: [50 MN/m, 200 MN/m]}
+solver: {approach: 1 m, run_out: 0 m}
+ground: {receivers: [3 m, 6 m], width: 12 m, depth: 12 m, mesh: {max_frequency: 10 Hz}}
+YAML
+checkp "pipeline sweep with tables, plots and assessment" 0 "$tmp/sw.yaml" -o "$tmp/sw" -j 2
+checkp "pipeline merge" 0 merge "$tmp/sw"
+checkp "pipeline --emit-jobs" 0 --emit-jobs "$tmp/sw.yaml" -o "$tmp/sw2"
