@@ -189,7 +189,7 @@ static int plot_beyond(const pl_sweep *s, const pl_criteria *c, const double *be
                      c->levels[k],
                      left_out ? "\\n(runs still above it at the model's edge not shown)" : "");
         }
-        fprintf(f, "set title \"%s\"\nset xlabel \"%s [%s]\"\n"
+        fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"%s [%s]\"\n"
                 "set ylabel \"distance from the track centreline [m]\"\nset key outside right\n"
                 "set grid\nset yrange [0:%s]\nset xrange [%.17g:%.17g]\n%s"
                 "do for [term in \"pngcairo svg\"] {\n"

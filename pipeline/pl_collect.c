@@ -481,7 +481,7 @@ static int plot_ppv_vs_k(const pl_sweep *s, const pl_results *res,
             snprintf(ttl, sizeof ttl, "%s: PPV at %g m%s%s", title, res->rec[j],
                      *pname ? ", " : "", pname);
             safe(ttl);
-            fprintf(f, "set title \"%s\"\nset xlabel \"support stiffness k [%s]\"\n"
+            fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"support stiffness k [%s]\"\n"
                     "set ylabel \"PPV [mm/s]\"\nset key outside right\nset grid\n",
                     ttl, x_unit(s));
             fprintf(f, "do for [term in \"pngcairo svg\"] {\n"
@@ -546,7 +546,7 @@ static int plot_ppv_vs_distance(const pl_sweep *s, const pl_results *res,
         return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
     snprintf(ttl, sizeof ttl, "%s: PPV with distance (%zu runs)", title, s->n_runs);
     safe(ttl);
-    fprintf(f, "set title \"%s\"\nset xlabel \"distance from the track centreline [m]\"\n"
+    fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"distance from the track centreline [m]\"\n"
             "set ylabel \"PPV [mm/s]\"\nset logscale y\nset grid\nunset key\n"
             "do for [term in \"pngcairo svg\"] {\n"
             "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
@@ -558,46 +558,86 @@ static int plot_ppv_vs_distance(const pl_sweep *s, const pl_results *res,
     return run_gnuplot(gp, e);
 }
 
-/* Peak adjacent support force against stiffness, per condition. */
+static const char *short_path(const char *path);
+
+/*
+ * Peak adjacent support force or sleeper displacement against stiffness:
+ * panels and series as for PPV (a plot per combination of the grouping
+ * paths after the first, a series per value of the first).
+ */
 static int plot_force(const pl_sweep *s, const pl_results *res, const char *pdir,
                       const char *title, rv_err *e)
 {
-    char data[4200], gp[4200], ttl[512];
-    FILE *d, *f;
-    size_t ng = n_groups(s), g, r;
-    snprintf(data, sizeof data, "%s/force_vs_k.dat", pdir);
-    snprintf(gp, sizeof gp, "%s/force_vs_k.gp", pdir);
-    if (!(d = fopen(data, "w")))
-        return rv_fail(e, RV_EIO, "%s: cannot write: %s", data, strerror(errno));
-    for (g = 0; g < ng; g++) {
-        for (r = 0; r < s->n_runs; r++)
-            if (group_of(s, r) == g)
-                fprintf(d, "%.17g %.17g %.17g\n", x_of(s, r), res->peak_force[r] / 1e3,
-                        res->peak_disp[r] * 1e3);
-        fputs("\n\n", d);
+    static const struct {
+        const char *name, *what, *ylabel;
+    } q[2] = {{"force_vs_k", "peak support force of the sleeper next to the voids",
+               "peak support force per rail seat [kN]"},
+              {"displacement_vs_k", "peak displacement of the unsupported sleepers",
+               "peak sleeper displacement [mm]"}};
+    size_t ng = n_groups(s), r, panel, series;
+    size_t n_series = s->n_group_by ? s->axes[s->group_by[0]].n : 1;
+    size_t n_panels = ng / n_series;
+    int k, rc = RV_OK;
+    (void)res;
+    for (k = 0; k < 2 && rc == RV_OK; k++) {
+        for (panel = 0; panel < n_panels && rc == RV_OK; panel++) {
+            char base[4200], data[4300], gp[4300], ttl[1536], pname[1024], flab[1024];
+            char t1[256], t2[1100];
+            FILE *d, *f;
+            pname[0] = '\0';
+            if (n_panels > 1) {
+                char full[1024], *comma;
+                group_name(s, panel, 0, full, sizeof full);
+                comma = strstr(full, ", ");
+                snprintf(pname, sizeof pname, "%s", comma ? comma + 2 : full);
+            }
+            file_label(pname, flab, sizeof flab);
+            snprintf(base, sizeof base, "%s/%s%s%s", pdir, q[k].name, *flab ? "_" : "", flab);
+            snprintf(data, sizeof data, "%s.dat", base);
+            snprintf(gp, sizeof gp, "%s.gp", base);
+            if (!(d = fopen(data, "w")))
+                return rv_fail(e, RV_EIO, "%s: cannot write: %s", data, strerror(errno));
+            for (series = 0; series < n_series; series++) {
+                size_t g = series * n_panels + panel;
+                for (r = 0; r < s->n_runs; r++)
+                    if (group_of(s, r) == g)
+                        fprintf(d, "%.17g %.17g\n", x_of(s, r),
+                                k == 0 ? res->peak_force[r] / 1e3 : res->peak_disp[r] * 1e3);
+                fputs("\n\n", d);
+            }
+            fclose(d);
+            if (!(f = fopen(gp, "w")))
+                return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
+            snprintf(t1, sizeof t1, "%s", title);
+            snprintf(t2, sizeof t2, "%s%s%s", q[k].what, *pname ? ", " : "", pname);
+            safe(t1);
+            safe(t2);
+            snprintf(ttl, sizeof ttl, "%s\\n%s", t1, t2);
+            fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"support stiffness k [%s]\"\n"
+                    "set ylabel \"%s\"\nset key outside right\nset grid\n"
+                    "do for [term in \"pngcairo svg\"] {\n"
+                    "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
+                    "set output \"%s.svg\" } "
+                    "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n"
+                    "  plot ", ttl, x_unit(s), q[k].ylabel, base, base);
+            for (series = 0; series < n_series; series++) {
+                char name[1024];
+                if (s->n_group_by) {
+                    const pl_axis *ax = &s->axes[s->group_by[0]];
+                    snprintf(name, sizeof name, "%s=%s", short_path(ax->path), ax->label[series]);
+                } else {
+                    snprintf(name, sizeof name, "runs");
+                }
+                safe(name);
+                fprintf(f, "%s\"%s\" index %zu with linespoints pt 7 lc %zu title \"%s\"",
+                        series ? ", \\\n    " : "", data, series, series + 1, name);
+            }
+            fputs("\n}\n", f);
+            fclose(f);
+            rc = run_gnuplot(gp, e);
+        }
     }
-    fclose(d);
-    if (!(f = fopen(gp, "w")))
-        return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
-    snprintf(ttl, sizeof ttl, "%s: peak support force of the sleeper next to the voids", title);
-    safe(ttl);
-    fprintf(f, "set title \"%s\"\nset xlabel \"support stiffness k [%s]\"\n"
-            "set ylabel \"peak support force per rail seat [kN]\"\nset key outside right\n"
-            "set grid\ndo for [term in \"pngcairo svg\"] {\n"
-            "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
-            "set output \"%s/force_vs_k.svg\" } "
-            "else { set terminal pngcairo size 900,560; set output \"%s/force_vs_k.png\" }\n"
-            "  plot ", ttl, x_unit(s), pdir, pdir);
-    for (g = 0; g < ng; g++) {
-        char name[1024];
-        group_name(s, g, 0, name, sizeof name);
-        safe(name);
-        fprintf(f, "%s\"%s\" index %zu using 1:2 with linespoints pt 7 lc %zu title \"%s\"",
-                g ? ", \\\n    " : "", data, g, g + 1, *name ? name : "runs");
-    }
-    fputs("\n}\n", f);
-    fclose(f);
-    return run_gnuplot(gp, e);
+    return rc;
 }
 
 /* y of run r for the "versus a swept path" plots. */
@@ -690,7 +730,7 @@ static int plot_vs_axis(const pl_sweep *s, const pl_results *res, size_t A, y_of
         }
         {
             int kmh = rv_dim_equal(ax->dim, RV_DIM_SPEED), mm = rv_dim_equal(ax->dim, RV_DIM_LENGTH);
-            fprintf(f, "set title \"%s\"\nset xlabel \"%s [%s]\"\nset ylabel \"%s\"\n"
+            fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"%s [%s]\"\nset ylabel \"%s\"\n"
                     "set key outside right\nset grid\nset xtics (", ttl, ax->path,
                     kmh ? "km/h" : mm ? "mm" : "SI", ylabel);
             for (a = 0; a < ax->n; a++)
@@ -750,7 +790,7 @@ static int plot_history(const pl_sweep *s, const pl_results *res, const char *di
         snprintf(ttl, sizeof ttl, "%s, run %zu: vertical velocity at the receivers\\n%s", t1,
                  r + 1, vals);
     }
-    fprintf(f, "set title \"%s\"\nset xlabel \"time [s]\"\nset ylabel \"vertical velocity "
+    fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"time [s]\"\nset ylabel \"vertical velocity "
             "(down +) [mm/s]\"\nset key outside right\nset grid\n"
             "do for [term in \"pngcairo svg\"] {\n"
             "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "

@@ -74,7 +74,7 @@ grep -q "^## unsupported.count=1, 6 m" "$out1/regression.md" && grep -q "PPV = "
     pass "regression.md: readable equations per condition and distance" ||
     fail "regression.md" "$(head -20 "$out1/regression.md")"
 ok=1
-for f in ppv_vs_k_3m ppv_vs_k_6m force_vs_k ppv_vs_distance; do
+for f in ppv_vs_k_3m ppv_vs_k_6m force_vs_k ppv_vs_distance displacement_vs_k; do
     for x in png svg; do [ -s "$out1/plots/$f.$x" ] || ok=0; done
 done
 for f in force_vs_unsupported.count_support.k_50_MN_m displacement_vs_unsupported.count_support.k_200_MN_m \
