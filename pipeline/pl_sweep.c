@@ -23,6 +23,7 @@ void pl_sweep_free(pl_sweep *s)
     }
     rv_tree_free(&s->base);
     rv_tree_free(&s->spec);
+    free(s->row_index);
     memset(s, 0, sizeof *s);
 }
 
@@ -66,7 +67,7 @@ static int read_axis(const rv_node *list, const char *path, pl_axis *ax, rv_err 
         return rv_fail(e, RV_EINPUT, "%s: sweep.%s: expected a list of values, e.g. "
                        "[50 MN/m, 100 MN/m]", rv_node_where(list, where, sizeof where),
                        path);
-    ax->n = list->n;
+    ax->n = ax->n_product = list->n;
     ax->flow = calloc(ax->n, sizeof *ax->flow);
     ax->label = calloc(ax->n, sizeof *ax->label);
     ax->si = malloc(ax->n * sizeof *ax->si);
@@ -121,6 +122,13 @@ static int resolve_base(const char *path, rv_tree *sw, rv_tree **out, rv_err *e)
         return rc;
     rv_tree_remove(*out, "base");
     return RV_OK;
+}
+
+/* The case of a run leaves out the sweep file's own sections. */
+static void remove_sweep_sections(rv_tree *t)
+{
+    rv_tree_remove(t, "sweep");
+    rv_tree_remove(t, "rows");
 }
 
 /* A copy of a tree (for the case without its sweep section). */
@@ -180,6 +188,8 @@ static int read_regression(const rv_tree *sw, pl_sweep *s, rv_err *e)
     return RV_OK;
 }
 
+static int read_rows(const rv_tree *sw, pl_sweep *s, rv_err *e);
+
 int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
                   pl_sweep *s, rv_err *e)
 {
@@ -204,6 +214,9 @@ int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
         s->n_axes = i + 1;
         s->n_runs *= s->axes[i].n;
     }
+    s->n_product = s->n_runs;
+    if (rc == RV_OK)
+        rc = read_rows(sw, s, e);
     if (rc == RV_OK && s->n_runs > 100000)
         rc = rv_fail(e, RV_EINPUT, "%s: the sweep has %zu runs; at most 100000", path,
                      s->n_runs);
@@ -212,7 +225,7 @@ int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
     if (rc == RV_OK)
         rc = resolve_base(path, sw, &s->spec, e);
     if (rc == RV_OK && (rc = tree_copy(s->spec, &s->base, e)) == RV_OK)
-        rv_tree_remove(s->base, "sweep");
+        remove_sweep_sections(s->base);
     rv_tree_free(&sw);
     if (rc)
         pl_sweep_free(s);
@@ -222,9 +235,99 @@ int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
 size_t pl_sweep_index(const pl_sweep *s, size_t r, size_t a)
 {
     size_t stride = 1, k;
+    if (r >= s->n_product)
+        return s->row_index[(r - s->n_product) * s->n_axes + a];
     for (k = s->n_axes; k-- > a + 1;)
-        stride *= s->axes[k].n;
-    return (r / stride) % s->axes[a].n;
+        stride *= s->axes[k].n_product;
+    return (r / stride) % s->axes[a].n_product;
+}
+
+/* Add a value to an axis (a row's), or find it among its values. */
+static int axis_value(pl_axis *ax, const rv_node *v, size_t *idx, rv_err *e)
+{
+    char buf[4096], where[512], why[256];
+    size_t i;
+    const rv_key *k = find_key(ax->path);
+    if (rv_node_flow(v, buf, sizeof buf) != 0)
+        return rv_fail(e, RV_EINPUT, "rows: a value of %s is too long", ax->path);
+    for (i = 0; i < ax->n; i++)
+        if (strcmp(ax->flow[i], buf) == 0) {
+            *idx = i;
+            return RV_OK;
+        }
+    {
+        char **nf = realloc(ax->flow, (ax->n + 1) * sizeof *nf), **nl;
+        double *ns;
+        if (!nf)
+            return rv_fail(e, RV_EIO, "out of memory");
+        ax->flow = nf;
+        nl = realloc(ax->label, (ax->n + 1) * sizeof *nl);
+        if (!nl)
+            return rv_fail(e, RV_EIO, "out of memory");
+        ax->label = nl;
+        ns = realloc(ax->si, (ax->n + 1) * sizeof *ns);
+        if (!ns)
+            return rv_fail(e, RV_EIO, "out of memory");
+        ax->si = ns;
+    }
+    ax->flow[ax->n] = strdup(buf);
+    ax->label[ax->n] = strdup(v->kind == RV_NODE_SCALAR ? v->text : buf);
+    ax->si[ax->n] = NAN;
+    if (!ax->flow[ax->n] || !ax->label[ax->n])
+        return rv_fail(e, RV_EIO, "out of memory");
+    if (ax->numeric && k && (v->kind != RV_NODE_SCALAR ||
+        rv_quantity_parse(v->text, k->kind == RV_KEY_INT ? RV_DIM_NONE : k->dim,
+                          &ax->si[ax->n], why, sizeof why, NULL) != 0)) {
+        ax->n++;
+        return rv_fail(e, RV_EINPUT, "%s: rows: %s: %s", rv_node_where(v, where, sizeof where),
+                       ax->path, v->kind == RV_NODE_SCALAR ? why : "expected a value");
+    }
+    *idx = ax->n++;
+    return RV_OK;
+}
+
+/* `rows`: further runs, each giving every swept path a value. */
+static int read_rows(const rv_tree *sw, pl_sweep *s, rv_err *e)
+{
+    const rv_node *rows = rv_tree_get(sw, "rows");
+    char where[512];
+    size_t i, a;
+    if (!rows)
+        return RV_OK;
+    if (rows->kind != RV_NODE_SEQ)
+        return rv_fail(e, RV_EINPUT, "%s: rows: expected a list of mappings, e.g. "
+                       "[{track.support.k: 75 MN/m, track.unsupported.count: 2}]",
+                       rv_node_where(rows, where, sizeof where));
+    s->row_index = calloc(rows->n * s->n_axes + 1, sizeof *s->row_index);
+    if (!s->row_index)
+        return rv_fail(e, RV_EIO, "out of memory");
+    for (i = 0; i < rows->n; i++) {
+        const rv_node *row = rows->items[i];
+        if (row->kind != RV_NODE_MAP)
+            return rv_fail(e, RV_EINPUT, "%s: rows.%zu: expected a mapping of the swept "
+                           "paths to values", rv_node_where(row, where, sizeof where), i);
+        for (a = 0; a < row->n; a++) {
+            size_t k;
+            for (k = 0; k < s->n_axes && strcmp(s->axes[k].path, row->keys[a]) != 0; k++)
+                ;
+            if (k == s->n_axes)
+                return rv_fail(e, RV_EINPUT, "%s: rows.%zu: \"%s\" is not a swept path "
+                               "(a row sets the paths of the sweep section)",
+                               rv_node_where(row->items[a], where, sizeof where), i,
+                               row->keys[a]);
+        }
+        for (a = 0; a < s->n_axes; a++) {
+            long at = rv_node_find(row, s->axes[a].path);
+            int rc;
+            if (at < 0)
+                return rv_fail(e, RV_EINPUT, "%s: rows.%zu: missing a value for %s",
+                               rv_node_where(row, where, sizeof where), i, s->axes[a].path);
+            if ((rc = axis_value(&s->axes[a], row->items[at], &s->row_index[i * s->n_axes + a], e)))
+                return rc;
+        }
+    }
+    s->n_runs += rows->n;
+    return RV_OK;
 }
 
 int pl_sweep_case(const pl_sweep *s, size_t r, char **out, rv_err *e)

@@ -2,7 +2,8 @@
  * pl_sweep — a sweep file: a case (optionally on top of `base: OTHER.yaml`,
  * relative to the sweep file) with a `sweep` section mapping case paths to
  * lists of values, whose cartesian product gives the runs (the first path
- * varies slowest), and a `regression` section (x, default
+ * varies slowest), optional `rows` (a list of further runs, each a mapping
+ * that gives every swept path a value), and a `regression` section (x, default
  * track.support.k; group_by, default every other swept path).
  */
 #ifndef PL_SWEEP_H
@@ -15,7 +16,8 @@
 
 typedef struct pl_axis {
     char path[256];
-    size_t n;
+    size_t n;          /* values: the list's, then those only rows use */
+    size_t n_product;  /* the list's, which the product combines */
     char **flow;       /* each value as flow YAML (for --set) */
     char **label;      /* as written, for tables and legends */
     double *si;        /* SI value, NaN when not a number */
@@ -29,7 +31,9 @@ typedef struct pl_sweep {
                           (what DIR/sweep.yaml holds) */
     size_t n_axes;
     pl_axis axes[PL_MAX_PATHS];
-    size_t n_runs;
+    size_t n_runs;     /* the product's runs, then the rows */
+    size_t n_product;
+    size_t *row_index; /* rows × axes: value index of each row */
     int x_axis;        /* axis of regression.x, or -1 */
     int group_by[PL_MAX_PATHS];
     size_t n_group_by;

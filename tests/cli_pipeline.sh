@@ -170,3 +170,18 @@ expect "assessment.levels: a wrong unit is refused" 3 "assessment.levels.0: wron
     $PL "$tmp/badlev.yaml" -o "$tmp/badlev"
 [ ! -e "$tmp/badlev/runs" ] && pass "assessment.levels are checked before any run" ||
     fail "criteria checked first" "runs were made"
+
+# --- explicit rows after the product
+sed 's/^name: test sweep$/name: test sweep\nrows:\n  - {track.support.k: 100 MN\/m, track.unsupported.count: 2}\n  - {track.support.k: 50 MN\/m, track.unsupported.count: 1}/' \
+    "$tmp/sweep.yaml" >"$tmp/rows.yaml"
+if $PL "$tmp/rows.yaml" -o "$out2" -j 2 2>"$tmp/err"; then
+    [ "$(wc -l <"$out2/runs.tsv")" -eq 7 ] && [ "$(sed -n 6p "$out2/runs.tsv" | cut -f1-2)" = "100000000	2" ] &&
+        [ "$(sed -n 7p "$out2/runs.tsv" | cut -f3)" = "$(sed -n 3p "$out2/runs.tsv" | cut -f3)" ] &&
+        pass "rows: extra runs after the product; a row equal to a product run gives its numbers" ||
+        fail "rows" "$(cat "$out2/runs.tsv")"
+else
+    fail "pipeline with rows" "$(cat "$tmp/err")"
+fi
+printf 'base: %s/cases/reference.yaml\nsweep: {track.support.k: [50 MN/m]}\nrows: [{vehicle.speed: 100 km/h}]\n' "$(pwd)" >"$tmp/badrow.yaml"
+expect "rows: a path that is not swept is refused" 3 'rows.0: "vehicle.speed" is not a swept path' \
+    $PL "$tmp/badrow.yaml" -o "$tmp/badrow"

@@ -198,7 +198,7 @@ static const rv_key keys[] = {
         "gravitational acceleration", "—"),
 };
 
-static const char *const foreign[] = {"ground", "sweep", "regression", "base", "assessment"};
+static const char *const foreign[] = {"ground", "sweep", "rows", "regression", "base", "assessment"};
 
 static const rv_schema schema = {keys, sizeof keys / sizeof keys[0], foreign,
                                  sizeof foreign / sizeof foreign[0]};
