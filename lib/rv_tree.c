@@ -594,7 +594,24 @@ static size_t quote(const char *s, char *buf, size_t size)
         if (c == '"' || c == '\\') {
             PUT('\\');
             PUT((char)c);
-        } else if (c < 0x20) {
+        } else if (c == 0xC2 && (unsigned char)s[1] >= 0x80 && (unsigned char)s[1] <= 0x9F) {
+            /* C1 controls (and NEL, which YAML folds) as \u escapes */
+            char hex[8];
+            int k;
+            snprintf(hex, sizeof hex, "\\u%04x", (unsigned char)s[1]);
+            for (k = 0; hex[k]; k++)
+                PUT(hex[k]);
+            s++;
+        } else if (c == 0xE2 && (unsigned char)s[1] == 0x80 &&
+                   ((unsigned char)s[2] == 0xA8 || (unsigned char)s[2] == 0xA9)) {
+            /* line and paragraph separators, which YAML treats as breaks */
+            char hex[8];
+            int k;
+            snprintf(hex, sizeof hex, "\\u%04x", 0x2000 + ((unsigned char)s[2] - 0x80));
+            for (k = 0; hex[k]; k++)
+                PUT(hex[k]);
+            s += 2;
+        } else if (c < 0x20 || c == 0x7F) {
             char hex[8];
             int k;
             snprintf(hex, sizeof hex, "\\x%02x", c);

@@ -3,6 +3,8 @@
  * (SPEC §4).
  */
 #include <errno.h>
+#include <limits.h>
+#include <unistd.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -74,6 +76,18 @@ static int finish(const pl_sweep *s, const char *dir, const pl_run_status *st,
             first_code = st[r].exit_code;
     }
     sweep_title(s, title, sizeof title);
+    if (failed == s->n_runs) {
+        /* Nothing to tabulate: an earlier sweep's tables must not pass
+           for this one's. */
+        static const char *const stale[] = {"runs.tsv", "regression.tsv", "regression.md",
+                                            "assessment.tsv", "assessment.md"};
+        size_t i;
+        for (i = 0; i < sizeof stale / sizeof stale[0]; i++) {
+            char p[4200];
+            snprintf(p, sizeof p, "%s/%s", dir, stale[i]);
+            unlink(p);
+        }
+    }
     if (failed < s->n_runs)
         rc = pl_collect(s, dir, st, &res, e);
     if (rc == RV_OK && failed < s->n_runs)
@@ -124,8 +138,14 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode, rv
             rc = finish(&s, dir, st, e);
     } else if (rc == RV_OK && mode == 1) {
         rc = pl_prepare_all(&s, dir, NULL, e);
-        if (rc == RV_OK)
-            pl_emit_jobs(&s, dir, bindir, stdout);
+        if (rc == RV_OK) {
+            /* Absolute paths: the jobs run on other hosts and folders. */
+            char abs[4096];
+            if (!realpath(dir, abs))
+                rc = rv_fail(e, RV_EIO, "%s: %s", dir, strerror(errno));
+            else
+                pl_emit_jobs(&s, abs, bindir, stdout);
+        }
     } else if (rc == RV_OK) {
         pl_scan_runs(&s, dir, st);
         rc = finish(&s, dir, st, e);

@@ -56,7 +56,7 @@ double pl_din4150(int line, double f)
 {
     static const double v[3][4] = {{20, 20, 40, 50}, {5, 5, 15, 20}, {3, 3, 8, 10}};
     const double *t = v[line - 1];
-    if (f < 10.0)
+    if (!(f >= 10.0))   /* below 10 Hz, or unknown: the strictest value */
         return t[0];
     if (f < 50.0)
         return t[1] + (t[2] - t[1]) * (f - 10.0) / 40.0;
@@ -101,10 +101,18 @@ static int read_surface(const char *dir, size_t r, double **x, double **p, size_
         if (sscanf(line, "%lf\t%lf", &a, &b) != 2)
             break;
         if (*n == cap) {
+            double *nx, *np;
             cap = cap ? 2 * cap : 256;
-            *x = realloc(*x, cap * sizeof **x);
-            *p = realloc(*p, cap * sizeof **p);
-            if (!*x || !*p) {
+            nx = realloc(*x, cap * sizeof **x);
+            if (nx)
+                *x = nx;
+            np = nx ? realloc(*p, cap * sizeof **p) : NULL;
+            if (np)
+                *p = np;
+            if (!nx || !np) {
+                free(*x);
+                free(*p);
+                *x = *p = NULL;
                 fclose(f);
                 return rv_fail(e, RV_EIO, "out of memory");
             }
@@ -122,6 +130,14 @@ static void put(FILE *f, double v)
     char buf[RV_FMT_NUM];
     fputc('\t', f);
     fputs(isnan(v) ? "NA" : rv_fmt_num(v, buf), f);
+}
+
+/* The name of a plots-folder file as its gnuplot script (run from that
+   folder) refers to it. */
+static const char *bname(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    return slash ? slash + 1 : path;
 }
 
 /* gnuplot-safe text (no quotes or backslashes). */
@@ -200,7 +216,7 @@ static int plot_beyond(const pl_sweep *s, const pl_criteria *c, const double *be
                 xmin - 0.05 * (xmax - xmin + 1.0), xmax + 0.05 * (xmax - xmin + 1.0),
                 shown ? "" : "set label 1 \"PPV is above this level at the model's edge "
                              "in every run\" at graph 0.5, graph 0.5 center\n",
-                base, base);
+                bname(base), bname(base));
         if (!shown)
             fputs("1/0 notitle", f);
         for (series = 0; series < n_series && shown; series++) {
@@ -209,25 +225,12 @@ static int plot_beyond(const pl_sweep *s, const pl_criteria *c, const double *be
                      sg ? sg->label[series] : "");
             safe_text(name);
             fprintf(f, "%s\"%s\" index %zu with points pt 7 ps 1.2 lc %zu title \"%s\"",
-                    series ? ", \\\n    " : "", data, series, series + 1, name);
+                    series ? ", \\\n    " : "", bname(data), series, series + 1, name);
         }
         /* With no point at all, an empty frame (ranges set above). */
         fputs("\n}\n", f);
         fclose(f);
-        {
-            char *argv[] = {(char *)"gnuplot", gp, NULL};
-            extern char **environ;
-            pid_t pid;
-            int status;
-            posix_spawn_file_actions_t fa;
-            posix_spawn_file_actions_init(&fa);
-            posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-            posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-            if (posix_spawnp(&pid, "gnuplot", &fa, NULL, argv, environ) != 0 ||
-                waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status))
-                rc = rv_fail(e, RV_EIO, "gnuplot failed on %s", gp);
-            posix_spawn_file_actions_destroy(&fa);
-        }
+        rc = pl_gnuplot(gp, e);
     }
     return rc;
 }

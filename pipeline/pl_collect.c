@@ -1,3 +1,5 @@
+/* posix_spawn_file_actions_addchdir_np */
+#define _GNU_SOURCE
 #include "pl_collect.h"
 
 #include <errno.h>
@@ -60,14 +62,20 @@ static int read_ppv(const char *path, double **dist, double **ppv, double **comp
         if (sscanf(line, "%lf\t%lf\t%lf\t%lf\t%lf", &d, &p, &pz, &px, &fdom) != 5)
             break;
         if (*n == cap) {
+            double **arr[4] = {dist, ppv, comp, fd};
+            int q;
             cap = cap ? 2 * cap : 16;
-            *dist = realloc(*dist, cap * sizeof **dist);
-            *ppv = realloc(*ppv, cap * sizeof **ppv);
-            *comp = realloc(*comp, cap * sizeof **comp);
-            *fd = realloc(*fd, cap * sizeof **fd);
-            if (!*dist || !*ppv || !*comp || !*fd) {
-                fclose(f);
-                return rv_fail(e, RV_EIO, "out of memory");
+            for (q = 0; q < 4; q++) {
+                double *grown = realloc(*arr[q], cap * sizeof **arr[q]);
+                if (!grown) {
+                    for (q = 0; q < 4; q++) {
+                        free(*arr[q]);
+                        *arr[q] = NULL;
+                    }
+                    fclose(f);
+                    return rv_fail(e, RV_EIO, "out of memory");
+                }
+                *arr[q] = grown;
             }
         }
         (*dist)[*n] = d;
@@ -347,6 +355,15 @@ static int write_regression(const pl_sweep *s, const pl_results *res,
             const pl_fit *f = fits[g * res->n_rec + j];
             snprintf(grp, sizeof grp, "%s%sdistance_m=%g", gname, *gname ? ";" : "",
                      res->rec[j]);
+            {
+                /* A combination no run has (values only rows use) is not
+                   a condition. */
+                size_t r, any = 0;
+                for (r = 0; r < s->n_runs && !any; r++)
+                    any = group_of(s, r) == g;
+                if (!any)
+                    continue;
+            }
             fprintf(md, "\n## %s%s%g m\n\n", sname, *sname ? ", " : "", res->rec[j]);
             if (!fitted[g * res->n_rec + j]) {
                 fprintf(md, "No model could be fitted (too few successful runs).\n");
@@ -375,22 +392,43 @@ static int write_regression(const pl_sweep *s, const pl_results *res,
     return RV_OK;
 }
 
-static int run_gnuplot(const char *script, rv_err *e)
+/*
+ * Run gnuplot on a script in the plots folder, from that folder: the
+ * scripts name their files relative to it, so no output path (with quotes
+ * or backslashes) is ever written into gnuplot's strings.  Its messages go
+ * to plots/gnuplot.log.
+ */
+int pl_gnuplot(const char *script, rv_err *e)
 {
-    char *argv[] = {(char *)"gnuplot", (char *)script, NULL};
+    char dir[4200], log[4300];
+    const char *slash = strrchr(script, '/');
+    char *argv[] = {(char *)"gnuplot", (char *)(slash ? slash + 1 : script), NULL};
     pid_t pid;
     int status, rc;
     posix_spawn_file_actions_t fa;
+    snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - script) : 1,
+             slash ? script : ".");
+    snprintf(log, sizeof log, "%s/gnuplot.log", dir);
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 2, log, O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_addchdir_np(&fa, dir);
     rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, argv, environ);
     posix_spawn_file_actions_destroy(&fa);
     if (rc != 0)
         return rv_fail(e, RV_EIO, "cannot start gnuplot: %s (install gnuplot-nox)",
                        strerror(rc));
     if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        return rv_fail(e, RV_EIO, "gnuplot failed on %s", script);
+        return rv_fail(e, RV_EIO, "gnuplot failed on %s (see %s)", script, log);
     return RV_OK;
+}
+
+/* The name of a plots-folder file as its gnuplot script (run from that
+   folder) refers to it. */
+static const char *bname(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    return slash ? slash + 1 : path;
 }
 
 /* gnuplot-safe text (no quotes). */
@@ -488,7 +526,7 @@ static int plot_ppv_vs_k(const pl_sweep *s, const pl_results *res,
                     "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
                     "set output \"%s.svg\" } "
                     "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n"
-                    "  plot ", base, base);
+                    "  plot ", bname(base), bname(base));
             for (series = 0; series < n_series; series++) {
                 size_t g = series * n_panels + panel;
                 const pl_fit *fit = fits[g * res->n_rec + j];
@@ -506,7 +544,7 @@ static int plot_ppv_vs_k(const pl_sweep *s, const pl_results *res,
                 }
                 safe(name);
                 fprintf(f, "%s\"%s\" index %zu with points pt 7 ps 1.2 lc %zu title \"%s\"",
-                        series ? ", \\\n    " : "", data, series, series + 1, name);
+                        series ? ", \\\n    " : "", bname(data), series, series + 1, name);
                 for (m = 0; m < PL_N_MODELS && fitted[g * res->n_rec + j]; m++) {
                     char expr[512];
                     if (!fit[m].best)
@@ -519,7 +557,7 @@ static int plot_ppv_vs_k(const pl_sweep *s, const pl_results *res,
             }
             fputs("\n}\n", f);
             fclose(f);
-            rc = run_gnuplot(gp, e);
+            rc = pl_gnuplot(gp, e);
         }
     }
     return rc;
@@ -550,12 +588,12 @@ static int plot_ppv_vs_distance(const pl_sweep *s, const pl_results *res,
             "set ylabel \"PPV [mm/s]\"\nset logscale y\nset grid\nunset key\n"
             "do for [term in \"pngcairo svg\"] {\n"
             "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
-            "set output \"%s/ppv_vs_distance.svg\" } "
-            "else { set terminal pngcairo size 900,560; set output \"%s/ppv_vs_distance.png\" }\n"
+            "set output \"ppv_vs_distance.svg\" } "
+            "else { set terminal pngcairo size 900,560; set output \"ppv_vs_distance.png\" }\n"
             "  plot for [i=0:%zu] \"%s\" index i with linespoints pt 7 ps 0.6\n}\n",
-            ttl, pdir, pdir, s->n_runs - 1, data);
+            ttl, s->n_runs - 1, bname(data));
     fclose(f);
-    return run_gnuplot(gp, e);
+    return pl_gnuplot(gp, e);
 }
 
 static const char *short_path(const char *path);
@@ -619,7 +657,7 @@ static int plot_force(const pl_sweep *s, const pl_results *res, const char *pdir
                     "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
                     "set output \"%s.svg\" } "
                     "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n"
-                    "  plot ", ttl, x_unit(s), q[k].ylabel, base, base);
+                    "  plot ", ttl, x_unit(s), q[k].ylabel, bname(base), bname(base));
             for (series = 0; series < n_series; series++) {
                 char name[1024];
                 if (s->n_group_by) {
@@ -630,11 +668,11 @@ static int plot_force(const pl_sweep *s, const pl_results *res, const char *pdir
                 }
                 safe(name);
                 fprintf(f, "%s\"%s\" index %zu with linespoints pt 7 lc %zu title \"%s\"",
-                        series ? ", \\\n    " : "", data, series, series + 1, name);
+                        series ? ", \\\n    " : "", bname(data), series, series + 1, name);
             }
             fputs("\n}\n", f);
             fclose(f);
-            rc = run_gnuplot(gp, e);
+            rc = pl_gnuplot(gp, e);
         }
     }
     return rc;
@@ -739,7 +777,7 @@ static int plot_vs_axis(const pl_sweep *s, const pl_results *res, size_t A, y_of
                     "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
                     "set output \"%s.svg\" } "
                     "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n  plot ",
-                    base, base);
+                    bname(base), bname(base));
         }
         for (line = 0; line < n_lines; line++) {
             char name[1024];
@@ -752,13 +790,13 @@ static int plot_vs_axis(const pl_sweep *s, const pl_results *res, size_t A, y_of
                                              s->axes[a].label[pl_sweep_index(s, first[line], a)]);
             safe(name);
             fprintf(f, "%s\"%s\" index %zu with linespoints pt 7 lc %zu title \"%s\"",
-                    line ? ", \\\n    " : "", data, line, line + 1, *name ? name : "runs");
+                    line ? ", \\\n    " : "", bname(data), line, line + 1, *name ? name : "runs");
         }
         fputs("\n}\n", f);
         fclose(f);
         free(key);
         free(first);
-        rc = run_gnuplot(gp, e);
+        rc = pl_gnuplot(gp, e);
     }
     return rc;
 }
@@ -796,13 +834,14 @@ static int plot_history(const pl_sweep *s, const pl_results *res, const char *di
             "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
             "set output \"%s.svg\" } "
             "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n  plot ",
-            ttl, base, base);
+            ttl, bname(base), bname(base));
+    /* The history, named from the plots folder (gnuplot runs there). */
     for (j = 0; j < res->n_rec; j++)
-        fprintf(f, "%s\"%s\" using 1:($%zu*1000) every ::1 with lines lw 1.5 title \"%g m\"",
-                j ? ", \\\n    " : "", vel, 2 + 2 * j, res->rec[j]);
+        fprintf(f, "%s\"../runs/%04zu/velocity.tsv\" using 1:($%zu*1000) every ::1 with lines "
+                "lw 1.5 title \"%g m\"", j ? ", \\\n    " : "", r + 1, 2 + 2 * j, res->rec[j]);
     fputs("\n}\n", f);
     fclose(f);
-    return run_gnuplot(gp, e);
+    return pl_gnuplot(gp, e);
 }
 
 /* Remove the previous plots (a changed sweep must not leave stale ones). */

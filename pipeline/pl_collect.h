@@ -16,6 +16,9 @@ typedef struct pl_results {
     double *f_dom;           /* dominant frequency, Hz */
 } pl_results;
 
+/* Run gnuplot on a script in the plots folder, from that folder. */
+int pl_gnuplot(const char *script, rv_err *e);
+
 int pl_collect(const pl_sweep *s, const char *dir, const pl_run_status *st,
                pl_results *res, rv_err *e);
 void pl_results_free(pl_results *r);

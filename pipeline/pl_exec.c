@@ -81,7 +81,8 @@ static int exists(const char *path)
 /* A run is complete when every output of its stages is there. */
 static int run_complete(const char *rd)
 {
-    static const char *const outputs[] = {"load.tsv", "ppv.tsv", "surface.tsv"};
+    static const char *const outputs[] = {"load.tsv", "ppv.tsv", "surface.tsv",
+                                          "velocity.tsv"};
     char path[4200];
     size_t i;
     for (i = 0; i < sizeof outputs / sizeof outputs[0]; i++) {
@@ -116,6 +117,8 @@ static int prepare(const pl_sweep *s, const char *dir, size_t r, int *reuse, rv_
     snprintf(path, sizeof path, "%s/ppv.tsv", rd);
     unlink(path);
     snprintf(path, sizeof path, "%s/surface.tsv", rd);
+    unlink(path);
+    snprintf(path, sizeof path, "%s/velocity.tsv", rd);
     unlink(path);
     snprintf(path, sizeof path, "%s/log.txt", rd);
     unlink(path);
@@ -205,7 +208,10 @@ static int write_spec(const pl_sweep *s, const char *dir, rv_err *e)
         return rc;
     fputs("# The sweep as pipeline resolved it (base merged in): `pipeline merge`\n"
           "# reads it back.\n", o.f);
-    rv_tree_write(s->spec, o.f);
+    if (rv_tree_write(s->spec, o.f) != RV_OK) {
+        rv_out_abort(&o);
+        return rv_fail(e, RV_EIO, "%s: a value is too long to write", path);
+    }
     return rv_out_commit(&o, e);
 }
 

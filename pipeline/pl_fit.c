@@ -256,9 +256,22 @@ static int fit_one(int model, const double *x, const double *y, size_t n, pl_fit
     return 1;
 }
 
+/* Distinct values of x (repeated runs add no information on the shape). */
+static size_t distinct(const double *x, size_t n)
+{
+    size_t i, j, d = 0;
+    for (i = 0; i < n; i++) {
+        for (j = 0; j < i && x[j] != x[i]; j++)
+            ;
+        d += j == i;
+    }
+    return d;
+}
+
 int pl_fit_all(const double *x, const double *y, size_t n, pl_fit *fits, rv_err *e)
 {
     int m, best = -1, any = 0;
+    size_t nd = distinct(x, n);
     char why[RV_ERR_MSG];
     size_t used = 0;
     why[0] = '\0';
@@ -271,9 +284,9 @@ int pl_fit_all(const double *x, const double *y, size_t n, pl_fit *fits, rv_err 
     if (!any)
         return rv_fail(e, RV_EINPUT, "no model can be fitted: %s", why);
     /* Only a model with residual degrees of freedom can be judged: a
-       quadratic through three points fits any data exactly. */
+       quadratic through three distinct x fits any data exactly. */
     for (m = 0; m < PL_N_MODELS; m++) {
-        if (!fits[m].ok || fits[m].n <= (size_t)fits[m].n_par)
+        if (!fits[m].ok || nd <= (size_t)fits[m].n_par)
             continue;
         if (best < 0 || fits[m].adj_r2 > fits[best].adj_r2 + 1e-12 ||
             (fabs(fits[m].adj_r2 - fits[best].adj_r2) <= 1e-12 &&

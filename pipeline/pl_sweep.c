@@ -169,15 +169,29 @@ static int read_regression(const rv_tree *sw, pl_sweep *s, rv_err *e)
         return rv_fail(e, RV_EINPUT, "%s: regression.x: \"%s\" is not a swept path",
                        rv_node_where(x, where, sizeof where),
                        x->kind == RV_NODE_SCALAR ? x->text : "?");
+    if (s->x_axis >= 0 && !s->axes[s->x_axis].numeric)
+        return rv_fail(e, RV_EINPUT, "%s: regression.x: %s is not a number key",
+                       x ? rv_node_where(x, where, sizeof where) : "sweep",
+                       s->axes[s->x_axis].path);
     if (g) {
         if (g->kind != RV_NODE_SEQ)
             return rv_fail(e, RV_EINPUT, "%s: regression.group_by: expected a list "
                            "of swept paths", rv_node_where(g, where, sizeof where));
         for (i = 0; i < g->n; i++) {
             int ax = g->items[i]->kind == RV_NODE_SCALAR ? axis_of(s, g->items[i]->text) : -1;
+            size_t k;
             if (ax < 0)
                 return rv_fail(e, RV_EINPUT, "%s: regression.group_by: not a swept path",
                                rv_node_where(g->items[i], where, sizeof where));
+            for (k = 0; k < s->n_group_by; k++)
+                if (s->group_by[k] == ax)
+                    return rv_fail(e, RV_EINPUT, "%s: regression.group_by: %s is listed "
+                                   "twice", rv_node_where(g->items[i], where, sizeof where),
+                                   s->axes[ax].path);
+            if (ax == s->x_axis)
+                return rv_fail(e, RV_EINPUT, "%s: regression.group_by: %s is the "
+                               "regression's x", rv_node_where(g->items[i], where, sizeof where),
+                               s->axes[ax].path);
             s->group_by[s->n_group_by++] = ax;
         }
     } else {
@@ -212,7 +226,10 @@ int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
     for (i = 0; rc == RV_OK && i < list->n; i++) {
         rc = read_axis(list->items[i], list->keys[i], &s->axes[i], e);
         s->n_axes = i + 1;
-        s->n_runs *= s->axes[i].n;
+        if (rc == RV_OK && s->axes[i].n > 100000 / s->n_runs)
+            rc = rv_fail(e, RV_EINPUT, "%s: the sweep has more than 100000 runs", path);
+        else
+            s->n_runs *= s->axes[i].n;
     }
     s->n_product = s->n_runs;
     if (rc == RV_OK)
@@ -248,10 +265,18 @@ static int axis_value(pl_axis *ax, const rv_node *v, size_t *idx, rv_err *e)
     char buf[4096], where[512], why[256];
     size_t i;
     const rv_key *k = find_key(ax->path);
+    double si = NAN;
     if (rv_node_flow(v, buf, sizeof buf) != 0)
         return rv_fail(e, RV_EINPUT, "rows: a value of %s is too long", ax->path);
+    if (ax->numeric && k && v->kind == RV_NODE_SCALAR &&
+        rv_quantity_parse(v->text, k->kind == RV_KEY_INT ? RV_DIM_NONE : k->dim, &si, why,
+                          sizeof why, NULL) != 0)
+        return rv_fail(e, RV_EINPUT, "%s: rows: %s: %s", rv_node_where(v, where, sizeof where),
+                       ax->path, why);
+    /* The same value however it is written (100 MN/m = 1e8). */
     for (i = 0; i < ax->n; i++)
-        if (strcmp(ax->flow[i], buf) == 0) {
+        if (strcmp(ax->flow[i], buf) == 0 ||
+            (!isnan(si) && fabs(ax->si[i] - si) <= 1e-12 * fabs(si))) {
             *idx = i;
             return RV_OK;
         }
@@ -272,16 +297,15 @@ static int axis_value(pl_axis *ax, const rv_node *v, size_t *idx, rv_err *e)
     }
     ax->flow[ax->n] = strdup(buf);
     ax->label[ax->n] = strdup(v->kind == RV_NODE_SCALAR ? v->text : buf);
-    ax->si[ax->n] = NAN;
-    if (!ax->flow[ax->n] || !ax->label[ax->n])
+    ax->si[ax->n] = si;
+    if (!ax->flow[ax->n] || !ax->label[ax->n]) {
+        free(ax->flow[ax->n]);
+        free(ax->label[ax->n]);
         return rv_fail(e, RV_EIO, "out of memory");
-    if (ax->numeric && k && (v->kind != RV_NODE_SCALAR ||
-        rv_quantity_parse(v->text, k->kind == RV_KEY_INT ? RV_DIM_NONE : k->dim,
-                          &ax->si[ax->n], why, sizeof why, NULL) != 0)) {
-        ax->n++;
-        return rv_fail(e, RV_EINPUT, "%s: rows: %s: %s", rv_node_where(v, where, sizeof where),
-                       ax->path, v->kind == RV_NODE_SCALAR ? why : "expected a value");
     }
+    if (ax->numeric && isnan(si))
+        return rv_fail(e, RV_EINPUT, "%s: rows: %s: expected a number",
+                       rv_node_where(v, where, sizeof where), ax->path);
     *idx = ax->n++;
     return RV_OK;
 }

@@ -185,3 +185,33 @@ fi
 printf 'base: %s/cases/reference.yaml\nsweep: {track.support.k: [50 MN/m]}\nrows: [{vehicle.speed: 100 km/h}]\n' "$(pwd)" >"$tmp/badrow.yaml"
 expect "rows: a path that is not swept is refused" 3 'rows.0: "vehicle.speed" is not a swept path' \
     $PL "$tmp/badrow.yaml" -o "$tmp/badrow"
+
+# --- from review: odd folders, relative emit, stale tables, missing outputs
+odd="$tmp/it's a \"dir\" \\ here"
+$PL "$tmp/sweep.yaml" -o "$odd" -j 2 2>"$tmp/err" && [ -s "$odd/plots/ppv_vs_k_3m.png" ] &&
+    pass "pipeline: an output folder with quotes and a backslash works, plots included" ||
+    fail "odd folder" "$(cat "$tmp/err")"
+plabs="$(cd "$(dirname "$PL")" && pwd)/pipeline"
+(cd "$tmp" && "$plabs" --emit-jobs "$tmp/sweep.yaml" -o rel >"$tmp/rel.sh" 2>"$tmp/err")
+head -1 "$tmp/rel.sh" | grep -q "^'/.*/track2d' '/.*rel/runs/0001/case.yaml'" &&
+    pass "pipeline --emit-jobs: absolute paths for a relative DIR" || fail "emit absolute" "$(head -1 "$tmp/rel.sh")"
+cp -r "$out2" "$tmp/stale"
+$PL "$tmp/fails.yaml" -o "$tmp/stale2" >/dev/null 2>&1
+printf 'base: %s/cases/reference.yaml\nsweep:\n  track.sleepers: [40, 41]\n' "$(pwd)" >"$tmp/allfail.yaml"
+cp "$out2/runs.tsv" "$tmp/stale2/runs.tsv" 2>/dev/null
+$PL "$tmp/allfail.yaml" -o "$tmp/stale2" >/dev/null 2>&1
+[ ! -e "$tmp/stale2/runs.tsv" ] && pass "pipeline: when every run fails no earlier table is left" ||
+    fail "stale tables" "runs.tsv remains"
+rm -f "$out1/runs/0001/velocity.tsv"
+touch "$tmp/marker2"
+sleep 1
+$PL "$tmp/sweep2.yaml" -o "$out1" -j 2 2>/dev/null
+[ -n "$(find "$out1/runs/0001" -name load.tsv -newer "$tmp/marker2")" ] &&
+    pass "pipeline: a run missing an output is run again" || fail "incomplete reuse" "run 1 reused"
+printf 'base: %s/cases/reference.yaml\nsweep: {track.support.k: [50 MN/m], track.unsupported.count: [0]}\nregression: {group_by: [track.unsupported.count, track.unsupported.count]}\n' "$(pwd)" >"$tmp/dup.yaml"
+expect "regression.group_by: a path listed twice is refused" 3 "listed twice" $PL "$tmp/dup.yaml" -o "$tmp/dup"
+sed 's/{track.support.k: 100 MN\/m, track.unsupported.count: 2}/{track.support.k: 2e8, track.unsupported.count: 1}/' \
+    "$tmp/rows.yaml" >"$tmp/rows2.yaml"
+$PL "$tmp/rows2.yaml" -o "$tmp/rows2" -j 2 2>/dev/null
+[ "$(ls "$tmp/rows2/plots" | grep -c '^ppv_vs_k_3m.*png$')" -eq 1 ] &&
+    pass "rows: 2e8 N/m is the product's 200 MN/m, not a new value" || fail "rows by value" "$(ls "$tmp/rows2/plots")"

@@ -153,6 +153,29 @@ int main(void)
           strstr(e.msg, "solver.newmark.beta"), "rc=%d %s", rc, e.msg);
     t2_case_free(&c);
 
+    {
+        /* The writer's output reads back to the same text, including what
+           YAML would fold or refuse raw: DEL, C1 controls, NEL, U+2028,
+           quotes, backslashes, '#', ':' and leading spaces. */
+        const char *yaml = "a: \"x\\x7fy\\u0080z\\u0085w\\u2028v \\\" \\\\ # : \"\n"
+                           "b: {c: [\"  lead\", 1.5 mm]}\n";
+        rv_tree *t1 = NULL, *t2 = NULL;
+        char *text = NULL;
+        size_t len = 0;
+        FILE *f = open_memstream(&text, &len);
+        int ok = rv_tree_load_string(yaml, "rt", &t1, &e) == RV_OK &&
+                 rv_tree_write(t1, f) == RV_OK;
+        fclose(f);
+        ok = ok && rv_tree_load_string(text, "rt2", &t2, &e) == RV_OK &&
+             strcmp(rv_tree_get(t1, "a")->text, rv_tree_get(t2, "a")->text) == 0 &&
+             strcmp(rv_tree_get(t2, "b.c.0")->text, "  lead") == 0 &&
+             strcmp(rv_tree_get(t2, "b.c.1")->text, "1.5 mm") == 0;
+        CHECK("tree: the YAML writer's output reads back to the same values", ok,
+              "%s / %s", e.msg, text ? text : "");
+        free(text);
+        rv_tree_free(&t1);
+        rv_tree_free(&t2);
+    }
     CHECK("case: edit distance", rv_edit_distance("suport", "support") == 1 &&
           rv_edit_distance("", "abc") == 3, "wrong");
     return check_exit();

@@ -116,5 +116,14 @@ int main(void)
         CHECK("fit: a quadratic through three points is not chosen as best",
               fits[PL_QUADRATIC].ok && !fits[PL_QUADRATIC].best, "chosen");
     }
+    {
+        /* The same x twice (a row repeating a run): three distinct x leave
+           a quadratic no residual freedom, whatever n says. */
+        double rx[4] = {50, 100, 150, 100}, ry[4] = {1, 3, 2, 3};
+        rv_err_clear(&e);
+        pl_fit_all(rx, ry, 4, fits, &e);
+        CHECK("fit: repeated x do not make an exact quadratic best",
+              !fits[PL_QUADRATIC].best, "quadratic chosen with 3 distinct x");
+    }
     return check_exit();
 }
