@@ -125,28 +125,8 @@ static int read_surface(const char *dir, size_t r, double **x, double **p, size_
     return RV_OK;
 }
 
-static void put(FILE *f, double v)
-{
-    char buf[RV_FMT_NUM];
-    fputc('\t', f);
-    fputs(isnan(v) ? "NA" : rv_fmt_num(v, buf), f);
-}
 
-/* The name of a plots-folder file as its gnuplot script (run from that
-   folder) refers to it. */
-static const char *bname(const char *path)
-{
-    const char *slash = strrchr(path, '/');
-    return slash ? slash + 1 : path;
-}
 
-/* gnuplot-safe text (no quotes or backslashes). */
-static void safe_text(char *t)
-{
-    for (; *t; t++)
-        if (*t == '"' || *t == '\\')
-            *t = '\'';
-}
 
 /*
  * For each level, the distance beyond which PPV stays below it against the
@@ -200,7 +180,7 @@ static int plot_beyond(const pl_sweep *s, const pl_criteria *c, const double *be
         {
             char t1[256];
             snprintf(t1, sizeof t1, "%s", title);
-            safe_text(t1);
+            pl_plot_text(t1);
             snprintf(ttl, sizeof ttl, "%s: PPV below %g mm/s beyond this distance%s", t1,
                      c->levels[k],
                      left_out ? "\\n(runs still above it at the model's edge not shown)" : "");
@@ -216,16 +196,16 @@ static int plot_beyond(const pl_sweep *s, const pl_criteria *c, const double *be
                 xmin - 0.05 * (xmax - xmin + 1.0), xmax + 0.05 * (xmax - xmin + 1.0),
                 shown ? "" : "set label 1 \"PPV is above this level at the model's edge "
                              "in every run\" at graph 0.5, graph 0.5 center\n",
-                bname(base), bname(base));
+                pl_plot_name(base), pl_plot_name(base));
         if (!shown)
             fputs("1/0 notitle", f);
         for (series = 0; series < n_series && shown; series++) {
             char name[1024];
             snprintf(name, sizeof name, "%.500s=%.500s", sg ? sg->path : "runs",
                      sg ? sg->label[series] : "");
-            safe_text(name);
+            pl_plot_text(name);
             fprintf(f, "%s\"%s\" index %zu with points pt 7 ps 1.2 lc %zu title \"%s\"",
-                    series ? ", \\\n    " : "", bname(data), series, series + 1, name);
+                    series ? ", \\\n    " : "", pl_plot_name(data), series, series + 1, name);
         }
         /* With no point at all, an empty frame (ranges set above). */
         fputs("\n}\n", f);
@@ -336,7 +316,7 @@ int pl_assess_write(const pl_sweep *s, const pl_results *res, const char *dir,
                     snprintf(lines + l, sizeof lines - l, "%s%d", l ? "," : "", line);
                 }
             }
-            put(tsv.f, failed ? NAN : lvl);
+            pl_put_num(tsv.f, failed ? NAN : lvl);
             for (line = 0; line < 3; line++) {
                 if (failed)
                     fputs("\tNA", tsv.f);
@@ -352,7 +332,7 @@ int pl_assess_write(const pl_sweep *s, const pl_results *res, const char *dir,
         }
         for (k = 0; k < c.n_levels; k++) {
             double b = beyond[r * c.n_levels + k];
-            put(tsv.f, b);
+            pl_put_num(tsv.f, b);
             if (failed)
                 fputs(" — |", md.f);
             else if (isnan(b))

@@ -423,16 +423,20 @@ int pl_gnuplot(const char *script, rv_err *e)
     return RV_OK;
 }
 
-/* The name of a plots-folder file as its gnuplot script (run from that
-   folder) refers to it. */
-static const char *bname(const char *path)
+const char *pl_plot_name(const char *path)
 {
     const char *slash = strrchr(path, '/');
     return slash ? slash + 1 : path;
 }
 
-/* gnuplot-safe text (no quotes). */
-static void safe(char *s)
+void pl_put_num(FILE *f, double v)
+{
+    char buf[RV_FMT_NUM];
+    fputc('\t', f);
+    fputs(isnan(v) ? "NA" : rv_fmt_num(v, buf), f);
+}
+
+void pl_plot_text(char *s)
 {
     for (; *s; s++)
         if (*s == '"' || *s == '\\')
@@ -518,7 +522,7 @@ static int plot_ppv_vs_k(const pl_sweep *s, const pl_results *res,
                 return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
             snprintf(ttl, sizeof ttl, "%s: PPV at %g m%s%s", title, res->rec[j],
                      *pname ? ", " : "", pname);
-            safe(ttl);
+            pl_plot_text(ttl);
             fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"support stiffness k [%s]\"\n"
                     "set ylabel \"PPV [mm/s]\"\nset key outside right\nset grid\n",
                     ttl, x_unit(s));
@@ -526,7 +530,7 @@ static int plot_ppv_vs_k(const pl_sweep *s, const pl_results *res,
                     "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
                     "set output \"%s.svg\" } "
                     "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n"
-                    "  plot ", bname(base), bname(base));
+                    "  plot ", pl_plot_name(base), pl_plot_name(base));
             for (series = 0; series < n_series; series++) {
                 size_t g = series * n_panels + panel;
                 const pl_fit *fit = fits[g * res->n_rec + j];
@@ -542,9 +546,9 @@ static int plot_ppv_vs_k(const pl_sweep *s, const pl_results *res,
                 } else {
                     snprintf(name, sizeof name, "runs");
                 }
-                safe(name);
+                pl_plot_text(name);
                 fprintf(f, "%s\"%s\" index %zu with points pt 7 ps 1.2 lc %zu title \"%s\"",
-                        series ? ", \\\n    " : "", bname(data), series, series + 1, name);
+                        series ? ", \\\n    " : "", pl_plot_name(data), series, series + 1, name);
                 for (m = 0; m < PL_N_MODELS && fitted[g * res->n_rec + j]; m++) {
                     char expr[512];
                     if (!fit[m].best)
@@ -583,7 +587,7 @@ static int plot_ppv_vs_distance(const pl_sweep *s, const pl_results *res,
     if (!(f = fopen(gp, "w")))
         return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
     snprintf(ttl, sizeof ttl, "%s: PPV with distance (%zu runs)", title, s->n_runs);
-    safe(ttl);
+    pl_plot_text(ttl);
     fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"distance from the track centreline [m]\"\n"
             "set ylabel \"PPV [mm/s]\"\nset logscale y\nset grid\nunset key\n"
             "do for [term in \"pngcairo svg\"] {\n"
@@ -591,7 +595,7 @@ static int plot_ppv_vs_distance(const pl_sweep *s, const pl_results *res,
             "set output \"ppv_vs_distance.svg\" } "
             "else { set terminal pngcairo size 900,560; set output \"ppv_vs_distance.png\" }\n"
             "  plot for [i=0:%zu] \"%s\" index i with linespoints pt 7 ps 0.6\n}\n",
-            ttl, s->n_runs - 1, bname(data));
+            ttl, s->n_runs - 1, pl_plot_name(data));
     fclose(f);
     return pl_gnuplot(gp, e);
 }
@@ -648,8 +652,8 @@ static int plot_force(const pl_sweep *s, const pl_results *res, const char *pdir
                 return rv_fail(e, RV_EIO, "%s: cannot write: %s", gp, strerror(errno));
             snprintf(t1, sizeof t1, "%s", title);
             snprintf(t2, sizeof t2, "%s%s%s", q[k].what, *pname ? ", " : "", pname);
-            safe(t1);
-            safe(t2);
+            pl_plot_text(t1);
+            pl_plot_text(t2);
             snprintf(ttl, sizeof ttl, "%s\\n%s", t1, t2);
             fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"support stiffness k [%s]\"\n"
                     "set ylabel \"%s\"\nset key outside right\nset grid\n"
@@ -657,7 +661,7 @@ static int plot_force(const pl_sweep *s, const pl_results *res, const char *pdir
                     "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
                     "set output \"%s.svg\" } "
                     "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n"
-                    "  plot ", ttl, x_unit(s), q[k].ylabel, bname(base), bname(base));
+                    "  plot ", ttl, x_unit(s), q[k].ylabel, pl_plot_name(base), pl_plot_name(base));
             for (series = 0; series < n_series; series++) {
                 char name[1024];
                 if (s->n_group_by) {
@@ -666,9 +670,9 @@ static int plot_force(const pl_sweep *s, const pl_results *res, const char *pdir
                 } else {
                     snprintf(name, sizeof name, "runs");
                 }
-                safe(name);
+                pl_plot_text(name);
                 fprintf(f, "%s\"%s\" index %zu with linespoints pt 7 lc %zu title \"%s\"",
-                        series ? ", \\\n    " : "", bname(data), series, series + 1, name);
+                        series ? ", \\\n    " : "", pl_plot_name(data), series, series + 1, name);
             }
             fputs("\n}\n", f);
             fclose(f);
@@ -762,8 +766,8 @@ static int plot_vs_axis(const pl_sweep *s, const pl_results *res, size_t A, y_of
             char t1[256], t2[512];
             snprintf(t1, sizeof t1, "%s", title);
             snprintf(t2, sizeof t2, "%s%s%s", ylabel, *lab ? ", " : "", lab);
-            safe(t1);
-            safe(t2);
+            pl_plot_text(t1);
+            pl_plot_text(t2);
             snprintf(ttl, sizeof ttl, "%s\\n%s", t1, t2);
         }
         {
@@ -777,7 +781,7 @@ static int plot_vs_axis(const pl_sweep *s, const pl_results *res, size_t A, y_of
                     "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
                     "set output \"%s.svg\" } "
                     "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n  plot ",
-                    bname(base), bname(base));
+                    pl_plot_name(base), pl_plot_name(base));
         }
         for (line = 0; line < n_lines; line++) {
             char name[1024];
@@ -788,9 +792,9 @@ static int plot_vs_axis(const pl_sweep *s, const pl_results *res, size_t A, y_of
                     used += (size_t)snprintf(name + used, sizeof name - used, "%s%s=%s",
                                              used ? ", " : "", short_path(s->axes[a].path),
                                              s->axes[a].label[pl_sweep_index(s, first[line], a)]);
-            safe(name);
+            pl_plot_text(name);
             fprintf(f, "%s\"%s\" index %zu with linespoints pt 7 lc %zu title \"%s\"",
-                    line ? ", \\\n    " : "", bname(data), line, line + 1, *name ? name : "runs");
+                    line ? ", \\\n    " : "", pl_plot_name(data), line, line + 1, *name ? name : "runs");
         }
         fputs("\n}\n", f);
         fclose(f);
@@ -822,8 +826,8 @@ static int plot_history(const pl_sweep *s, const pl_results *res, const char *di
     {
         char t1[256];
         snprintf(t1, sizeof t1, "%s", title);
-        safe(t1);
-        safe(vals);
+        pl_plot_text(t1);
+        pl_plot_text(vals);
         /* Two lines: gnuplot reads \n in a double-quoted string. */
         snprintf(ttl, sizeof ttl, "%s, run %zu: vertical velocity at the receivers\\n%s", t1,
                  r + 1, vals);
@@ -834,7 +838,7 @@ static int plot_history(const pl_sweep *s, const pl_results *res, const char *di
             "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
             "set output \"%s.svg\" } "
             "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n  plot ",
-            ttl, bname(base), bname(base));
+            ttl, pl_plot_name(base), pl_plot_name(base));
     /* The history, named from the plots folder (gnuplot runs there). */
     for (j = 0; j < res->n_rec; j++)
         fprintf(f, "%s\"../runs/%04zu/velocity.tsv\" using 1:($%zu*1000) every ::1 with lines "

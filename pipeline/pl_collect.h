@@ -19,6 +19,16 @@ typedef struct pl_results {
 /* Run gnuplot on a script in the plots folder, from that folder. */
 int pl_gnuplot(const char *script, rv_err *e);
 
+/* The name a plots-folder file has in its script (run from that folder). */
+const char *pl_plot_name(const char *path);
+
+/* Make text safe inside a gnuplot double-quoted string (quotes and
+   backslashes become '). */
+void pl_plot_text(char *text);
+
+/* Write "\t" and v (shortest exact form), or "\tNA" for NaN. */
+void pl_put_num(FILE *f, double v);
+
 int pl_collect(const pl_sweep *s, const char *dir, const pl_run_status *st,
                pl_results *res, rv_err *e);
 void pl_results_free(pl_results *r);
