@@ -187,16 +187,12 @@ static int plot_beyond(const pl_sweep *s, const pl_criteria *c, const double *be
         }
         fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"%s [%s]\"\n"
                 "set ylabel \"distance from the track centreline [m]\"\nset key outside right\n"
-                "set grid\nset yrange [0:%s]\nset xrange [%.17g:%.17g]\n%s"
-                "do for [term in \"pngcairo svg\"] {\n"
-                "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
-                "set output \"%s.svg\" } "
-                "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n  plot ",
+                "set grid\nset yrange [0:%s]\nset xrange [%.17g:%.17g]\n%s",
                 ttl, sx->path, stiff ? "MN/m" : "SI", shown ? "*" : "1",
                 xmin - 0.05 * (xmax - xmin + 1.0), xmax + 0.05 * (xmax - xmin + 1.0),
                 shown ? "" : "set label 1 \"PPV is above this level at the model's edge "
-                             "in every run\" at graph 0.5, graph 0.5 center\n",
-                pl_plot_name(base), pl_plot_name(base));
+                             "in every run\" at graph 0.5, graph 0.5 center\n");
+        pl_plot_begin(f, base);
         if (!shown)
             fputs("1/0 notitle", f);
         for (series = 0; series < n_series && shown; series++) {

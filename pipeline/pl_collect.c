@@ -429,6 +429,16 @@ const char *pl_plot_name(const char *path)
     return slash ? slash + 1 : path;
 }
 
+void pl_plot_begin(FILE *f, const char *base)
+{
+    const char *b = pl_plot_name(base);
+    fprintf(f, "do for [term in \"pngcairo svg\"] {\n"
+            "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
+            "set output \"%s.svg\" } "
+            "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n  plot ",
+            b, b);
+}
+
 void pl_put_num(FILE *f, double v)
 {
     char buf[RV_FMT_NUM];
@@ -526,11 +536,7 @@ static int plot_ppv_vs_k(const pl_sweep *s, const pl_results *res,
             fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"support stiffness k [%s]\"\n"
                     "set ylabel \"PPV [mm/s]\"\nset key outside right\nset grid\n",
                     ttl, x_unit(s));
-            fprintf(f, "do for [term in \"pngcairo svg\"] {\n"
-                    "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
-                    "set output \"%s.svg\" } "
-                    "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n"
-                    "  plot ", pl_plot_name(base), pl_plot_name(base));
+            pl_plot_begin(f, base);
             for (series = 0; series < n_series; series++) {
                 size_t g = series * n_panels + panel;
                 const pl_fit *fit = fits[g * res->n_rec + j];
@@ -589,13 +595,10 @@ static int plot_ppv_vs_distance(const pl_sweep *s, const pl_results *res,
     snprintf(ttl, sizeof ttl, "%s: PPV with distance (%zu runs)", title, s->n_runs);
     pl_plot_text(ttl);
     fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"distance from the track centreline [m]\"\n"
-            "set ylabel \"PPV [mm/s]\"\nset logscale y\nset grid\nunset key\n"
-            "do for [term in \"pngcairo svg\"] {\n"
-            "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
-            "set output \"ppv_vs_distance.svg\" } "
-            "else { set terminal pngcairo size 900,560; set output \"ppv_vs_distance.png\" }\n"
-            "  plot for [i=0:%zu] \"%s\" index i with linespoints pt 7 ps 0.6\n}\n",
-            ttl, s->n_runs - 1, pl_plot_name(data));
+            "set ylabel \"PPV [mm/s]\"\nset logscale y\nset grid\nunset key\n", ttl);
+    pl_plot_begin(f, "ppv_vs_distance");
+    fprintf(f, "for [i=0:%zu] \"%s\" index i with linespoints pt 7 ps 0.6\n}\n",
+            s->n_runs - 1, pl_plot_name(data));
     fclose(f);
     return pl_gnuplot(gp, e);
 }
@@ -656,12 +659,9 @@ static int plot_force(const pl_sweep *s, const pl_results *res, const char *pdir
             pl_plot_text(t2);
             snprintf(ttl, sizeof ttl, "%s\\n%s", t1, t2);
             fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"support stiffness k [%s]\"\n"
-                    "set ylabel \"%s\"\nset key outside right\nset grid\n"
-                    "do for [term in \"pngcairo svg\"] {\n"
-                    "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
-                    "set output \"%s.svg\" } "
-                    "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n"
-                    "  plot ", ttl, x_unit(s), q[k].ylabel, pl_plot_name(base), pl_plot_name(base));
+                    "set ylabel \"%s\"\nset key outside right\nset grid\n",
+                    ttl, x_unit(s), q[k].ylabel);
+            pl_plot_begin(f, base);
             for (series = 0; series < n_series; series++) {
                 char name[1024];
                 if (s->n_group_by) {
@@ -777,11 +777,8 @@ static int plot_vs_axis(const pl_sweep *s, const pl_results *res, size_t A, y_of
                     kmh ? "km/h" : mm ? "mm" : "SI", ylabel);
             for (a = 0; a < ax->n; a++)
                 fprintf(f, "%s\"%s\" %.17g", a ? ", " : "", ax->label[a], ax->si[a]);
-            fprintf(f, ")\ndo for [term in \"pngcairo svg\"] {\n"
-                    "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
-                    "set output \"%s.svg\" } "
-                    "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n  plot ",
-                    pl_plot_name(base), pl_plot_name(base));
+            fputs(")\n", f);
+            pl_plot_begin(f, base);
         }
         for (line = 0; line < n_lines; line++) {
             char name[1024];
@@ -833,12 +830,8 @@ static int plot_history(const pl_sweep *s, const pl_results *res, const char *di
                  r + 1, vals);
     }
     fprintf(f, "set title \"%s\" font \",10\"\nset xlabel \"time [s]\"\nset ylabel \"vertical velocity "
-            "(down +) [mm/s]\"\nset key outside right\nset grid\n"
-            "do for [term in \"pngcairo svg\"] {\n"
-            "  if (term eq \"svg\") { set terminal svg size 900,560 font \"sans,11\"; "
-            "set output \"%s.svg\" } "
-            "else { set terminal pngcairo size 900,560; set output \"%s.png\" }\n  plot ",
-            ttl, pl_plot_name(base), pl_plot_name(base));
+            "(down +) [mm/s]\"\nset key outside right\nset grid\n", ttl);
+    pl_plot_begin(f, base);
     /* The history, named from the plots folder (gnuplot runs there). */
     for (j = 0; j < res->n_rec; j++)
         fprintf(f, "%s\"../runs/%04zu/velocity.tsv\" using 1:($%zu*1000) every ::1 with lines "

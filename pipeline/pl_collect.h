@@ -26,6 +26,10 @@ const char *pl_plot_name(const char *path);
    backslashes become '). */
 void pl_plot_text(char *text);
 
+/* Start a script's plot command: PNG and SVG of base (a plots-folder path),
+   up to "plot ". */
+void pl_plot_begin(FILE *f, const char *base);
+
 /* Write "\t" and v (shortest exact form), or "\tNA" for NaN. */
 void pl_put_num(FILE *f, double v);
 
