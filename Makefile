@@ -4,7 +4,7 @@ CSTD    := -std=c11 -D_DEFAULT_SOURCE
 WARN    := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
 OPT     ?= -O2 -g
 CFLAGS  += $(CSTD) $(WARN) $(OPT) -Ilib -Itrack2d -Iground2d -Ipipeline -I/usr/include/suitesparse
-LDLIBS  := -lumfpack -lamd -lsuitesparseconfig -llapack -lblas -lyaml -lm
+LDLIBS  := -lumfpack -lcholmod -lamd -lsuitesparseconfig -llapack -lblas -lyaml -lm
 BUILD   ?= build
 BIN     ?= bin
 

@@ -79,9 +79,10 @@ static const rv_key keys[] = {
         "has ground.mesh.energy_share of its energy, at most "
         "ground.mesh.frequency_cap)", "—"),
     NUM("ground.mesh.energy_share", energy_share, RV_D_NONE, 0.5, 1, RV_KEY_MAX_EXCL,
-        "0.99", "—", "share of the load rate's spectral energy the mesh and "
-        "time step resolve", "reference case: PPV within 0.2 % of a run "
-        "resolving 49 Hz"),
+        "0.995", "—", "share of the load rate's spectral energy the mesh and "
+        "time step resolve", "seed sweep: 0.99 missed the sleeper-passing "
+        "peak (46 Hz at 100 km/h) by 1.1 % of PPV; 0.995 is within 0.05 % of "
+        "50 Hz"),
     NUM("ground.mesh.frequency_cap", frequency_cap, RV_D_FREQUENCY, 1, 1e4, 0,
         "50 Hz", "Hz", "upper bound of the automatic max_frequency (cost grows "
         "as its cube)", "two voids at 200 km/h: PPV changes < 0.5 % from 45 "
@@ -122,6 +123,11 @@ static const rv_key keys[] = {
      "implicit: Newmark average acceleration, one factorization, dt from "
      "ground.steps_per_period; explicit: central differences, dt from the "
      "stability limit (thin layers make it small)", "issue 3: measured", NULL},
+    {"ground.linear_solver", RV_KEY_ENUM, OFF(linear_solver), {0, 0, 0}, 0, 0, 0,
+     "umfpack|cholmod", 0, "cholmod", NULL,
+     "implicit scheme: the direct solver of the Newmark matrix (UMFPACK LU or "
+     "CHOLMOD Cholesky; the same results to round-off)", "docs/performance.md: "
+     "measured", NULL},
     NUM("ground.steps_per_period", steps_per_period, RV_D_NONE, 4, 1e4, 0, "40",
         "—", "implicit scheme: time steps per period of ground.mesh.max_frequency",
         "Lamb test"),

@@ -39,6 +39,7 @@ typedef struct g2_case {
     int boundary;
     double cfl;
     int scheme;              /* G2_SCHEME_* (g2_model.h) */
+    int linear_solver;       /* RV_SOLVER_* (rv_sparse.h), implicit scheme */
     double steps_per_period;
     double support_k;        /* from the case's track.support.k */
 } g2_case;

@@ -318,6 +318,7 @@ int g2_model_build(const g2_layer *layers, size_t nl, const g2_mesh_opts *o,
     memset(m, 0, sizeof *m);
     m->width = o->width;
     m->depth = o->depth;
+    m->linear_solver = o->linear_solver;
     if (g2_gll_init(&m->gll, o->order) != 0)
         return rv_fail(e, RV_EINPUT, "ground.mesh.order %d is outside 1..%d",
                        o->order, G2_MAX_ORDER);
@@ -419,29 +420,33 @@ int g2_receiver_at(const g2_model *m, double x, g2_receiver *r, rv_err *e)
     return RV_OK;
 }
 
-/* Receivers and surface peaks from a velocity field at step k. */
+/* The probes' records of a velocity field at step k. */
 static void record(const g2_model *m, const double *v, size_t k, size_t n,
-                   const g2_receiver *rec, size_t n_rec, double *vz, double *vx,
-                   double *surface_ppv)
+                   const g2_probe *p)
 {
     size_t j;
     int i;
-    for (j = 0; j < n_rec; j++) {
+    for (j = 0; j < p->n_rec; j++) {
         double sz = 0.0, sx = 0.0;
         int a;
         for (a = 0; a <= m->p; a++) {
-            int node = rec[j].node0 + a;
-            sz += rec[j].l[a] * v[2 * node + 1];
-            sx += rec[j].l[a] * v[2 * node];
+            int node = p->rec[j].node0 + a;
+            sz += p->rec[j].l[a] * v[2 * node + 1];
+            sx += p->rec[j].l[a] * v[2 * node];
         }
-        vz[j * n + k] = sz;
-        vx[j * n + k] = sx;
+        p->vz[j * n + k] = sz;
+        p->vx[j * n + k] = sx;
     }
-    if (surface_ppv)
+    if (p->surface_ppv)
         for (i = 0; i < m->nx; i++) {
             double s = hypot(v[2 * i], v[2 * i + 1]);
-            if (s > surface_ppv[i])
-                surface_ppv[i] = s;
+            if (s > p->surface_ppv[i])
+                p->surface_ppv[i] = s;
+        }
+    if (p->surface_vz)
+        for (i = 0; i < m->nx; i++) {
+            p->surface_vx[(size_t)i * n + k] = v[2 * i];
+            p->surface_vz[(size_t)i * n + k] = v[2 * i + 1];
         }
 }
 
@@ -493,8 +498,7 @@ static int effective_matrix(const g2_model *m, double a0, double a1, rv_csc *A,
 }
 
 static int run_implicit(const g2_model *m, double dt, size_t n, const double *q,
-                        const g2_receiver *rec, size_t n_rec, double *vz,
-                        double *vx, double *surface_ppv, int progress, rv_err *e)
+                        const g2_probe *p, int progress, rv_err *e)
 {
     const int nd = m->n_dof;
     const double be = 0.25, ga = 0.5;
@@ -514,10 +518,11 @@ static int run_implicit(const g2_model *m, double dt, size_t n, const double *q,
         goto done;
     }
     if ((rc = effective_matrix(m, a0, a1, &A, e)) ||
-        (rc = rv_lu_factor(&A, "ground (Newmark effective)", &lu, e)))
+        (rc = rv_lu_factor_with(&A, "ground (Newmark effective)", m->linear_solver,
+                                &lu, e)))
         goto done;
     /* At rest at t = 0, before the load changes. */
-    record(m, v, 0, n, rec, n_rec, vz, vx, surface_ppv);
+    record(m, v, 0, n, p);
     for (k = 1; k < n; k++) {
         /* f = q·load + M(a0 u + a2 v + a3 a) + C(a1 u + a4 v + a5 a) */
         for (i = 0; i < nd; i++) {
@@ -538,7 +543,7 @@ static int run_implicit(const g2_model *m, double dt, size_t n, const double *q,
             acc[i] = an;
             u[i] = un[i];
         }
-        record(m, v, k, n, rec, n_rec, vz, vx, surface_ppv);
+        record(m, v, k, n, p);
         if (k % 64 == 0) {
             if ((rc = check_field(v, nd, k, dt, e)))
                 goto done;
@@ -560,9 +565,95 @@ done:
     return rc;
 }
 
+/* The kernel of g2_model_internal_force for q points per edge; inlined
+   with q a constant, so the compiler unrolls and vectorizes the short
+   loops of the common orders. */
+static inline __attribute__((always_inline)) void
+internal_force_q(const g2_model *m, const double *u, const double *v, double *r,
+                 const int q)
+{
+    enum { Q = G2_MAX_ORDER + 1 };
+    const int p = q - 1, nx = m->nx;
+    const double *w = m->gll.w;
+    double ux[Q * Q], uz[Q * Q], sxx[Q * Q], szz[Q * Q], sxz[Q * Q];
+    double dT[Q][Q];   /* dT[i][a] = d[a][i]: the scatter runs along rows */
+    int ix, iz, a, b, i;
+    for (a = 0; a < q; a++)
+        for (i = 0; i < q; i++)
+            dT[i][a] = m->gll.d[a][i];
+    for (iz = 0; iz < m->nez; iz++) {
+        const double hz = m->ze[iz + 1] - m->ze[iz], jz = 2.0 / hz;
+        for (ix = 0; ix < m->nex; ix++) {
+            const g2_material *mt = &m->mat[m->elem_mat[ix + m->nex * iz]];
+            const double hx = m->xe[ix + 1] - m->xe[ix], jx = 2.0 / hx;
+            const double det = 0.25 * hx * hz, la = mt->lambda, mu = mt->mu;
+            const double l2m = la + 2.0 * mu, be = v ? mt->beta : 0.0;
+            const int base = ix * p + nx * iz * p;
+            /* gather u + β·v of the element's nodes */
+            for (b = 0; b < q; b++) {
+                const int row = 2 * (base + nx * b);
+                if (be != 0.0)
+                    for (a = 0; a < q; a++) {
+                        ux[a + q * b] = u[row + 2 * a] + be * v[row + 2 * a];
+                        uz[a + q * b] = u[row + 2 * a + 1] + be * v[row + 2 * a + 1];
+                    }
+                else
+                    for (a = 0; a < q; a++) {
+                        ux[a + q * b] = u[row + 2 * a];
+                        uz[a + q * b] = u[row + 2 * a + 1];
+                    }
+            }
+            /* strains and weighted stresses at the GLL points */
+            for (b = 0; b < q; b++)
+                for (a = 0; a < q; a++) {
+                    double xux = 0.0, xuz = 0.0, zux = 0.0, zuz = 0.0, W;
+                    for (i = 0; i < q; i++) {
+                        xux += m->gll.d[a][i] * ux[i + q * b];
+                        xuz += m->gll.d[a][i] * uz[i + q * b];
+                        zux += m->gll.d[b][i] * ux[a + q * i];
+                        zuz += m->gll.d[b][i] * uz[a + q * i];
+                    }
+                    xux *= jx;
+                    xuz *= jx;
+                    zux *= jz;
+                    zuz *= jz;
+                    W = w[a] * w[b] * det;
+                    sxx[a + q * b] = W * (l2m * xux + la * zuz);
+                    szz[a + q * b] = W * (la * xux + l2m * zuz);
+                    sxz[a + q * b] = W * mu * (zux + xuz);
+                }
+            /* scatter the nodal forces ∫ Bᵀσ */
+            for (b = 0; b < q; b++) {
+                const int row = 2 * (base + nx * b);
+                for (a = 0; a < q; a++) {
+                    double fx = 0.0, fz = 0.0, gx = 0.0, gz = 0.0;
+                    for (i = 0; i < q; i++) {
+                        fx += dT[a][i] * sxx[i + q * b];
+                        fz += dT[a][i] * sxz[i + q * b];
+                        gx += dT[b][i] * sxz[a + q * i];
+                        gz += dT[b][i] * szz[a + q * i];
+                    }
+                    r[row + 2 * a] -= jx * fx + jz * gx;
+                    r[row + 2 * a + 1] -= jx * fz + jz * gz;
+                }
+            }
+        }
+    }
+}
+
+void g2_model_internal_force(const g2_model *m, const double *u, const double *v,
+                             double *r)
+{
+    switch (m->p + 1) {
+    case 2: internal_force_q(m, u, v, r, 2); break;
+    case 3: internal_force_q(m, u, v, r, 3); break;
+    case 5: internal_force_q(m, u, v, r, 5); break;
+    default: internal_force_q(m, u, v, r, m->p + 1); break;
+    }
+}
+
 static int run_explicit(const g2_model *m, double dt, size_t n, const double *q,
-                        const g2_receiver *rec, size_t n_rec, double *vz,
-                        double *vx, double *surface_ppv, int progress, rv_err *e)
+                        const g2_probe *p, int progress, rv_err *e)
 {
     const int nd = m->n_dof;
     double *u = calloc((size_t)nd, sizeof *u), *v = calloc((size_t)nd, sizeof *v);
@@ -586,23 +677,19 @@ static int run_explicit(const g2_model *m, double dt, size_t n, const double *q,
         cp[i] = m->fixed[i] ? 0.0 : dt / (m->M[i] + a);
     }
     for (k = 0; k < n; k++) {
-        /* r = f − K u − Ks u − Kβ v⁻ */
-        for (i = 0; i < nd; i++) {
+        /* r = f − Ks u − K u − Kβ v⁻, the stiffness terms element by element
+           (matrix-free: no matrix streams through memory each step) */
+        for (i = 0; i < nd; i++)
             r[i] = q[k] * m->load[i] - m->Ks[i] * u[i];
-            u[i] = -u[i];
-            vold[i] = -v[i];
-        }
-        rv_csc_gemv_add(&m->K, u, r);
-        rv_csc_gemv_add(&m->Kb, vold, r);
+        g2_model_internal_force(m, u, v, r);
         for (i = 0; i < nd; i++) {
-            u[i] = -u[i];
             vold[i] = v[i];
             v[i] = cm[i] * v[i] + cp[i] * r[i];
             u[i] += dt * v[i];
             /* Velocity at t_k: the mean of the half steps either side. */
             vmid[i] = 0.5 * (v[i] + vold[i]);
         }
-        record(m, vmid, k, n, rec, n_rec, vz, vx, surface_ppv);
+        record(m, vmid, k, n, p);
         if (k % 256 == 0) {
             if ((rc = check_field(v, nd, k, dt, e)))
                 goto done;
@@ -624,14 +711,11 @@ done:
 }
 
 int g2_model_run(const g2_model *m, int scheme, double dt, size_t n,
-                 const double *q, const g2_receiver *rec, size_t n_rec,
-                 double *vz, double *vx, double *surface_ppv, int progress,
-                 rv_err *e)
+                 const double *q, const g2_probe *p, int progress, rv_err *e)
 {
-    if (surface_ppv)
-        memset(surface_ppv, 0, (size_t)m->nx * sizeof *surface_ppv);
+    if (p->surface_ppv)
+        memset(p->surface_ppv, 0, (size_t)m->nx * sizeof *p->surface_ppv);
     if (scheme == G2_SCHEME_EXPLICIT)
-        return run_explicit(m, dt, n, q, rec, n_rec, vz, vx, surface_ppv,
-                            progress, e);
-    return run_implicit(m, dt, n, q, rec, n_rec, vz, vx, surface_ppv, progress, e);
+        return run_explicit(m, dt, n, q, p, progress, e);
+    return run_implicit(m, dt, n, q, p, progress, e);
 }

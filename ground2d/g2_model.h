@@ -52,6 +52,7 @@ typedef struct g2_model {
     double dt_stable;         /* explicit stability limit */
     double cs_min;            /* slowest shear wave */
     double width, depth;
+    int linear_solver;        /* RV_SOLVER_* for the implicit scheme */
 } g2_model;
 
 /* Mesh settings resolved by the caller (ground2d or a test). */
@@ -63,6 +64,7 @@ typedef struct g2_mesh_opts {
     int footprint;            /* G2_FOOTPRINT_* */
     double footprint_half;    /* half loaded width (sleeper footprint), m */
     double f1, f2;            /* Rayleigh fit, Hz */
+    int linear_solver;        /* RV_SOLVER_*: the implicit scheme's solver */
 } g2_mesh_opts;
 
 /*
@@ -86,13 +88,31 @@ int g2_receiver_at(const g2_model *m, double x, g2_receiver *r, rv_err *e);
 enum { G2_SCHEME_IMPLICIT, G2_SCHEME_EXPLICIT };
 
 /*
- * Run n steps of dt under the line load q[k] (N/m at t = k·dt), recording
- * at every step the velocities of the receivers (vz[r·n + k], vx[r·n + k]) and
- * optionally the peak velocity magnitude at each surface node (surface_ppv,
- * nx values; NULL to skip).
+ * r −= K u + Kβ v, element by element from the GLL derivative matrix (the
+ * explicit scheme's kernel; equal to the assembled K and Kβ products to
+ * round-off).  v may be NULL (r −= K u).
+ */
+void g2_model_internal_force(const g2_model *m, const double *u, const double *v,
+                             double *r);
+
+/* What a run records.  Any pointer may be NULL (nothing recorded). */
+typedef struct g2_probe {
+    const g2_receiver *rec;   /* receivers ... */
+    size_t n_rec;
+    double *vz, *vx;          /* ... and their velocities, vz[r·n + k] */
+    double *surface_ppv;      /* peak velocity magnitude per surface node (nx) */
+    double *surface_vz;       /* every surface node's history, */
+    double *surface_vx;       /*   surface_vz[i·n + k] (nx·n values) */
+} g2_probe;
+
+/*
+ * Run n steps of dt under the line load q[k] (N/m at t = k·dt; q[0] must be
+ * 0: the ground starts at rest), recording what the probe asks at every
+ * step.  The recurrence is linear and time-invariant, so the records are
+ * an exact discrete convolution of q with the records of a unit impulse
+ * (g2_response).
  */
 int g2_model_run(const g2_model *m, int scheme, double dt, size_t n, const double *q,
-                 const g2_receiver *rec, size_t n_rec, double *vz, double *vx,
-                 double *surface_ppv, int progress, rv_err *e);
+                 const g2_probe *p, int progress, rv_err *e);
 
 #endif

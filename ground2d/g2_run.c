@@ -134,14 +134,14 @@ int g2_setup_init(const g2_case *c, const rv_tree *t, const rv_load *load,
     s->mesh.footprint_half = 0.5 * c->sleeper_length;
     s->mesh.f1 = c->f1;
     s->mesh.f2 = c->f2;
+    s->mesh.linear_solver = c->linear_solver;
     dur = load->t[load->n - 1] + xmax / cs + 0.2;
     s->duration = isnan(c->duration) ? dur : c->duration;
     return RV_OK;
 }
 
 /* Sample the load once the time step is known (needs the model). */
-static int sample_load(const g2_case *c, const rv_load *load, g2_setup *s,
-                       rv_err *e)
+int g2_setup_sample(const g2_case *c, const rv_load *load, g2_setup *s, rv_err *e)
 {
     size_t k, hint = 0;
     double scale = (double)c->rails / load->h.spacing_m;
@@ -169,7 +169,7 @@ int g2_setup_time(const g2_case *c, const rv_tree *t, const rv_load *load,
                                "stability limit of this mesh (%.3g s)", c->dt,
                                m->dt_stable);
     s->dt = isnan(c->dt) ? limit : c->dt;
-    return sample_load(c, load, s, e);
+    return g2_setup_sample(c, load, s, e);
 }
 
 void g2_setup_free(g2_setup *s)
@@ -198,17 +198,15 @@ void g2_result_free(g2_result *r)
     memset(r, 0, sizeof *r);
 }
 
-int g2_run(const g2_case *c, const g2_setup *s, const g2_model *m, int progress,
-           int want_surface, g2_result *r, rv_err *e)
+/* Allocate the result's arrays for n_rec receivers and n steps. */
+int g2_result_alloc(const g2_case *c, const g2_setup *s, const g2_model *m,
+                    int want_surface, g2_result *r, rv_err *e)
 {
-    g2_receiver *rec = NULL;
-    size_t j, k, nr = c->receivers.n, n = s->n_steps;
-    int rc = RV_OK;
+    size_t j, nr = c->receivers.n, n = s->n_steps;
     memset(r, 0, sizeof *r);
     r->n_rec = nr;
     r->n = n;
     r->dt = s->dt;
-    rec = calloc(nr, sizeof *rec);
     r->x = malloc(nr * sizeof *r->x);
     r->vz = malloc(nr * n * sizeof *r->vz);
     r->vx = malloc(nr * n * sizeof *r->vx);
@@ -219,22 +217,28 @@ int g2_run(const g2_case *c, const g2_setup *s, const g2_model *m, int progress,
     r->ar = calloc(nr, sizeof *r->ar);
     if (want_surface) {
         r->n_surface = (size_t)m->nx;
-        r->surface_ppv = malloc(r->n_surface * sizeof *r->surface_ppv);
+        r->surface_ppv = calloc(r->n_surface, sizeof *r->surface_ppv);
         r->surface_x = malloc(r->n_surface * sizeof *r->surface_x);
     }
-    if (!rec || !r->x || !r->vz || !r->vx || !r->ppv || !r->ppv_z || !r->ppv_x ||
+    if (!r->x || !r->vz || !r->vx || !r->ppv || !r->ppv_z || !r->ppv_x ||
         !r->f_dom || !r->ar || (want_surface && (!r->surface_ppv || !r->surface_x))) {
-        rc = rv_fail(e, RV_EIO, "out of memory");
-        goto done;
+        g2_result_free(r);
+        return rv_fail(e, RV_EIO, "out of memory");
     }
-    for (j = 0; j < nr && rc == RV_OK; j++) {
+    for (j = 0; j < nr; j++)
         r->x[j] = c->receivers.v[j];
-        rc = g2_receiver_at(m, r->x[j], &rec[j], e);
-    }
-    if (rc == RV_OK)
-        rc = g2_model_run(m, c->scheme, s->dt, n, s->q, rec, nr, r->vz, r->vx,
-                          r->surface_ppv, progress, e);
-    for (j = 0; j < nr && rc == RV_OK; j++) {
+    for (j = 0; j < r->n_surface; j++)
+        r->surface_x[j] = m->xn[j];
+    return RV_OK;
+}
+
+/* PPV, components, dominant frequency and attenuation ratio per receiver
+   from the velocity histories. */
+int g2_result_finish(g2_result *r, rv_err *e)
+{
+    size_t j, k, n = r->n;
+    int rc = RV_OK;
+    for (j = 0; j < r->n_rec && rc == RV_OK; j++) {
         const double *vz = r->vz + j * n, *vx = r->vx + j * n;
         for (k = 0; k < n; k++) {
             double mag = sqrt(vz[k] * vz[k] + vx[k] * vx[k]);
@@ -245,14 +249,49 @@ int g2_run(const g2_case *c, const g2_setup *s, const g2_model *m, int progress,
             if (fabs(vx[k]) > r->ppv_x[j])
                 r->ppv_x[j] = fabs(vx[k]);
         }
-        rc = rv_spectrum_stats(vz, n, s->dt, 0.999, &r->f_dom[j], NULL, e);
+        rc = rv_spectrum_stats(vz, n, r->dt, 0.999, &r->f_dom[j], NULL, e);
     }
-    for (j = 0; j < nr && rc == RV_OK; j++)
+    for (j = 0; j < r->n_rec && rc == RV_OK; j++)
         r->ar[j] = r->ppv[0] > 0.0 ? r->ppv[j] / r->ppv[0] : 0.0;
-    if (want_surface && rc == RV_OK)
-        for (k = 0; k < r->n_surface; k++)
-            r->surface_x[k] = m->xn[k];
-done:
+    return rc;
+}
+
+int g2_receivers_locate(const g2_case *c, const g2_model *m, g2_receiver **rec,
+                        rv_err *e)
+{
+    size_t j;
+    int rc = RV_OK;
+    *rec = calloc(c->receivers.n, sizeof **rec);
+    if (!*rec)
+        return rv_fail(e, RV_EIO, "out of memory");
+    for (j = 0; j < c->receivers.n && rc == RV_OK; j++)
+        rc = g2_receiver_at(m, c->receivers.v[j], &(*rec)[j], e);
+    if (rc != RV_OK) {
+        free(*rec);
+        *rec = NULL;
+    }
+    return rc;
+}
+
+int g2_run(const g2_case *c, const g2_setup *s, const g2_model *m, int progress,
+           int want_surface, g2_result *r, rv_err *e)
+{
+    g2_receiver *rec = NULL;
+    g2_probe p;
+    int rc;
+    if ((rc = g2_result_alloc(c, s, m, want_surface, r, e)))
+        return rc;
+    if ((rc = g2_receivers_locate(c, m, &rec, e)) == RV_OK) {
+        memset(&p, 0, sizeof p);
+        p.rec = rec;
+        p.n_rec = r->n_rec;
+        p.vz = r->vz;
+        p.vx = r->vx;
+        p.surface_ppv = r->surface_ppv;
+        rc = g2_model_run(m, c->scheme, s->dt, s->n_steps, s->q, &p, progress, e);
+    }
+    if (rc == RV_OK)
+        rc = g2_result_finish(r, e);
     free(rec);
     if (rc != RV_OK)
         g2_result_free(r);

@@ -55,4 +55,18 @@ int g2_run(const g2_case *c, const g2_setup *s, const g2_model *m, int progress,
            int want_surface, g2_result *r, rv_err *e);
 void g2_result_free(g2_result *r);
 
+/* The parts of g2_run, for other ways of obtaining the histories
+   (g2_run_convolved): the result's arrays for the case's receivers and
+   s->n_steps steps (and the surface nodes' distances if want_surface) ... */
+int g2_result_alloc(const g2_case *c, const g2_setup *s, const g2_model *m,
+                    int want_surface, g2_result *r, rv_err *e);
+/* ... the receivers on the model (*rec malloc'ed, one per case receiver) ... */
+int g2_receivers_locate(const g2_case *c, const g2_model *m, g2_receiver **rec,
+                        rv_err *e);
+/* ... and PPV, components, f_dom and ar from the filled histories. */
+int g2_result_finish(g2_result *r, rv_err *e);
+
+/* Sample the load at the setup's dt over its duration (s->q, n_steps). */
+int g2_setup_sample(const g2_case *c, const rv_load *load, g2_setup *s, rv_err *e);
+
 #endif

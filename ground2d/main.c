@@ -9,7 +9,7 @@
 #include <errno.h>
 #include <time.h>
 
-#include "g2_run.h"
+#include "g2_response.h"
 #include "rv_cli.h"
 #include "rv_fmt.h"
 #include "rv_out.h"
@@ -23,12 +23,22 @@ static const char usage[] =
     "\n"
     "  track2d CASE | ground2d CASE > ppv.tsv\n"
     "\n"
+    "On one ground, many loads: compute the response once, then convolve:\n"
+    "  ground2d CASE --unit-response soil.rvr a.tsv b.tsv\n"
+    "  ground2d CASE --load a.tsv --response soil.rvr > a-ppv.tsv\n"
+    "\n"
     "options:\n"
     "  --load FILE         read the load record from FILE (default: stdin)\n"
     "  --set PATH=VALUE    override a case value (repeatable)\n"
     "  -o, --output FILE   write the PPV table to FILE (default: stdout)\n"
     "  --history FILE      receiver velocities as TSV (t_s, vz_<d>, vx_<d>)\n"
     "  --surface FILE      PPV at every surface node (distance_m, ppv_mm_s)\n"
+    "  --unit-response FILE [LOAD...]\n"
+    "                      compute the ground's response to a unit line load,\n"
+    "                      resolving what the LOAD records (or --load) need,\n"
+    "                      and write it to FILE instead of a PPV table\n"
+    "  --response FILE     obtain the run from that response by convolution\n"
+    "                      instead of time stepping (same results to round-off)\n"
     "  --list-keys         print the ground keys with defaults (Markdown)\n"
     "  --stats             print DOFs, steps and speed on stderr\n"
     "  --progress, --no-progress, -q, --help, --version\n"
@@ -36,7 +46,7 @@ static const char usage[] =
     "exit codes: 0 ok, 2 usage, 3 invalid input, 4 I/O, 5 numerical failure\n";
 
 typedef struct opts {
-    const char *load, *history, *surface;
+    const char *load, *history, *surface, *unit_response, *response;
     int list_keys, stats;
 } opts;
 
@@ -53,11 +63,14 @@ static double wall_seconds(void)
 }
 
 static int write_table(FILE *f, const g2_case *c, const rv_load *l,
-                       const g2_setup *s, const g2_model *m, const g2_result *r)
+                       const g2_setup *s, const g2_model *m, const g2_result *r,
+                       int convolved, const char *ground_key)
 {
     size_t j;
     fprintf(f, "# format: railvib-ppv 1\n");
     fprintf(f, "# case: %s\n", c->name);
+    fprintf(f, "# method: %s\n", convolved ? "convolution with a unit response"
+                                            : "time stepping");
     rv_record_header_num(f, "peak_force_N", l->h.peak_force_N);
     rv_record_header_num(f, "line_load_peak_N_m", s->q_peak);
     rv_record_header_num(f, "support_k_N_m", s->support_k);
@@ -70,6 +83,7 @@ static int write_table(FILE *f, const g2_case *c, const rv_load *l,
     rv_record_header_num(f, "dt_s", s->dt);
     rv_record_header_num(f, "duration_s", s->duration);
     rv_record_header_num(f, "max_frequency_Hz", s->f_max);
+    fprintf(f, "# ground: %016llx\n", g2_ground_hash(ground_key));
     fputs("distance_m\tppv_mm_s\tppv_z_mm_s\tppv_x_mm_s\tf_dom_Hz\tar\n", f);
     for (j = 0; j < r->n_rec; j++) {
         const double row[6] = {r->x[j], 1e3 * r->ppv[j], 1e3 * r->ppv_z[j],
@@ -131,53 +145,166 @@ static int read_load(const char *path, rv_load *l, rv_err *e)
     return rc;
 }
 
-static int run(rv_cli *cli, const opts *o, rv_err *e)
-{
-    rv_tree *tree = NULL;
+/* Everything one invocation holds, freed by session_free. */
+typedef struct session {
+    rv_tree *tree;
     g2_case c;
     g2_setup s;
     g2_model m;
     g2_result r;
-    rv_load l;
+    g2_response resp;
+    rv_load *loads;
+    size_t n_loads;
+} session;
+
+static void session_free(session *x)
+{
+    size_t i;
+    g2_result_free(&x->r);
+    g2_response_free(&x->resp);
+    g2_model_free(&x->m);
+    g2_setup_free(&x->s);
+    for (i = 0; i < x->n_loads; i++)
+        rv_load_free(&x->loads[i]);
+    free(x->loads);
+    g2_case_free(&x->c);
+    rv_tree_free(&x->tree);
+}
+
+/* The load records: --unit-response takes the arguments after CASE (or
+   --load, or stdin); a run takes --load or stdin. */
+static int read_loads(const rv_cli *cli, const opts *o, session *x, rv_err *e)
+{
+    size_t i, n = o->unit_response && cli->n_positional > 1 ? cli->n_positional - 1 : 1;
+    int rc = RV_OK;
+    if (o->unit_response && cli->n_positional > 1 && o->load)
+        return rv_fail(e, RV_EUSAGE, "give the loads of --unit-response either "
+                       "after CASE or with --load, not both");
+    x->loads = calloc(n, sizeof *x->loads);
+    if (!x->loads)
+        return rv_fail(e, RV_EIO, "out of memory");
+    for (i = 0; i < n && rc == RV_OK; i++) {
+        rc = read_load(n > 1 || cli->n_positional > 1 ? cli->positional[i + 1] : o->load,
+                       &x->loads[i], e);
+        x->n_loads = i + 1;
+    }
+    return rc;
+}
+
+static int write_response(const opts *o, const session *x, rv_err *e)
+{
     rv_out out;
+    int rc = rv_out_open(&out, o->unit_response, e);
+    if (rc)
+        return rc;
+    if ((rc = g2_response_write(&x->resp, out.f, e))) {
+        rv_out_abort(&out);
+        return rc;
+    }
+    return rv_out_commit(&out, e);
+}
+
+/* --unit-response: resolve what all loads need, step the unit impulse. */
+static int unit_response(rv_cli *cli, const opts *o, session *x, rv_err *e)
+{
+    const char **names = malloc(x->n_loads * sizeof *names);
+    double f_max, duration;
+    size_t i;
+    int rc;
+    if (!names)
+        return rv_fail(e, RV_EIO, "out of memory");
+    for (i = 0; i < x->n_loads; i++)
+        names[i] = cli->n_positional > 1 ? cli->positional[i + 1]
+                                         : o->load ? o->load : "stdin";
+    rc = g2_cover_loads(&x->c, x->tree, x->loads, names, x->n_loads, &f_max,
+                        &duration, e);
+    free(names);
+    if (rc)
+        return rc;
+    x->c.max_frequency = f_max;
+    x->c.duration = duration;
+    if ((rc = g2_setup_init(&x->c, x->tree, &x->loads[0], warn_cb, cli, &x->s, e)) ||
+        (rc = g2_model_build(x->s.layers, x->s.n_layers, &x->s.mesh, &x->m, e)) ||
+        (rc = g2_setup_time(&x->c, x->tree, &x->loads[0], &x->m, &x->s, e)) ||
+        (rc = g2_response_compute(&x->c, &x->s, &x->m, cli->progress, &x->resp, e)))
+        return rc;
+    return write_response(o, x, e);
+}
+
+static int read_response(const char *path, g2_response *r, rv_err *e)
+{
+    FILE *f = fopen(path, "rb");
+    int rc;
+    if (!f)
+        return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
+    rc = g2_response_read(f, path, r, e);
+    fclose(f);
+    return rc;
+}
+
+/* A run: time stepping, or convolution with --response. */
+static int ppv_run(rv_cli *cli, const opts *o, session *x, char **key, rv_err *e)
+{
+    int rc;
+    if (o->response) {
+        if ((rc = read_response(o->response, &x->resp, e)))
+            return rc;
+        /* The response's resolution, whatever this load alone would need. */
+        x->c.max_frequency = x->resp.f_max;
+    }
+    if ((rc = g2_setup_init(&x->c, x->tree, &x->loads[0], warn_cb, cli, &x->s, e)) ||
+        (rc = g2_model_build(x->s.layers, x->s.n_layers, &x->s.mesh, &x->m, e)) ||
+        (rc = g2_setup_time(&x->c, x->tree, &x->loads[0], &x->m, &x->s, e)) ||
+        (rc = g2_ground_key(&x->c, &x->s, 1, key, e)))
+        return rc;
+    if (!o->response)
+        return g2_run(&x->c, &x->s, &x->m, cli->progress, o->surface != NULL, &x->r, e);
+    if ((rc = g2_response_check(&x->resp, o->response, &x->c, &x->s, &x->m, e)))
+        return rc;
+    return g2_run_convolved(&x->c, &x->s, &x->m, &x->resp, o->surface != NULL, &x->r, e);
+}
+
+static int run(rv_cli *cli, const opts *o, rv_err *e)
+{
+    session x;
+    rv_out out;
+    char *key = NULL;
     double t0 = wall_seconds();
     int rc;
-    memset(&c, 0, sizeof c);
-    memset(&s, 0, sizeof s);
-    memset(&m, 0, sizeof m);
-    memset(&r, 0, sizeof r);
-    memset(&l, 0, sizeof l);
+    memset(&x, 0, sizeof x);
     memset(&out, 0, sizeof out);
-    if ((rc = rv_cli_load_case(cli, cli->positional[0], &tree, e)) ||
-        (rc = g2_case_load(tree, &c, e)) || (rc = read_load(o->load, &l, e)) ||
-        (rc = g2_setup_init(&c, tree, &l, warn_cb, cli, &s, e)) ||
-        (rc = g2_model_build(s.layers, s.n_layers, &s.mesh, &m, e)) ||
-        (rc = g2_setup_time(&c, tree, &l, &m, &s, e)) ||
-        (rc = g2_run(&c, &s, &m, cli->progress, o->surface != NULL, &r, e)))
+    if (o->unit_response && (o->history || o->surface || o->response || cli->output))
+        return rv_fail(e, RV_EUSAGE, "--unit-response writes only the response: "
+                       "run the loads with --response FILE for their tables");
+    if ((rc = rv_cli_load_case(cli, cli->positional[0], &x.tree, e)) ||
+        (rc = g2_case_load(x.tree, &x.c, e)) || (rc = read_loads(cli, o, &x, e)))
         goto done;
-    if (o->history && (rc = write_history(o->history, &r, e)))
+    if (o->unit_response) {
+        rc = unit_response(cli, o, &x, e);
         goto done;
-    if (o->surface && (rc = write_surface(o->surface, &r, e)))
+    }
+    if ((rc = ppv_run(cli, o, &x, &key, e)))
+        goto done;
+    if (o->history && (rc = write_history(o->history, &x.r, e)))
+        goto done;
+    if (o->surface && (rc = write_surface(o->surface, &x.r, e)))
         goto done;
     if ((rc = rv_out_open(&out, cli->output, e)))
         goto done;
-    write_table(out.f, &c, &l, &s, &m, &r);
+    write_table(out.f, &x.c, &x.loads[0], &x.s, &x.m, &x.r, o->response != NULL, key);
     rc = rv_out_commit(&out, e);
+done:
     if (rc == RV_OK && o->stats) {
         double wall = wall_seconds() - t0;
         fprintf(stderr, "ground2d: %d DOFs, %zu steps of %.3g s, %.3f s wall, "
-                "%.3g DOF*steps/s\n", m.n_dof, s.n_steps, s.dt, wall,
-                (double)m.n_dof * (double)s.n_steps / wall);
+                "%.3g DOF*steps/s%s\n", x.m.n_dof, x.s.n_steps, x.s.dt, wall,
+                (double)x.m.n_dof * (double)x.s.n_steps / wall,
+                o->response ? " (by convolution)" : "");
     }
-done:
     if (rc != RV_OK)
         rv_out_abort(&out);
-    g2_result_free(&r);
-    g2_model_free(&m);
-    g2_setup_free(&s);
-    rv_load_free(&l);
-    g2_case_free(&c);
-    rv_tree_free(&tree);
+    free(key);
+    session_free(&x);
     return rc;
 }
 
@@ -190,6 +317,8 @@ int main(int argc, char **argv)
     const rv_cli_opt extra[] = {{"load", 1, &o.load, NULL},
                                 {"history", 1, &o.history, NULL},
                                 {"surface", 1, &o.surface, NULL},
+                                {"unit-response", 1, &o.unit_response, NULL},
+                                {"response", 1, &o.response, NULL},
                                 {"list-keys", 0, NULL, &o.list_keys},
                                 {"stats", 0, NULL, &o.stats},
                                 {NULL, 0, NULL, NULL}};
@@ -202,7 +331,8 @@ int main(int argc, char **argv)
         printf("ground2d (railvib) %s\n", RV_VERSION);
     } else if (rc == RV_OK && o.list_keys) {
         rc = rv_case_write_docs(g2_case_schema(), stdout);
-    } else if (rc == RV_OK && cli.n_positional != 1) {
+    } else if (rc == RV_OK && (cli.n_positional == 0 ||
+                               (cli.n_positional > 1 && !o.unit_response))) {
         rc = rv_fail(&e, RV_EUSAGE, "expected one CASE file (see --help)");
     } else if (rc == RV_OK) {
         rc = run(&cli, &o, &e);

@@ -32,7 +32,8 @@ int rv_cli_parse(rv_cli *cli, const char *program, int argc, char **argv,
     memset(cli, 0, sizeof *cli);
     cli->program = program;
     cli->sets = calloc((size_t)argc + 1, sizeof *cli->sets);
-    if (!cli->sets)
+    cli->positional = calloc((size_t)argc + 1, sizeof *cli->positional);
+    if (!cli->sets || !cli->positional)
         return rv_fail(e, RV_EIO, "out of memory");
     /* A closed pipe must be an I/O error we report, not a silent death. */
     signal(SIGPIPE, SIG_IGN);
@@ -43,8 +44,6 @@ int rv_cli_parse(rv_cli *cli, const char *program, int argc, char **argv,
         char name[64];
         size_t j;
         if (options_done || a[0] != '-' || strcmp(a, "-") == 0) {
-            if (cli->n_positional == sizeof cli->positional / sizeof *cli->positional)
-                return rv_fail(e, RV_EUSAGE, "too many arguments at \"%s\"", a);
             cli->positional[cli->n_positional++] = a;
             continue;
         }
@@ -118,7 +117,10 @@ void rv_cli_free(rv_cli *cli)
     if (!cli)
         return;
     free(cli->sets);
+    free(cli->positional);
     cli->sets = NULL;
+    cli->positional = NULL;
+    cli->n_positional = 0;
     cli->n_sets = 0;
 }
 

@@ -22,7 +22,7 @@ typedef struct rv_cli_opt {
 
 typedef struct rv_cli {
     const char *program;
-    const char *positional[4];
+    const char **positional;   /* the arguments that are not options */
     size_t n_positional;
     const char **sets;   /* the --set assignments in order (argv pointers) */
     size_t n_sets;
@@ -34,8 +34,8 @@ typedef struct rv_cli {
 
 /*
  * Parse argv.  extra lists the program's own options (NULL-terminated by a
- * zero name).  Usage errors are RV_EUSAGE.  cli->sets must be freed with
- * rv_cli_free.
+ * zero name).  Usage errors are RV_EUSAGE.  cli->sets and cli->positional
+ * must be freed with rv_cli_free.
  */
 int rv_cli_parse(rv_cli *cli, const char *program, int argc, char **argv,
                  const rv_cli_opt *extra, rv_err *e);

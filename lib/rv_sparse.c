@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <cholmod.h>
 #include <umfpack.h>
 
 int rv_triplets_init(rv_triplets *t, int n, size_t cap, rv_err *e)
@@ -161,13 +162,72 @@ void rv_csc_free(rv_csc *a)
 
 struct rv_lu {
     const rv_csc *a;
+    int kind;      /* RV_SOLVER_* */
+    /* UMFPACK */
     void *numeric;
     double control[UMFPACK_CONTROL];
     int *wi;       /* UMFPACK work arrays, owned here so solves allocate none */
     double *w;
+    /* CHOLMOD */
+    cholmod_common cc;
+    int cc_started;
+    cholmod_factor *L;
+    cholmod_dense *X, *Y, *E;   /* solution and workspace, reused by solves */
 };
 
+/* Cholesky factor of a symmetric positive definite a (its upper triangle),
+   by CHOLMOD with its default ordering (AMD or METIS, tried and the best
+   kept) and supernodal/simplicial choice. */
+static int chol_factor(rv_lu *lu, const char *what, rv_err *e)
+{
+    const rv_csc *a = lu->a;
+    cholmod_sparse A;
+    memset(&A, 0, sizeof A);
+    cholmod_start(&lu->cc);
+    lu->cc_started = 1;
+    lu->cc.print = 0;
+    lu->cc.error_handler = NULL;
+    A.nrow = A.ncol = (size_t)a->n;
+    A.nzmax = (size_t)a->p[a->n];
+    A.p = a->p;
+    A.i = a->i;
+    A.x = a->x;
+    A.stype = 1;               /* symmetric: the upper triangle is used */
+    A.itype = CHOLMOD_INT;
+    A.xtype = CHOLMOD_REAL;
+    A.dtype = CHOLMOD_DOUBLE;
+    A.sorted = 1;
+    A.packed = 1;
+    lu->L = cholmod_analyze(&A, &lu->cc);
+    if (!lu->L)
+        return rv_fail(e, lu->cc.status == CHOLMOD_OUT_OF_MEMORY ? RV_EIO : RV_ENUM,
+                       "analysing the %s matrix failed (CHOLMOD status %d)", what,
+                       lu->cc.status);
+    cholmod_factorize(&A, lu->L, &lu->cc);
+    if (lu->cc.status == CHOLMOD_NOT_POSDEF)
+        return rv_fail(e, RV_ENUM, "the %s matrix is not positive definite "
+                       "(column %d): a part of the model is not held, or the "
+                       "matrix is not symmetric positive definite (use UMFPACK)",
+                       what, (int)lu->L->minor);
+    if (lu->cc.status != CHOLMOD_OK)
+        return rv_fail(e, RV_ENUM, "factorizing the %s matrix failed (CHOLMOD "
+                       "status %d)", what, lu->cc.status);
+    {
+        double rc = cholmod_rcond(lu->L, &lu->cc);
+        if (!(rc > 1e-14))
+            return rv_fail(e, RV_ENUM, "the %s matrix is numerically singular "
+                           "(reciprocal condition estimate %.3g)", what, rc);
+    }
+    return RV_OK;
+}
+
 int rv_lu_factor(const rv_csc *a, const char *what, rv_lu **out, rv_err *e)
+{
+    return rv_lu_factor_with(a, what, RV_SOLVER_UMFPACK, out, e);
+}
+
+int rv_lu_factor_with(const rv_csc *a, const char *what, int kind, rv_lu **out,
+                      rv_err *e)
 {
     rv_lu *lu;
     void *symbolic = NULL;
@@ -178,6 +238,16 @@ int rv_lu_factor(const rv_csc *a, const char *what, rv_lu **out, rv_err *e)
     if (!lu)
         return rv_fail(e, RV_EIO, "out of memory");
     lu->a = a;
+    lu->kind = kind;
+    if (kind == RV_SOLVER_CHOLMOD) {
+        int rc = chol_factor(lu, what, e);
+        if (rc != RV_OK) {
+            rv_lu_free(&lu);
+            return rc;
+        }
+        *out = lu;
+        return RV_OK;
+    }
     umfpack_di_defaults(lu->control);
     /* The FE matrices are symmetric: use the symmetric strategy (AMD on
        A+Aᵀ, diagonal pivots preferred). */
@@ -218,9 +288,31 @@ int rv_lu_factor(const rv_csc *a, const char *what, rv_lu **out, rv_err *e)
     return RV_OK;
 }
 
+/* Solve with the Cholesky factor: B wraps b (no copy); X, Y, E are
+   allocated by the first solve and reused by the next ones. */
+static int chol_solve(rv_lu *lu, const double *b, double *x, rv_err *e)
+{
+    cholmod_dense B;
+    memset(&B, 0, sizeof B);
+    B.nrow = B.d = B.nzmax = (size_t)lu->a->n;
+    B.ncol = 1;
+    B.x = (void *)b;
+    B.xtype = CHOLMOD_REAL;
+    B.dtype = CHOLMOD_DOUBLE;
+    if (!cholmod_solve2(CHOLMOD_A, lu->L, &B, NULL, &lu->X, NULL, &lu->Y, &lu->E,
+                        &lu->cc))
+        return rv_fail(e, RV_ENUM, "sparse solve failed (CHOLMOD status %d)",
+                       lu->cc.status);
+    memcpy(x, lu->X->x, (size_t)lu->a->n * sizeof *x);
+    return RV_OK;
+}
+
 int rv_lu_solve(rv_lu *lu, const double *b, double *x, rv_err *e)
 {
-    int status = umfpack_di_wsolve(UMFPACK_A, lu->a->p, lu->a->i, lu->a->x, x,
+    int status;
+    if (lu->kind == RV_SOLVER_CHOLMOD)
+        return chol_solve(lu, b, x, e);
+    status = umfpack_di_wsolve(UMFPACK_A, lu->a->p, lu->a->i, lu->a->x, x,
                                    b, lu->numeric, lu->control, NULL, lu->wi,
                                    lu->w);
     if (status != UMFPACK_OK)
@@ -235,6 +327,13 @@ void rv_lu_free(rv_lu **lu)
         return;
     if ((*lu)->numeric)
         umfpack_di_free_numeric(&(*lu)->numeric);
+    if ((*lu)->cc_started) {
+        cholmod_free_factor(&(*lu)->L, &(*lu)->cc);
+        cholmod_free_dense(&(*lu)->X, &(*lu)->cc);
+        cholmod_free_dense(&(*lu)->Y, &(*lu)->cc);
+        cholmod_free_dense(&(*lu)->E, &(*lu)->cc);
+        cholmod_finish(&(*lu)->cc);
+    }
     free((*lu)->wi);
     free((*lu)->w);
     free(*lu);

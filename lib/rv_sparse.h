@@ -1,6 +1,6 @@
 /*
  * rv_sparse — sparse matrices for the FE stages: assembly from triplets,
- * compressed-column form, products, and a direct solver (UMFPACK).
+ * compressed-column form, products, and direct solvers (UMFPACK, CHOLMOD).
  *
  * Assembly: add (i, j, x) triplets in any order, duplicates summed when the
  * triplets are compressed.  Solves: factorize once, then solve with
@@ -53,6 +53,12 @@ typedef struct rv_lu rv_lu;
  * message ("static track stiffness").
  */
 int rv_lu_factor(const rv_csc *a, const char *what, rv_lu **lu, rv_err *e);
+/* The direct solvers: UMFPACK (LU, any non-singular matrix) or CHOLMOD
+   (Cholesky, symmetric positive definite only; a is read by its upper
+   triangle). */
+enum { RV_SOLVER_UMFPACK, RV_SOLVER_CHOLMOD };
+int rv_lu_factor_with(const rv_csc *a, const char *what, int kind, rv_lu **lu,
+                      rv_err *e);
 /* Solve A x = b. x and b must not alias. */
 int rv_lu_solve(rv_lu *lu, const double *b, double *x, rv_err *e);
 void rv_lu_free(rv_lu **lu);

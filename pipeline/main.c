@@ -16,7 +16,7 @@
 #include "rv_out.h"
 
 static const char usage[] =
-    "usage: pipeline SWEEP -o DIR [-j N] [--set PATH=VALUE ...]\n"
+    "usage: pipeline SWEEP -o DIR [-j N] [--no-reuse] [--set PATH=VALUE ...]\n"
     "       pipeline --emit-jobs SWEEP -o DIR\n"
     "       pipeline merge DIR\n"
     "       pipeline fit FILE [-o OUT]\n"
@@ -27,6 +27,13 @@ static const char usage[] =
     "then writes DIR/runs.tsv, DIR/regression.tsv, DIR/regression.md and\n"
     "DIR/plots/.  Runs whose case is unchanged are reused, so a sweep\n"
     "resumes; failed runs are reported and the others go on.\n"
+    "\n"
+    "The ground is linear: runs on the same ground (the subgrade follows the\n"
+    "support stiffness) share one response to a unit load, computed once in\n"
+    "DIR/responses/, and each run's velocities are its convolution with the\n"
+    "run's load (equal to time stepping to round-off at the same mesh and\n"
+    "step; the mesh resolves the highest frequency any of its loads needs).\n"
+    "--no-reuse time-steps every run's ground instead.\n"
     "\n"
     "--emit-jobs prepares DIR the same way and prints one shell command per\n"
     "run instead of running them (for GNU Parallel or a Slurm array); when\n"
@@ -39,7 +46,7 @@ static const char usage[] =
     "(NA where a coefficient is unused or a model cannot be fitted; best = 1\n"
     "on the model with the highest adjusted R^2).  FILE - reads stdin.\n"
     "\n"
-    "options: -o/--output FILE or DIR, -j/--jobs N, --set, --progress,\n"
+    "options: -o/--output FILE or DIR, -j/--jobs N, --no-reuse, --set, --progress,\n"
     "         --no-progress, -q, --help, --version\n"
     "exit codes: 0 ok (every run), 2 usage, 3 invalid input, 4 I/O,\n"
     "            5 numerical failure (of a run: the first failed run's code)\n";
@@ -102,7 +109,8 @@ static int finish(const pl_sweep *s, const char *dir, const pl_run_status *st,
 }
 
 /* mode 0: run; 1: emit jobs; 2: merge (path is the output folder). */
-static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode, rv_err *e)
+static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
+                     int reuse, rv_err *e)
 {
     pl_sweep s;
     pl_run_status *st = NULL;
@@ -133,7 +141,7 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode, rv
         free(text);
     }
     if (rc == RV_OK && mode == 0) {
-        rc = pl_exec_runs(&s, dir, bindir, jobs, cli->progress, st, e);
+        rc = pl_exec_runs(&s, dir, bindir, jobs, reuse, cli->progress, st, e);
         if (rc == RV_OK)
             rc = finish(&s, dir, st, e);
     } else if (rc == RV_OK && mode == 1) {
@@ -201,8 +209,9 @@ int main(int argc, char **argv)
     const char *jobs_s = NULL;
     long jobs = 1;
     int rc;
-    int emit = 0;
+    int emit = 0, no_reuse = 0;
     const rv_cli_opt extra[] = {{"jobs", 1, &jobs_s, NULL}, {"emit-jobs", 0, NULL, &emit},
+                                {"no-reuse", 0, NULL, &no_reuse},
                                 {NULL, 0, NULL, NULL}};
     char **args = malloc(((size_t)argc + 1) * sizeof *args);
     int k, n = 0;
@@ -230,10 +239,10 @@ int main(int argc, char **argv)
         rc = fit_file(&cli, cli.positional[1], &e);
     } else if (rc == RV_OK && cli.n_positional == 2 &&
                strcmp(cli.positional[0], "merge") == 0) {
-        rc = run_sweep(&cli, cli.positional[1], (int)jobs, 2, &e);
+        rc = run_sweep(&cli, cli.positional[1], (int)jobs, 2, 0, &e);
     } else if (rc == RV_OK && cli.n_positional == 1 &&
                strcmp(cli.positional[0], "fit") != 0) {
-        rc = run_sweep(&cli, cli.positional[0], (int)jobs, emit ? 1 : 0, &e);
+        rc = run_sweep(&cli, cli.positional[0], (int)jobs, emit ? 1 : 0, !no_reuse, &e);
     } else if (rc == RV_OK) {
         rc = rv_fail(&e, RV_EUSAGE, "expected: pipeline SWEEP -o DIR, or pipeline fit "
                      "FILE (see --help)");

@@ -3,6 +3,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <spawn.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,6 +11,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "g2_response.h"
+#include "pl_ground.h"
 #include "rv_out.h"
 
 extern char **environ;
@@ -93,8 +96,25 @@ static int run_complete(const char *rd)
     return 1;
 }
 
-/* Write case.yaml; says whether the run's outputs can be reused. */
-static int prepare(const pl_sweep *s, const char *dir, size_t r, int *reuse, rv_err *e)
+static void remove_outputs(const char *rd)
+{
+    static const char *const names[] = {"load.tsv", "ppv.tsv", "surface.tsv",
+                                        "velocity.tsv", "log.txt"};
+    char path[4200];
+    size_t i;
+    for (i = 0; i < sizeof names / sizeof names[0]; i++) {
+        snprintf(path, sizeof path, "%s/%s", rd, names[i]);
+        unlink(path);
+    }
+}
+
+/*
+ * Write run r's case.yaml.  *unchanged: the folder already held this very
+ * case, so its outputs (those present) belong to it; otherwise they are
+ * removed, so old outputs cannot pass for new ones.
+ */
+static int prepare(const pl_sweep *s, const char *dir, size_t r, int *unchanged,
+                   rv_err *e)
 {
     char rd[4096], path[4200], *text = NULL;
     rv_out o;
@@ -103,26 +123,12 @@ static int prepare(const pl_sweep *s, const char *dir, size_t r, int *reuse, rv_
     if ((rc = mkdirs(rd, e)) || (rc = pl_sweep_case(s, r, &text, e)))
         return rc;
     snprintf(path, sizeof path, "%s/case.yaml", rd);
-    if (file_equals(path, text)) {
-        *reuse = run_complete(rd);
-        if (*reuse) {
-            free(text);
-            return RV_OK;
-        }
+    *unchanged = file_equals(path, text);
+    if (*unchanged) {
+        free(text);
+        return RV_OK;
     }
-    *reuse = 0;
-    /* A changed case: old outputs must not pass for new ones. */
-    snprintf(path, sizeof path, "%s/load.tsv", rd);
-    unlink(path);
-    snprintf(path, sizeof path, "%s/ppv.tsv", rd);
-    unlink(path);
-    snprintf(path, sizeof path, "%s/surface.tsv", rd);
-    unlink(path);
-    snprintf(path, sizeof path, "%s/velocity.tsv", rd);
-    unlink(path);
-    snprintf(path, sizeof path, "%s/log.txt", rd);
-    unlink(path);
-    snprintf(path, sizeof path, "%s/case.yaml", rd);
+    remove_outputs(rd);
     rc = rv_out_open(&o, path, e);
     if (rc == RV_OK) {
         fputs(text, o.f);
@@ -132,55 +138,11 @@ static int prepare(const pl_sweep *s, const char *dir, size_t r, int *reuse, rv_
     return rc;
 }
 
-/* Start stage 0 (track2d) or 1 (ground2d) of run r. */
-static int spawn_stage(const char *dir, const char *bindir, size_t r, int stage,
-                       pid_t *pid, rv_err *e)
+/* The last line of a log that is not a warning, for the failure report. */
+static void last_line(const char *path, char *buf, size_t size)
 {
-    char rd[4096], prog[4200], cs[4200], load[4200], ppv[4200], hist[4200], log[4200];
-    char surf[4200];
-    char *argv[16];
-    posix_spawn_file_actions_t fa;
-    int rc, k = 0;
-    pl_run_dir(dir, r, rd, sizeof rd);
-    snprintf(cs, sizeof cs, "%s/case.yaml", rd);
-    snprintf(load, sizeof load, "%s/load.tsv", rd);
-    snprintf(ppv, sizeof ppv, "%s/ppv.tsv", rd);
-    snprintf(hist, sizeof hist, "%s/velocity.tsv", rd);
-    snprintf(surf, sizeof surf, "%s/surface.tsv", rd);
-    snprintf(log, sizeof log, "%s/log.txt", rd);
-    snprintf(prog, sizeof prog, "%s/%s", bindir, stage == 0 ? "track2d" : "ground2d");
-    argv[k++] = prog;
-    argv[k++] = cs;
-    if (stage == 1) {
-        argv[k++] = (char *)"--load";
-        argv[k++] = load;
-        argv[k++] = (char *)"--history";
-        argv[k++] = hist;
-        argv[k++] = (char *)"--surface";
-        argv[k++] = surf;
-    }
-    argv[k++] = (char *)"-o";
-    argv[k++] = stage == 0 ? load : ppv;
-    argv[k++] = (char *)"--no-progress";
-    argv[k] = NULL;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 2, log, O_WRONLY | O_CREAT | O_APPEND, 0644);
-    rc = posix_spawn(pid, prog, &fa, NULL, argv, environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0)
-        return rv_fail(e, RV_EIO, "%s: cannot start: %s", prog, strerror(rc));
-    return RV_OK;
-}
-
-/* The last line of a run's log, for the failure report. */
-static void last_message(const char *dir, size_t r, char *buf, size_t size)
-{
-    char rd[4096], path[4200], line[1024];
+    char line[1024];
     FILE *f;
-    pl_run_dir(dir, r, rd, sizeof rd);
-    snprintf(path, sizeof path, "%s/log.txt", rd);
     buf[0] = '\0';
     if (!(f = fopen(path, "r")))
         return;
@@ -196,6 +158,14 @@ static void last_message(const char *dir, size_t r, char *buf, size_t size)
         }
     fclose(f);
     buf[strcspn(buf, "\n")] = '\0';
+}
+
+static void last_message(const char *dir, size_t r, char *buf, size_t size)
+{
+    char rd[4096], path[4200];
+    pl_run_dir(dir, r, rd, sizeof rd);
+    snprintf(path, sizeof path, "%s/log.txt", rd);
+    last_line(path, buf, size);
 }
 
 static int write_spec(const pl_sweep *s, const char *dir, rv_err *e)
@@ -222,10 +192,12 @@ int pl_prepare_all(const pl_sweep *s, const char *dir, int *reuse, rv_err *e)
     if (rc == RV_OK)
         rc = write_spec(s, dir, e);
     for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
-        int reused = 0;
-        rc = prepare(s, dir, r, &reused, e);
+        int unchanged = 0;
+        char rd[4096];
+        rc = prepare(s, dir, r, &unchanged, e);
+        pl_run_dir(dir, r, rd, sizeof rd);
         if (reuse)
-            reuse[r] = reused;
+            reuse[r] = unchanged && run_complete(rd);
     }
     return rc;
 }
@@ -300,89 +272,411 @@ void pl_scan_runs(const pl_sweep *s, const char *dir, pl_run_status *st)
     }
 }
 
-typedef struct slot {
-    pid_t pid;
-    size_t run;
-    int stage;
-} slot;
 
-int pl_exec_runs(const pl_sweep *s, const char *dir, const char *bindir, int jobs,
-                 int progress, pl_run_status *st, rv_err *e)
+/* One program to run: its words, and the log its stderr is appended to. */
+typedef struct pl_job {
+    char **argv;              /* NULL-terminated; the words are owned */
+    size_t argc, cap;
+    char log[4200];
+    size_t run;               /* the run (or ground) it is for */
+    int code;                 /* its exit code, once run */
+    int failed_to_build;      /* out of memory while adding words */
+} pl_job;
+
+static void job_word(pl_job *j, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+static void job_word(pl_job *j, const char *fmt, ...)
 {
-    slot *sl = calloc((size_t)jobs, sizeof *sl);
-    size_t next = 0, done = 0, r;
-    int active = 0, rc = RV_OK, i;
-    if (!sl)
-        return rv_fail(e, RV_EIO, "out of memory");
-    memset(st, 0, s->n_runs * sizeof *st);
-    if ((rc = mkdirs(dir, e)) || (rc = write_spec(s, dir, e))) {
-        free(sl);
-        return rc;
+    va_list ap;
+    char *w;
+    int n;
+    if (j->failed_to_build)
+        return;
+    if (j->argc + 2 > j->cap) {
+        size_t cap = 2 * j->cap + 16;
+        char **p = realloc(j->argv, cap * sizeof *p);
+        if (!p) {
+            j->failed_to_build = 1;
+            return;
+        }
+        j->argv = p;
+        j->cap = cap;
     }
-    while (done < s->n_runs) {
-        /* Fill the free slots with the next runs. */
-        for (i = 0; i < jobs && next < s->n_runs && rc == RV_OK; i++) {
-            int reuse = 0;
-            if (sl[i].pid)
+    va_start(ap, fmt);
+    n = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    w = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (!w) {
+        j->failed_to_build = 1;
+        return;
+    }
+    va_start(ap, fmt);
+    vsnprintf(w, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+    j->argv[j->argc++] = w;
+    j->argv[j->argc] = NULL;
+}
+
+static void jobs_free(pl_job *jobs, size_t n)
+{
+    size_t i, k;
+    for (i = 0; i < n; i++) {
+        for (k = 0; k < jobs[i].argc; k++)
+            free(jobs[i].argv[k]);
+        free(jobs[i].argv);
+    }
+    free(jobs);
+}
+
+static int spawn_job(const pl_job *j, pid_t *pid, rv_err *e)
+{
+    posix_spawn_file_actions_t fa;
+    int rc;
+    if (j->failed_to_build)
+        return rv_fail(e, RV_EIO, "out of memory");
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 2, j->log, O_WRONLY | O_CREAT | O_APPEND, 0644);
+    rc = posix_spawn(pid, j->argv[0], &fa, NULL, j->argv, environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0)
+        return rv_fail(e, RV_EIO, "%s: cannot start: %s", j->argv[0], strerror(rc));
+    return RV_OK;
+}
+
+/*
+ * Run the jobs, `parallel` at a time, each job's exit code into its code
+ * (128 + signal for a killed one).  Stops starting jobs after a spawn
+ * failure, waits for those running, and returns that failure.
+ */
+static int run_jobs(pl_job *jobs, size_t n, int parallel, int progress,
+                    const char *what, rv_err *e)
+{
+    pid_t *slot = calloc((size_t)parallel, sizeof *slot);
+    size_t *of = calloc((size_t)parallel, sizeof *of);
+    size_t next = 0, done = 0;
+    int active = 0, rc = RV_OK, i;
+    if (!slot || !of) {
+        free(slot);
+        free(of);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    while (done < n) {
+        for (i = 0; i < parallel && next < n && rc == RV_OK; i++) {
+            if (slot[i])
                 continue;
-            r = next++;
-            if ((rc = prepare(s, dir, r, &reuse, e)))
+            if ((rc = spawn_job(&jobs[next], &slot[i], e)))
                 break;
-            if (reuse) {
-                st[r].state = PL_RUN_REUSED;
-                done++;
-                i--;   /* this slot is still free */
-                continue;
-            }
-            if ((rc = spawn_stage(dir, bindir, r, 0, &sl[i].pid, e)))
-                break;
-            sl[i].run = r;
-            sl[i].stage = 0;
+            of[i] = next++;
             active++;
         }
-        if (rc != RV_OK && active == 0)
-            break;
         if (active == 0)
-            continue;
+            break;
         {
             int status;
             pid_t p = waitpid(-1, &status, 0);
-            int code;
             if (p < 0) {
                 if (errno == EINTR)
                     continue;
-                rc = rv_fail(e, RV_EIO, "waiting for a run: %s", strerror(errno));
+                if (rc == RV_OK)
+                    rc = rv_fail(e, RV_EIO, "waiting for a run: %s", strerror(errno));
                 break;
             }
-            for (i = 0; i < jobs && sl[i].pid != p; i++)
+            for (i = 0; i < parallel && slot[i] != p; i++)
                 ;
-            if (i == jobs)
+            if (i == parallel)
                 continue;
-            code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-            r = sl[i].run;
-            sl[i].pid = 0;
+            jobs[of[i]].code = WIFEXITED(status) ? WEXITSTATUS(status)
+                                                 : 128 + WTERMSIG(status);
+            slot[i] = 0;
             active--;
-            if (code == 0 && sl[i].stage == 0 && rc == RV_OK) {
-                if ((rc = spawn_stage(dir, bindir, r, 1, &sl[i].pid, e)) == RV_OK) {
-                    sl[i].stage = 1;
-                    active++;
-                }
-                continue;
-            }
-            if (code != 0) {
-                st[r].state = PL_RUN_FAILED;
-                st[r].exit_code = code;
-                last_message(dir, r, st[r].message, sizeof st[r].message);
-            }
             done++;
             if (progress)
-                fprintf(stderr, "\rpipeline: %zu of %zu runs", done, s->n_runs);
+                fprintf(stderr, "\rpipeline: %s %zu of %zu", what, done, n);
         }
-        if (rc != RV_OK && active == 0)
-            break;
     }
-    if (progress)
+    if (progress && n)
         fputc('\n', stderr);
-    free(sl);
+    free(slot);
+    free(of);
+    return rc;
+}
+
+/* Mark the failed jobs' runs, with their logs' last messages. */
+static void note_failures(const pl_job *jobs, size_t n, const char *dir,
+                          pl_run_status *st)
+{
+    size_t i;
+    for (i = 0; i < n; i++)
+        if (jobs[i].code != 0) {
+            st[jobs[i].run].state = PL_RUN_FAILED;
+            st[jobs[i].run].exit_code = jobs[i].code;
+            last_message(dir, jobs[i].run, st[jobs[i].run].message,
+                         sizeof st[jobs[i].run].message);
+        }
+}
+
+/* The value of header line "# name: value" of a table (0 if absent). */
+static int header_value(const char *path, const char *name, char *buf, size_t size)
+{
+    char line[1024];
+    size_t len = strlen(name);
+    FILE *f = fopen(path, "r");
+    int found = 0;
+    if (!f)
+        return 0;
+    while (!found && fgets(line, sizeof line, f) && line[0] == '#')
+        if (strncmp(line + 2, name, len) == 0 && strncmp(line + 2 + len, ": ", 2) == 0) {
+            snprintf(buf, size, "%s", line + 4 + len);
+            buf[strcspn(buf, "\n")] = '\0';
+            found = 1;
+        }
+    fclose(f);
+    return found;
+}
+
+/* Whether run folder rd holds a complete ground stage made as asked: by
+   time stepping (hash NULL), or by convolution on the ground of hash. */
+static int ground_current(const char *rd, const unsigned long long *hash)
+{
+    char path[4200], method[256], fp[64];
+    snprintf(path, sizeof path, "%s/ppv.tsv", rd);
+    if (!run_complete(rd) || !header_value(path, "method", method, sizeof method))
+        return 0;
+    if (!hash)
+        return strcmp(method, "time stepping") == 0;
+    return header_value(path, "ground", fp, sizeof fp) &&
+           strtoull(fp, NULL, 16) == *hash;
+}
+
+/* Whether an existing response file is the one ground g needs. */
+static int response_current(const char *path, const pl_ground *g)
+{
+    g2_response r;
+    rv_err e;
+    FILE *f = fopen(path, "rb");
+    int ok;
+    if (!f)
+        return 0;
+    ok = g2_response_read(f, path, &r, &e) == RV_OK;
+    fclose(f);
+    ok = ok && strcmp(r.key, g->key) == 0 && r.duration >= g->duration;
+    g2_response_free(&r);
+    return ok;
+}
+
+static void track_job(pl_job *j, const char *bindir, const char *rd, size_t r)
+{
+    j->run = r;
+    snprintf(j->log, sizeof j->log, "%s/log.txt", rd);
+    job_word(j, "%s/track2d", bindir);
+    job_word(j, "%s/case.yaml", rd);
+    job_word(j, "-o");
+    job_word(j, "%s/load.tsv", rd);
+    job_word(j, "--no-progress");
+}
+
+/* A ground2d run: by time stepping (response NULL) or convolution. */
+static void ground_job(pl_job *j, const char *bindir, const char *rd, size_t r,
+                       const char *response)
+{
+    j->run = r;
+    snprintf(j->log, sizeof j->log, "%s/log.txt", rd);
+    job_word(j, "%s/ground2d", bindir);
+    job_word(j, "%s/case.yaml", rd);
+    job_word(j, "--load");
+    job_word(j, "%s/load.tsv", rd);
+    if (response) {
+        job_word(j, "--response");
+        job_word(j, "%s", response);
+    }
+    job_word(j, "--history");
+    job_word(j, "%s/velocity.tsv", rd);
+    job_word(j, "--surface");
+    job_word(j, "%s/surface.tsv", rd);
+    job_word(j, "-o");
+    job_word(j, "%s/ppv.tsv", rd);
+    job_word(j, "--no-progress");
+}
+
+static void response_path(const char *dir, size_t g, char *buf, size_t size)
+{
+    snprintf(buf, size, "%s/responses/ground-%03zu.rvr", dir, g + 1);
+}
+
+/* Plan and run the unit responses of the grounds with runs to do; a
+   failed one fails its runs.  need[r] says which runs need their ground
+   stage; ok[g] which grounds have their response. */
+static int run_responses(const char *dir, const char *bindir,
+                         int jobs, int progress, const pl_grounds *gr,
+                         const int *need, int *ok, pl_run_status *st, rv_err *e)
+{
+    pl_job *js = calloc(gr->n + 1, sizeof *js);
+    size_t g, k, n = 0;
+    char path[4200], rd[4096];
+    int rc = RV_OK;
+    if (!js)
+        return rv_fail(e, RV_EIO, "out of memory");
+    snprintf(path, sizeof path, "%s/responses", dir);
+    if ((rc = mkdirs(path, e))) {
+        free(js);
+        return rc;
+    }
+    for (g = 0; g < gr->n; g++) {
+        const pl_ground *G = &gr->g[g];
+        int wanted = 0;
+        for (k = 0; k < G->n_runs; k++)
+            wanted |= need[G->runs[k]];
+        response_path(dir, g, path, sizeof path);
+        ok[g] = 1;
+        if (!wanted || response_current(path, G))
+            continue;
+        js[n].run = g;
+        snprintf(js[n].log, sizeof js[n].log, "%s/responses/ground-%03zu.log", dir, g + 1);
+        unlink(js[n].log);
+        job_word(&js[n], "%s/ground2d", bindir);
+        pl_run_dir(dir, G->runs[0], rd, sizeof rd);
+        job_word(&js[n], "%s/case.yaml", rd);
+        job_word(&js[n], "--unit-response");
+        job_word(&js[n], "%s", path);
+        for (k = 0; k < G->n_runs; k++) {
+            pl_run_dir(dir, G->runs[k], rd, sizeof rd);
+            job_word(&js[n], "%s/load.tsv", rd);
+        }
+        job_word(&js[n], "--no-progress");
+        n++;
+    }
+    rc = run_jobs(js, n, jobs, progress, "ground responses", e);
+    for (k = 0; k < n; k++) {
+        char msg[512];
+        size_t i;
+        if (js[k].code == 0)
+            continue;
+        g = js[k].run;
+        ok[g] = 0;
+        last_line(js[k].log, msg, sizeof msg);
+        for (i = 0; i < gr->g[g].n_runs; i++) {
+            size_t r = gr->g[g].runs[i];
+            if (!need[r])
+                continue;
+            st[r].state = PL_RUN_FAILED;
+            st[r].exit_code = js[k].code;
+            snprintf(st[r].message, sizeof st[r].message, "its ground's response "
+                     "failed: %.400s", msg);
+        }
+    }
+    jobs_free(js, gr->n + 1);
+    return rc;
+}
+
+/* The ground stages: with reuse, group the runs by ground, compute the
+   responses the runs need, then convolve; else time-step every run. */
+static int run_grounds(const pl_sweep *s, const char *dir, const char *bindir,
+                       int jobs, int reuse, int progress, const int *tracked,
+                       pl_run_status *st, rv_err *e)
+{
+    int *has_load = calloc(s->n_runs + 1, sizeof *has_load);
+    int *need = calloc(s->n_runs + 1, sizeof *need);
+    int *ok = NULL;
+    char (*why)[512] = calloc(s->n_runs + 1, sizeof *why);
+    pl_job *js = calloc(s->n_runs + 1, sizeof *js);
+    pl_grounds gr;
+    size_t r, n = 0;
+    int rc = RV_OK;
+    memset(&gr, 0, sizeof gr);
+    if (!has_load || !need || !why || !js) {
+        rc = rv_fail(e, RV_EIO, "out of memory");
+        goto done;
+    }
+    for (r = 0; r < s->n_runs; r++)
+        has_load[r] = st[r].state != PL_RUN_FAILED;
+    if (reuse) {
+        if ((rc = pl_grounds_find(s, dir, has_load, why, &gr, e)))
+            goto done;
+        ok = calloc(gr.n + 1, sizeof *ok);
+        if (!ok) {
+            rc = rv_fail(e, RV_EIO, "out of memory");
+            goto done;
+        }
+    }
+    for (r = 0; r < s->n_runs; r++) {
+        char rd[4096];
+        if (!has_load[r])
+            continue;
+        pl_run_dir(dir, r, rd, sizeof rd);
+        if (reuse && gr.of_run[r] == (size_t)-1) {
+            st[r].state = PL_RUN_FAILED;
+            st[r].exit_code = RV_EINPUT;
+            snprintf(st[r].message, sizeof st[r].message, "%s", why[r]);
+            continue;
+        }
+        need[r] = tracked[r] ||
+                  !ground_current(rd, reuse ? &gr.g[gr.of_run[r]].hash : NULL);
+    }
+    if (reuse && (rc = run_responses(dir, bindir, jobs, progress, &gr, need, ok, st, e)))
+        goto done;
+    for (r = 0; r < s->n_runs; r++) {
+        char rd[4096], resp[4200];
+        if (!need[r] || st[r].state == PL_RUN_FAILED)
+            continue;
+        pl_run_dir(dir, r, rd, sizeof rd);
+        if (reuse)
+            response_path(dir, gr.of_run[r], resp, sizeof resp);
+        ground_job(&js[n++], bindir, rd, r, reuse ? resp : NULL);
+    }
+    rc = run_jobs(js, n, jobs, progress, reuse ? "ground2d (convolution)" : "ground2d", e);
+    note_failures(js, n, dir, st);
+    for (r = 0; r < s->n_runs; r++)
+        if (st[r].state != PL_RUN_FAILED && !need[r] && !tracked[r])
+            st[r].state = PL_RUN_REUSED;
+done:
+    if (js)
+        jobs_free(js, s->n_runs + 1);
+    pl_grounds_free(&gr);
+    free(has_load);
+    free(need);
+    free(ok);
+    free(why);
+    return rc;
+}
+
+int pl_exec_runs(const pl_sweep *s, const char *dir, const char *bindir, int jobs,
+                 int reuse, int progress, pl_run_status *st, rv_err *e)
+{
+    int *tracked = calloc(s->n_runs + 1, sizeof *tracked);
+    pl_job *js = calloc(s->n_runs + 1, sizeof *js);
+    size_t r, n = 0;
+    int rc;
+    memset(st, 0, s->n_runs * sizeof *st);
+    if (!tracked || !js) {
+        free(tracked);
+        free(js);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    if ((rc = mkdirs(dir, e)) || (rc = write_spec(s, dir, e)))
+        goto done;
+    /* The track stage of every run whose case changed or lacks its load. */
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
+        char rd[4096], path[4200];
+        int unchanged = 0;
+        if ((rc = prepare(s, dir, r, &unchanged, e)))
+            break;
+        pl_run_dir(dir, r, rd, sizeof rd);
+        snprintf(path, sizeof path, "%s/load.tsv", rd);
+        if (unchanged && exists(path))
+            continue;
+        tracked[r] = 1;
+        track_job(&js[n++], bindir, rd, r);
+    }
+    if (rc == RV_OK)
+        rc = run_jobs(js, n, jobs, progress, "track2d", e);
+    note_failures(js, n, dir, st);
+    if (rc == RV_OK)
+        rc = run_grounds(s, dir, bindir, jobs, reuse, progress, tracked, st, e);
+done:
+    jobs_free(js, s->n_runs + 1);
+    free(tracked);
     return rc;
 }

@@ -1,11 +1,11 @@
 /*
  * pl_exec — runs a sweep's stages: for each run a folder DIR/runs/NNNN with
  * its resolved case.yaml, then `track2d case.yaml -o load.tsv` and
- * `ground2d case.yaml --load load.tsv -o ppv.tsv --history velocity.tsv`,
- * up to `jobs` runs at a time.  Programs are spawned with argument vectors
- * (no shell); their messages go to the run's log.txt.  A run whose
- * case.yaml is unchanged and whose outputs exist is reused, so an
- * interrupted sweep resumes.
+ * `ground2d case.yaml --load load.tsv [--response R] -o ppv.tsv --history
+ * velocity.tsv --surface surface.tsv`, up to `jobs` programs at a time.
+ * Programs are spawned with argument vectors (no shell); their messages
+ * go to the run's log.txt.  A run whose case.yaml is unchanged keeps its
+ * outputs while they are current, so an interrupted sweep resumes.
  */
 #ifndef PL_EXEC_H
 #define PL_EXEC_H
@@ -37,7 +37,14 @@ void pl_emit_jobs(const pl_sweep *s, const char *dir, const char *bindir, FILE *
 /* States of the runs of a folder from their files (for merge). */
 void pl_scan_runs(const pl_sweep *s, const char *dir, pl_run_status *st);
 
+/*
+ * Run the sweep's stages, `jobs` programs at a time: track2d for every run
+ * whose case changed or lacks its load record; then, with reuse, one
+ * unit response per distinct ground (DIR/responses/ground-NNN.rvr) and a
+ * convolution per run (pl_ground.h); without, ground2d time stepping per
+ * run.  Runs whose outputs are current are left as they are (REUSED).
+ */
 int pl_exec_runs(const pl_sweep *s, const char *dir, const char *bindir, int jobs,
-                 int progress, pl_run_status *st, rv_err *e);
+                 int reuse, int progress, pl_run_status *st, rv_err *e);
 
 #endif

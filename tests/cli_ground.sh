@@ -108,3 +108,43 @@ printf 'name: reference\n' >"$tmp/defaults.yaml"
 $G2 "$tmp/defaults.yaml" --load "$tmp/load.tsv" -o "$tmp/d.tsv" 2>/dev/null
 cmp -s "$tmp/ppv2.tsv" "$tmp/d.tsv" && pass "cases/reference.yaml ground section equals the defaults" ||
     fail "ground defaults" "tables differ"
+
+# --- one ground, many loads: the unit response and convolution (issue 6)
+# Truth: time stepping of the same model.  The recurrence is linear and
+# time-invariant, so the convolution differs by round-off only: 1e-9
+# relative to each column's largest value leaves room for FFT round-off
+# (~1e-13 here) and fails on any error of indexing or scaling.
+close_tables() {  # close_tables A B: numeric rows agree to 1e-9 of the column's peak
+    awk -F'\t' 'NR == FNR {if ($0 !~ /^#/ && $1 + 0 == $1) {for (i = 1; i <= NF; i++) {a[FNR, i] = $i; if ($i < 0) $i = -$i; if ($i > m[i]) m[i] = $i}} n = FNR; next}
+                $0 !~ /^#/ && $1 + 0 == $1 {for (i = 1; i <= NF; i++) {d = $i - a[FNR, i]; if (d < 0) d = -d; if (d > 1e-9 * m[i] + 1e-300) bad = 1}; rows++}
+                END {exit bad || rows < 2}' "$1" "$2"
+}
+if $G2 "$ref" --unit-response "$tmp/soil.rvr" "$tmp/load.tsv" 2>"$tmp/err" &&
+   $G2 "$ref" --load "$tmp/load.tsv" --response "$tmp/soil.rvr" -o "$tmp/conv.tsv" \
+       --history "$tmp/conv_h.tsv" --surface "$tmp/conv_s.tsv" 2>>"$tmp/err"; then
+    close_tables "$tmp/ppv2.tsv" "$tmp/conv.tsv" && close_tables "$tmp/h.tsv" "$tmp/conv_h.tsv" &&
+        close_tables "$tmp/s.tsv" "$tmp/conv_s.tsv" &&
+        pass "ground2d --response: PPV table, histories and surface equal time stepping to 1e-9" ||
+        fail "convolution vs time stepping" "$(paste "$tmp/ppv2.tsv" "$tmp/conv.tsv" | tail -5)"
+    grep -q "^# method: convolution with a unit response$" "$tmp/conv.tsv" &&
+        [ "$(grep '^# ground:' "$tmp/conv.tsv")" = "$(grep '^# ground:' "$tmp/ppv2.tsv")" ] &&
+        pass "ground2d --response: the table says how it was made, on the same ground" ||
+        fail "convolution header" "$(head -14 "$tmp/conv.tsv")"
+else
+    fail "ground2d --unit-response / --response" "$(cat "$tmp/err")"
+fi
+expect "ground2d --response: another ground is refused" 3 "made for another ground" \
+    $G2 "$ref" --set ground.boundary=viscous_spring --load "$tmp/load.tsv" --response "$tmp/soil.rvr"
+head -c 2000 "$tmp/soil.rvr" >"$tmp/cut.rvr"
+expect "ground2d --response: a truncated response" 3 "cut.rvr: truncated" \
+    $G2 "$ref" --load "$tmp/load.tsv" --response "$tmp/cut.rvr"
+expect "ground2d --response: a file that is no response" 3 "load.tsv:1: format 'railvib-load 1' is not 'railvib-response 1'" \
+    $G2 "$ref" --load "$tmp/load.tsv" --response "$tmp/load.tsv"
+expect "ground2d --unit-response writes only the response" 2 "writes only the response" \
+    $G2 "$ref" --unit-response "$tmp/x.rvr" "$tmp/load.tsv" -o "$tmp/x.tsv"
+[ ! -e "$tmp/x.rvr" ] && [ ! -e "$tmp/x.tsv" ] && pass "ground2d: a refused --unit-response writes nothing" ||
+    fail "refused unit response" "left a file"
+$G2 "$ref" --set ground.duration=1s --unit-response "$tmp/short.rvr" "$tmp/load.tsv" 2>/dev/null
+expect "ground2d --response: one too short for the run" 3 "short.rvr: covers 1 s" \
+    $G2 "$ref" --load "$tmp/load.tsv" --response "$tmp/short.rvr" -o "$tmp/short.tsv"
+[ ! -e "$tmp/short.tsv" ] && pass "ground2d: a refused --response leaves no table" || fail "refused response" "left a table"

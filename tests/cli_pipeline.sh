@@ -89,6 +89,14 @@ $PL "$tmp/sweep.yaml" -o "$out2" -j 2 2>/dev/null
 cmp -s "$out1/runs.tsv" "$out2/runs.tsv" && cmp -s "$out1/regression.tsv" "$out2/regression.tsv" &&
     cmp -s "$out1/regression.md" "$out2/regression.md" &&
     pass "pipeline: -j 1 and -j 2 give byte-identical tables" || fail "determinism across -j" "tables differ"
+# response reuse: one unit response per distinct ground (here per support
+# stiffness), every run a convolution
+[ "$(ls "$out1/responses" | grep -c '\.rvr$')" -eq 2 ] &&
+    [ "$(grep -l '^# method: convolution' "$out1"/runs/*/ppv.tsv | wc -l)" -eq 4 ] &&
+    [ "$(grep -h '^# ground:' "$out1/runs/0001/ppv.tsv")" = "$(grep -h '^# ground:' "$out1/runs/0002/ppv.tsv")" ] &&
+    [ "$(grep -h '^# ground:' "$out1/runs/0001/ppv.tsv")" != "$(grep -h '^# ground:' "$out1/runs/0003/ppv.tsv")" ] &&
+    pass "pipeline: one unit response per support stiffness; runs on one ground share it" ||
+    fail "response reuse" "$(ls "$out1/responses"; grep -h '^# ground:\|^# method' "$out1"/runs/*/ppv.tsv)"
 # resume: nothing re-runs when nothing changed; a changed value re-runs only its runs
 touch "$tmp/marker"
 sleep 1
@@ -137,11 +145,13 @@ fi
 if command -v parallel >/dev/null 2>&1; then
     parallel --will-cite -j 2 <"$tmp/jobs.sh"
     $PL merge "$out3" 2>"$tmp/err"
-    # out1 was re-run with 150 MN/m since; out2 is the original sweep
-    cmp -s "$out2/runs.tsv" "$out3/runs.tsv" && cmp -s "$out2/regression.tsv" "$out3/regression.tsv" &&
-        cmp -s "$out2/regression.md" "$out3/regression.md" &&
-        pass "GNU Parallel + pipeline merge: tables identical to a plain run (folder name with a quote)" ||
-        fail "parallel + merge" "$(cat "$tmp/err"; diff "$out2/runs.tsv" "$out3/runs.tsv")"
+    # The emitted jobs time-step each run's ground: the plain run to match
+    # is --no-reuse.
+    $PL "$tmp/sweep.yaml" -o "$tmp/direct" -j 2 --no-reuse 2>/dev/null
+    cmp -s "$tmp/direct/runs.tsv" "$out3/runs.tsv" && cmp -s "$tmp/direct/regression.tsv" "$out3/regression.tsv" &&
+        cmp -s "$tmp/direct/regression.md" "$out3/regression.md" &&
+        pass "GNU Parallel + pipeline merge: tables identical to a plain --no-reuse run (folder name with a quote)" ||
+        fail "parallel + merge" "$(cat "$tmp/err"; diff "$tmp/direct/runs.tsv" "$out3/runs.tsv")"
 else
     fail "GNU Parallel" "not installed (setup.sh installs it)"
 fi
@@ -206,8 +216,11 @@ rm -f "$out1/runs/0001/velocity.tsv"
 touch "$tmp/marker2"
 sleep 1
 $PL "$tmp/sweep2.yaml" -o "$out1" -j 2 2>/dev/null
-[ -n "$(find "$out1/runs/0001" -name load.tsv -newer "$tmp/marker2")" ] &&
-    pass "pipeline: a run missing an output is run again" || fail "incomplete reuse" "run 1 reused"
+[ -n "$(find "$out1/runs/0001" -name ppv.tsv -newer "$tmp/marker2")" ] &&
+    [ -s "$out1/runs/0001/velocity.tsv" ] &&
+    [ -z "$(find "$out1/runs/0001" -name load.tsv -newer "$tmp/marker2")" ] &&
+    pass "pipeline: a run missing a ground output runs its ground stage again (its load is kept)" ||
+    fail "incomplete reuse" "$(ls -l --time-style=+%s "$out1/runs/0001")"
 printf 'base: %s/cases/reference.yaml\nsweep: {track.support.k: [50 MN/m], track.unsupported.count: [0]}\nregression: {group_by: [track.unsupported.count, track.unsupported.count]}\n' "$(pwd)" >"$tmp/dup.yaml"
 expect "regression.group_by: a path listed twice is refused" 3 "listed twice" $PL "$tmp/dup.yaml" -o "$tmp/dup"
 sed 's/{track.support.k: 100 MN\/m, track.unsupported.count: 2}/{track.support.k: 2e8, track.unsupported.count: 1}/' \
@@ -215,3 +228,37 @@ sed 's/{track.support.k: 100 MN\/m, track.unsupported.count: 2}/{track.support.k
 $PL "$tmp/rows2.yaml" -o "$tmp/rows2" -j 2 2>/dev/null
 [ "$(ls "$tmp/rows2/plots" | grep -c '^ppv_vs_k_3m.*png$')" -eq 1 ] &&
     pass "rows: 2e8 N/m is the product's 200 MN/m, not a new value" || fail "rows by value" "$(ls "$tmp/rows2/plots")"
+
+# --- response reuse against direct runs (SPEC §8: within 0.5 %).  The loads
+# differ in the frequency they need (0 or 2 voids, 50 or 100 km/h), so the
+# shared response resolves the highest of them while each direct run
+# resolves its own: the difference is the direct runs' discretization
+# error at their own resolution, which the 0.5 % bounds.
+cat >"$tmp/reuse.yaml" <<YAML
+base: $(pwd)/cases/reference.yaml
+name: reuse check
+sweep:
+  track.unsupported.count: [0, 2]
+  vehicle.speed: [50 km/h, 100 km/h]
+solver: {approach: 2 m, run_out: 1 m}
+ground:
+  receivers: [3 m, 6 m, 10 m]
+  width: 20 m
+  depth: 20 m
+YAML
+if $PL "$tmp/reuse.yaml" -o "$tmp/reuse" -j 2 2>"$tmp/err" &&
+   $PL "$tmp/reuse.yaml" -o "$tmp/noreuse" -j 2 --no-reuse 2>>"$tmp/err"; then
+    worst=$(paste "$tmp/reuse/runs.tsv" "$tmp/noreuse/runs.tsv" | awk -F'\t' '
+        NR == 1 {n = NF / 2; next}
+        {for (i = n - 2; i <= n; i++) {d = ($i - $(i + n)) / $(i + n); if (d < 0) d = -d; if (d > m) m = d}}
+        END {printf "%.3g", m}')
+    fmax=$(grep -h '^# max_frequency_Hz' "$tmp/noreuse"/runs/*/ppv.tsv | sort -u | wc -l)
+    [ "$(ls "$tmp/reuse/responses" | grep -c '\.rvr$')" -eq 1 ] && [ "$fmax" -gt 1 ] &&
+        awk -v w="$worst" 'BEGIN {exit !(w < 0.005)}' &&
+        pass "pipeline: PPV with one shared response equals direct runs within 0.5 % (worst $worst, $fmax resolutions)" ||
+        fail "reuse vs direct" "worst $worst, $fmax resolutions; $(cat "$tmp/reuse/runs.tsv" "$tmp/noreuse/runs.tsv")"
+    [ "$(grep -c 'method: time stepping' "$tmp"/noreuse/runs/*/ppv.tsv | grep -c ':1$')" -eq 4 ] &&
+        pass "pipeline --no-reuse: every run time-steps its ground" || fail "--no-reuse" "$(grep -h method "$tmp"/noreuse/runs/*/ppv.tsv)"
+else
+    fail "pipeline reuse check runs" "$(cat "$tmp/err")"
+fi

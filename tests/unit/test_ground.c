@@ -36,6 +36,7 @@ static void run_case(const g2_layer *layers, size_t nl, double width, double dep
     g2_model m;
     g2_mesh_opts o;
     g2_receiver rec[8];
+    g2_probe probe;
     rv_err e;
     size_t j, n;
     double *q;
@@ -64,7 +65,12 @@ static void run_case(const g2_layer *layers, size_t nl, double width, double dep
     out->n = n;
     out->vz = malloc(nr * n * sizeof *out->vz);
     out->vx = malloc(nr * n * sizeof *out->vx);
-    if (g2_model_run(&m, scheme, dt, n, q, rec, nr, out->vz, out->vx, NULL, 0, &e)) {
+    memset(&probe, 0, sizeof probe);
+    probe.rec = rec;
+    probe.n_rec = nr;
+    probe.vz = out->vz;
+    probe.vx = out->vx;
+    if (g2_model_run(&m, scheme, dt, n, q, &probe, 0, &e)) {
         printf("FAIL ground run: %s\n", e.msg);
         exit(1);
     }
@@ -290,8 +296,71 @@ static void footprint(void)
     run_free(&sl);
 }
 
+/*
+ * The explicit scheme's matrix-free kernel against the assembled matrices:
+ * K u + Kβ v for random u, v on a layered, damped mesh of every order.
+ * Both sum the same products in another order, so they agree to
+ * round-off (1e-12 of the largest force); a wrong index or weight gives
+ * O(1) differences.
+ */
+static void matrix_free(void)
+{
+    static const g2_layer two[2] = {{"top", 2.0, 60e6, 0.35, 1900.0, 0.03},
+                                    {"soil", NAN, 94.4e6, 0.3, 1800.0, 0.02}};
+    int order;
+    for (order = 1; order <= 6; order++) {
+        g2_model m;
+        g2_mesh_opts o;
+        rv_err e;
+        double *u, *v, *r1, *r2, worst = 0.0, big = 0.0;
+        int i;
+        char name[128];
+        memset(&o, 0, sizeof o);
+        o.width = 12.0;
+        o.depth = 9.0;
+        o.h = 0.6 * order;
+        o.order = order;
+        o.footprint = G2_FOOTPRINT_SLEEPER;
+        o.footprint_half = 1.3;
+        o.f1 = 5.0;
+        o.f2 = 50.0;
+        if (g2_model_build(two, 2, &o, &m, &e) != RV_OK) {
+            printf("FAIL matrix-free model: %s\n", e.msg);
+            exit(1);
+        }
+        u = malloc((size_t)m.n_dof * sizeof *u);
+        v = malloc((size_t)m.n_dof * sizeof *v);
+        r1 = calloc((size_t)m.n_dof, sizeof *r1);
+        r2 = calloc((size_t)m.n_dof, sizeof *r2);
+        srand(7);
+        for (i = 0; i < m.n_dof; i++) {
+            u[i] = (double)rand() / RAND_MAX - 0.5;
+            v[i] = (double)rand() / RAND_MAX - 0.5;
+        }
+        rv_csc_gemv_add(&m.K, u, r1);
+        rv_csc_gemv_add(&m.Kb, v, r1);
+        g2_model_internal_force(&m, u, v, r2);
+        for (i = 0; i < m.n_dof; i++) {
+            double d = fabs(r1[i] + r2[i]);
+            if (d > worst)
+                worst = d;
+            if (fabs(r1[i]) > big)
+                big = fabs(r1[i]);
+        }
+        snprintf(name, sizeof name, "matrix-free K u + Kb v equals the assembled "
+                 "matrices, order %d (layered, damped)", order);
+        CHECK(name, worst <= 1e-12 * big, "worst %.3g of %.3g", worst, big);
+        free(u);
+        free(v);
+        free(r1);
+        free(r2);
+        g2_model_free(&m);
+    }
+}
+
 int main(void)
 {
+    matrix_free();
     subgrade_formula();
     footprint();
     boundaries();

@@ -10,6 +10,7 @@
  */
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "check.h"
 #include "g2_model.h"
@@ -21,8 +22,17 @@ static const double xs[NREC] = {3.0, 6.0, 10.0};
 typedef struct errors {
     double l2z[NREC], l2x[NREC], tpk[NREC], tpk_ref[NREC], worst_z, worst_x;
     double dt;
-    int dofs;
+    int dofs, nodes;
+    size_t steps;
+    double wall;              /* seconds in g2_model_run */
 } errors;
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 static double peak_time(const double *v, size_t n, double dt)
 {
@@ -41,6 +51,7 @@ static void lamb(double h, int order, int scheme, double dt, errors *er)
     g2_model m;
     g2_mesh_opts o;
     g2_receiver rec[NREC];
+    g2_probe probe;
     lamb2d_problem p;
     rv_err e;
     size_t n, k, j;
@@ -64,6 +75,7 @@ static void lamb(double h, int order, int scheme, double dt, errors *er)
         dt = 0.8 * m.dt_stable;
     er->dt = dt;
     er->dofs = m.n_dof;
+    er->nodes = m.n_nodes;
     n = (size_t)(dur / dt) + 1;
     q = malloc(n * sizeof *q);
     vz = malloc(NREC * n * sizeof *vz);
@@ -80,10 +92,18 @@ static void lamb(double h, int order, int scheme, double dt, errors *er)
         lamb2d_source(&p, (double)k * dt, &q[k], NULL);
     for (j = 0; j < NREC; j++)
         g2_receiver_at(&m, xs[j], &rec[j], &e);
-    if (g2_model_run(&m, scheme, dt, n, q, rec, NREC, vz, vx, NULL, 0, &e) != RV_OK) {
+    memset(&probe, 0, sizeof probe);
+    probe.rec = rec;
+    probe.n_rec = NREC;
+    probe.vz = vz;
+    probe.vx = vx;
+    er->steps = n;
+    er->wall = now();
+    if (g2_model_run(&m, scheme, dt, n, q, &probe, 0, &e) != RV_OK) {
         printf("FAIL Lamb run: %s\n", e.msg);
         exit(1);
     }
+    er->wall = now() - er->wall;
     for (j = 0; j < NREC; j++) {
         if (lamb2d_surface_velocity(&p, xs[j], dt, n, rz, rx) != 0) {
             printf("FAIL Lamb reference\n");
@@ -111,6 +131,28 @@ int main(int argc, char **argv)
     errors er;
     int j;
     double cr;
+    /* Measure (make bench): `test_lamb bench` times the schemes and orders
+       at the accuracy of the peer of issue 6 (1 % relative L2). */
+    if (argc > 1 && strcmp(argv[1], "bench") == 0) {
+        static const struct { int order, scheme; double ppw; const char *what; } runs[] = {
+            {4, G2_SCHEME_EXPLICIT, 6, "spectral p4, explicit"},
+            {4, G2_SCHEME_IMPLICIT, 6, "spectral p4, implicit"},
+            {4, G2_SCHEME_EXPLICIT, 5, "spectral p4, explicit"},
+            {2, G2_SCHEME_EXPLICIT, 12, "quadratic, explicit"},
+            {2, G2_SCHEME_IMPLICIT, 12, "quadratic, implicit"},
+            {1, G2_SCHEME_EXPLICIT, 30, "linear, explicit"},
+        };
+        size_t a;
+        for (a = 0; a < sizeof runs / sizeof runs[0]; a++) {
+            double h = runs[a].order * (142.0 / 50.0) / runs[a].ppw;
+            lamb(h, runs[a].order, runs[a].scheme, 2.5e-4, &er);
+            printf("lamb: %-22s %4.1f points/wavelength: L2 vz %.4f vx %.4f, %6d grid "
+                   "points, %5zu steps of %.3g s, %.3f s wall, %.3g grid-point*steps/s\n",
+                   runs[a].what, runs[a].ppw, er.worst_z, er.worst_x, er.nodes, er.steps,
+                   er.dt, er.wall, (double)er.nodes * (double)er.steps / er.wall);
+        }
+        return 0;
+    }
     /* Explore: `test_lamb survey` prints the error of each order and size. */
     if (argc > 1 && strcmp(argv[1], "survey") == 0) {
         const int orders[] = {1, 2, 4};
