@@ -54,6 +54,10 @@ $(BIN)/ground2d: $(BUILD)/ground2d/main.o $(BUILD)/libground2d.a $(BUILD)/librai
 TEST_LIBS := $(BUILD)/libpipeline.a $(BUILD)/libtrack2d.a $(BUILD)/libground2d.a $(BUILD)/librailvib.a
 TEST_EXTRA := $(wildcard tests/unit/lamb2d.c)
 
+$(BUILD)/bench/%: tests/bench/%.c $(TEST_LIBS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $< $(TEST_LIBS) $(LDLIBS) -o $@
+
 $(BUILD)/tests/%: tests/unit/%.c $(wildcard tests/unit/*.h) $(TEST_EXTRA) $(TEST_LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -Itests/unit $< $(TEST_EXTRA) $(TEST_LIBS) $(LDLIBS) -o $@
@@ -83,11 +87,13 @@ main: all
 	@echo "tables: results/seed-sweep/runs.tsv, regression.tsv, regression.md; plots: results/seed-sweep/plots/"
 
 # Speed figures (never asserted by tests): see docs/performance.md.
-bench: all
-	@sh tests/bench.sh
+bench: all $(BUILD)/bench/bench_solvers
+	@BUILD=$(BUILD) BIN=$(BIN) sh tests/bench.sh
 
 docs: $(BIN)/track2d $(BIN)/ground2d
 	sh docs/make-keys.sh $(BIN) > docs/case-keys.md.tmp && mv docs/case-keys.md.tmp docs/case-keys.md
+
+include fuzz/fuzz.mk
 
 clean:
 	rm -rf build build-san bin results

@@ -2,7 +2,7 @@
 # railvib set-up: installs the Debian packages railvib needs when they are
 # missing (as root, or through sudo), then builds.  Safe to run again.
 set -eu
-packages="make gcc libc6-dev libsuitesparse-dev libopenblas-dev liblapack-dev libyaml-dev gnuplot-nox valgrind time bc parallel"
+packages="make gcc libc6-dev libsuitesparse-dev libopenblas-dev liblapack-dev libyaml-dev gnuplot-nox valgrind time bc parallel clang libclang-rt-14-dev"
 missing=""
 for p in $packages; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||

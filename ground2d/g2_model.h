@@ -65,6 +65,9 @@ typedef struct g2_mesh_opts {
     double footprint_half;    /* half loaded width (sleeper footprint), m */
     double f1, f2;            /* Rayleigh fit, Hz */
     int linear_solver;        /* RV_SOLVER_*: the implicit scheme's solver */
+    int geometry_only;        /* 1: nodes, elements and materials only (no
+                                 matrices, no stability limit; for runs by
+                                 convolution and receivers) */
 } g2_mesh_opts;
 
 /*
@@ -94,6 +97,10 @@ enum { G2_SCHEME_IMPLICIT, G2_SCHEME_EXPLICIT };
  */
 void g2_model_internal_force(const g2_model *m, const double *u, const double *v,
                              double *r);
+
+/* The implicit scheme's Newmark matrix K + Ks + a0·M + a1·(C + Kβ) for
+   step dt, held DOFs as identity rows (for benchmarks and tests). */
+int g2_model_effective(const g2_model *m, double dt, rv_csc *A, rv_err *e);
 
 /* What a run records.  Any pointer may be NULL (nothing recorded). */
 typedef struct g2_probe {

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <errno.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "g2_response.h"
 #include "rv_cli.h"
@@ -93,50 +94,83 @@ static int write_table(FILE *f, const g2_case *c, const rv_load *l,
     return RV_OK;
 }
 
-static int write_history(const char *path, const g2_result *r, rv_err *e)
+static void write_history(FILE *f, const g2_result *r)
 {
-    rv_out o;
     size_t j, k;
     char buf[RV_FMT_NUM];
-    int rc = rv_out_open(&o, path, e);
-    if (rc)
-        return rc;
-    fputs("t_s", o.f);
+    fputs("t_s", f);
     for (j = 0; j < r->n_rec; j++)
-        fprintf(o.f, "\tvz_%g\tvx_%g", r->x[j], r->x[j]);
-    fputc('\n', o.f);
+        fprintf(f, "\tvz_%g\tvx_%g", r->x[j], r->x[j]);
+    fputc('\n', f);
     for (k = 0; k < r->n; k++) {
-        fputs(rv_fmt_num((double)k * r->dt, buf), o.f);
+        fputs(rv_fmt_num((double)k * r->dt, buf), f);
         for (j = 0; j < r->n_rec; j++) {
-            fprintf(o.f, "\t%s", rv_fmt_num(r->vz[j * r->n + k], buf));
-            fprintf(o.f, "\t%s", rv_fmt_num(r->vx[j * r->n + k], buf));
+            fprintf(f, "\t%s", rv_fmt_num(r->vz[j * r->n + k], buf));
+            fprintf(f, "\t%s", rv_fmt_num(r->vx[j * r->n + k], buf));
         }
-        fputc('\n', o.f);
+        fputc('\n', f);
     }
-    return rv_out_commit(&o, e);
 }
 
-static int write_surface(const char *path, const g2_result *r, rv_err *e)
+static void write_surface(FILE *f, const g2_result *r)
 {
-    rv_out o;
     size_t k;
-    int rc = rv_out_open(&o, path, e);
-    if (rc)
-        return rc;
-    fputs("distance_m\tppv_mm_s\n", o.f);
+    fputs("distance_m\tppv_mm_s\n", f);
     for (k = 0; k < r->n_surface; k++) {
         const double row[2] = {r->surface_x[k], 1e3 * r->surface_ppv[k]};
-        rv_record_row(o.f, row, 2);
+        rv_record_row(f, row, 2);
     }
-    return rv_out_commit(&o, e);
+}
+
+/* A run's outputs: the table, --history and --surface.  All are opened
+   before the run (a wrong path fails at once) and committed together
+   after it (a failure leaves none of them). */
+enum { OUT_TABLE, OUT_HISTORY, OUT_SURFACE, N_OUT };
+
+static int open_outputs(const rv_cli *cli, const opts *o, rv_out *out, rv_err *e)
+{
+    const char *path[N_OUT];
+    int i, j, rc = RV_OK;
+    path[OUT_TABLE] = cli->output;
+    path[OUT_HISTORY] = o->history;
+    path[OUT_SURFACE] = o->surface;
+    for (i = 0; i < N_OUT; i++)
+        for (j = 0; j < i; j++)
+            if (path[i] && path[j] && strcmp(path[i], path[j]) == 0)
+                return rv_fail(e, RV_EUSAGE, "%s is given for two outputs", path[i]);
+    if ((o->history && strcmp(o->history, "-") == 0) ||
+        (o->surface && strcmp(o->surface, "-") == 0))
+        return rv_fail(e, RV_EUSAGE, "only the PPV table goes to stdout: give "
+                       "--history and --surface a file");
+    for (i = 0; i < N_OUT && rc == RV_OK; i++)
+        if (i == OUT_TABLE || path[i])
+            rc = rv_out_open(&out[i], path[i], e);
+    return rc;
+}
+
+static int commit_outputs(rv_out *out, rv_err *e)
+{
+    int i, rc = RV_OK;
+    for (i = 0; i < N_OUT && rc == RV_OK; i++)
+        if (out[i].f)
+            rc = rv_out_finish(&out[i], e);
+    for (i = 0; i < N_OUT && rc == RV_OK; i++)
+        if (out[i].f || out[i].tmp || out[i].path)
+            rc = rv_out_commit(&out[i], e);
+    return rc;
 }
 
 static int read_load(const char *path, rv_load *l, rv_err *e)
 {
     FILE *f;
     int rc;
-    if (!path || strcmp(path, "-") == 0)
+    if (!path || strcmp(path, "-") == 0) {
+        /* A terminal would wait silently for a record that never comes. */
+        if (isatty(STDIN_FILENO))
+            return rv_fail(e, RV_EUSAGE, "no load record: pipe one in (track2d "
+                           "CASE | ground2d CASE) or give --load FILE");
         return rv_load_read(stdin, "stdin", l, e);
+    }
     f = fopen(path, "rb");
     if (!f)
         return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
@@ -252,10 +286,20 @@ static int ppv_run(rv_cli *cli, const opts *o, session *x, char **key, rv_err *e
         /* The response's resolution, whatever this load alone would need. */
         x->c.max_frequency = x->resp.f_max;
     }
-    if ((rc = g2_setup_init(&x->c, x->tree, &x->loads[0], warn_cb, cli, &x->s, e)) ||
-        (rc = g2_model_build(x->s.layers, x->s.n_layers, &x->s.mesh, &x->m, e)) ||
-        (rc = g2_setup_time(&x->c, x->tree, &x->loads[0], &x->m, &x->s, e)) ||
-        (rc = g2_ground_key(&x->c, &x->s, 1, key, e)))
+    if ((rc = g2_setup_init(&x->c, x->tree, &x->loads[0], warn_cb, cli, &x->s, e)))
+        return rc;
+    /* A convolution needs no matrices, and its time step is the
+       response's (the key covers what the explicit limit depends on). */
+    x->s.mesh.geometry_only = o->response != NULL;
+    if ((rc = g2_model_build(x->s.layers, x->s.n_layers, &x->s.mesh, &x->m, e)))
+        return rc;
+    if (o->response && x->c.scheme == G2_SCHEME_EXPLICIT) {
+        x->s.dt = x->resp.dt;
+        rc = g2_setup_sample(&x->c, &x->loads[0], &x->s, e);
+    } else {
+        rc = g2_setup_time(&x->c, x->tree, &x->loads[0], &x->m, &x->s, e);
+    }
+    if (rc || (rc = g2_ground_key(&x->c, &x->s, 1, key, e)))
         return rc;
     if (!o->response)
         return g2_run(&x->c, &x->s, &x->m, cli->progress, o->surface != NULL, &x->r, e);
@@ -267,12 +311,12 @@ static int ppv_run(rv_cli *cli, const opts *o, session *x, char **key, rv_err *e
 static int run(rv_cli *cli, const opts *o, rv_err *e)
 {
     session x;
-    rv_out out;
+    rv_out out[N_OUT];
     char *key = NULL;
     double t0 = wall_seconds();
-    int rc;
+    int rc, i;
     memset(&x, 0, sizeof x);
-    memset(&out, 0, sizeof out);
+    memset(out, 0, sizeof out);
     if (o->unit_response && (o->history || o->surface || o->response || cli->output))
         return rv_fail(e, RV_EUSAGE, "--unit-response writes only the response: "
                        "run the loads with --response FILE for their tables");
@@ -283,16 +327,15 @@ static int run(rv_cli *cli, const opts *o, rv_err *e)
         rc = unit_response(cli, o, &x, e);
         goto done;
     }
-    if ((rc = ppv_run(cli, o, &x, &key, e)))
+    if ((rc = open_outputs(cli, o, out, e)) || (rc = ppv_run(cli, o, &x, &key, e)))
         goto done;
-    if (o->history && (rc = write_history(o->history, &x.r, e)))
-        goto done;
-    if (o->surface && (rc = write_surface(o->surface, &x.r, e)))
-        goto done;
-    if ((rc = rv_out_open(&out, cli->output, e)))
-        goto done;
-    write_table(out.f, &x.c, &x.loads[0], &x.s, &x.m, &x.r, o->response != NULL, key);
-    rc = rv_out_commit(&out, e);
+    if (out[OUT_HISTORY].f)
+        write_history(out[OUT_HISTORY].f, &x.r);
+    if (out[OUT_SURFACE].f)
+        write_surface(out[OUT_SURFACE].f, &x.r);
+    write_table(out[OUT_TABLE].f, &x.c, &x.loads[0], &x.s, &x.m, &x.r,
+                o->response != NULL, key);
+    rc = commit_outputs(out, e);
 done:
     if (rc == RV_OK && o->stats) {
         double wall = wall_seconds() - t0;
@@ -302,7 +345,8 @@ done:
                 o->response ? " (by convolution)" : "");
     }
     if (rc != RV_OK)
-        rv_out_abort(&out);
+        for (i = 0; i < N_OUT; i++)
+            rv_out_abort(&out[i]);
     free(key);
     session_free(&x);
     return rc;
@@ -331,6 +375,8 @@ int main(int argc, char **argv)
         printf("ground2d (railvib) %s\n", RV_VERSION);
     } else if (rc == RV_OK && o.list_keys) {
         rc = rv_case_write_docs(g2_case_schema(), stdout);
+        if (rc != RV_OK)
+            rc = rv_fail(&e, rc, "stdout: write error: %s", strerror(errno));
     } else if (rc == RV_OK && (cli.n_positional == 0 ||
                                (cli.n_positional > 1 && !o.unit_response))) {
         rc = rv_fail(&e, RV_EUSAGE, "expected one CASE file (see --help)");
@@ -340,7 +386,7 @@ int main(int argc, char **argv)
     if (rc != RV_OK)
         rv_cli_report("ground2d", &e);
     if (rc == RV_OK && (fflush(stdout) != 0 || ferror(stdout))) {
-        fprintf(stderr, "ground2d: stdout: write error\n");
+        fprintf(stderr, "ground2d: stdout: write error: %s\n", strerror(errno));
         rc = RV_EIO;
     }
     rv_cli_free(&cli);

@@ -256,13 +256,29 @@ static int check_unknown(const rv_schema *s, const rv_node *n,
 int rv_case_fail_at(const rv_tree *t, const char *path, rv_err *e,
                     const char *fmt, ...)
 {
-    char where[WHERE], msg[RV_ERR_MSG];
+    char where[WHERE], msg[RV_ERR_MSG], up[256], *dot;
+    const rv_node *n = rv_tree_get(t, path);
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    rv_node_where(rv_tree_get(t, path), where, sizeof where);
-    return rv_fail(e, RV_EINPUT, "%s: %s: %s", where, path, msg);
+    if (n)
+        return rv_fail(e, RV_EINPUT, "%s: %s: %s", rv_node_where(n, where, sizeof where),
+                       path, msg);
+    /* The key keeps its default, so the value it conflicts with was written
+       elsewhere: name the nearest section written around the key (where
+       that value usually is), or else the file. */
+    snprintf(up, sizeof up, "%s", path);
+    while (!n && (dot = strrchr(up, '.')) != NULL) {
+        *dot = '\0';
+        n = rv_tree_get(t, up);
+    }
+    if (n)
+        rv_node_where(n, where, sizeof where);
+    else
+        snprintf(where, sizeof where, "%s",
+                 t && t->root && t->root->origin ? t->root->origin : "(default)");
+    return rv_fail(e, RV_EINPUT, "%s: %s (default): %s", where, path, msg);
 }
 
 static int fail_node(const rv_node *n, const char *path, rv_err *e,

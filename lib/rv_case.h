@@ -83,7 +83,9 @@ void rv_case_free_values(const rv_schema *s, void *out);
 
 /*
  * Fail with "where: path: message" where `where` is the place the key was
- * written (or "(default)").  Returns RV_EINPUT.
+ * written; for a key left at its default, "where: path (default): message"
+ * with the place of the nearest section written around it (or the file).
+ * Returns RV_EINPUT.
  */
 int rv_case_fail_at(const rv_tree *t, const char *path, rv_err *e,
                     const char *fmt, ...) __attribute__((format(printf, 4, 5)));

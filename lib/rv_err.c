@@ -47,3 +47,18 @@ void rv_err_prefix(rv_err *e, const char *fmt, ...)
         e->msg[hl + ol] = '\0';
     }
 }
+
+void rv_err_suffix(rv_err *e, const char *fmt, ...)
+{
+    size_t len;
+    va_list ap;
+    if (!e)
+        return;
+    len = strlen(e->msg);
+    if (len + 1 >= sizeof e->msg)
+        return;
+    va_start(ap, fmt);
+    /* Cut at RV_ERR_MSG like the message itself. */
+    vsnprintf(e->msg + len, sizeof e->msg - len, fmt, ap);
+    va_end(ap);
+}

@@ -41,4 +41,8 @@ int rv_fail(rv_err *e, int code, const char *fmt, ...)
 void rv_err_prefix(rv_err *e, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 
+/* Append advice ("; check X") to an existing message. */
+void rv_err_suffix(rv_err *e, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
 #endif

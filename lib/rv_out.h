@@ -1,9 +1,23 @@
 /*
  * rv_out — output files that appear complete or not at all (SPEC §6).
  *
- * A named output is written to a temporary file in the same directory and
- * renamed over the name on commit; abort (or a crash) leaves the name
- * untouched.  The name "-" (or NULL) means stdout, written directly.
+ * A named output is written to a temporary file NAME.tmp.XXXXXX in the
+ * directory of its final name and renamed over the name on commit; abort (or
+ * a crash) leaves the name untouched.  The name "-" (or NULL) means stdout,
+ * written directly.
+ *
+ * A name that exists and is not a regular file — a device such as /dev/null,
+ * a FIFO, a socket — is written directly too: renaming over it would replace
+ * the device with a plain file (as root, for everyone); so is a name for one
+ * of the program's descriptors (/dev/stdout, /dev/fd/N).  A directory is
+ * refused at open.  A symbolic link to a file is followed: the file it points
+ * to is replaced, the link stays.
+ *
+ * The temporary files of outputs still open are removed when the program is
+ * ended by SIGHUP, SIGINT, SIGTERM or SIGXCPU (a Ctrl-C, `kill`, a batch
+ * system's time limit), so a killed run leaves neither a file under the name
+ * nor a stray temporary one.  Only SIGKILL (and a crash) can leave a
+ * NAME.tmp.XXXXXX behind; no program takes such a file for an output.
  */
 #ifndef RV_OUT_H
 #define RV_OUT_H
@@ -15,7 +29,11 @@
 typedef struct rv_out {
     FILE *f;            /* write here */
     char *path;         /* final name, NULL for stdout */
-    char *tmp;          /* temporary name */
+    char *tmp;          /* temporary name, NULL when written directly */
+    int direct;         /* a device or FIFO: written in place, no rename */
+    int slot;           /* 1 + index in the table of temporaries removed
+                           on a signal; 0 if none (so a zeroed rv_out is
+                           safe to abort) */
 } rv_out;
 
 /* Open an output. path NULL or "-" is stdout. */

@@ -108,23 +108,34 @@ static int load_header_line(const char *name, long line, char *text,
     *val = '\0';
     val += 2;
     if (strcmp(key, "format") == 0) {
-        char fmt[64];
-        int version;
-        if (sscanf(val, "%63s %d", fmt, &version) != 2 ||
-            strcmp(fmt, RV_LOAD_FORMAT) != 0)
+        /* "railvib-load N": strtol, not sscanf's %d, whose overflow is
+           undefined; nothing may follow the version. */
+        size_t flen = strlen(RV_LOAD_FORMAT);
+        char *end;
+        long version = 0;
+        int ok = strncmp(val, RV_LOAD_FORMAT, flen) == 0 && val[flen] == ' ' &&
+                 val[flen + 1] >= '0' && val[flen + 1] <= '9';
+        if (ok) {
+            version = strtol(val + flen + 1, &end, 10);
+            ok = *end == '\0';
+        }
+        if (!ok)
             return rv_fail(e, RV_EINPUT, "%s:%ld: not a load record (format "
                            "\"%s\", expected \"%s %d\")", name, line, val,
                            RV_LOAD_FORMAT, RV_LOAD_VERSION);
         if (version != RV_LOAD_VERSION)
-            return rv_fail(e, RV_EINPUT, "%s:%ld: load record version %d; this "
-                           "program reads version %d", name, line, version,
+            return rv_fail(e, RV_EINPUT, "%s:%ld: load record version %s; this "
+                           "program reads version %d", name, line, val + flen + 1,
                            RV_LOAD_VERSION);
         *seen |= 1u;
     } else if (strcmp(key, "case") == 0) {
         snprintf(h->case_name, sizeof h->case_name, "%s", val);
     } else if (strcmp(key, "sleeper") == 0) {
         double v;
-        if (header_number(name, line, key, val, &v, e) || v != floor(v))
+        /* Bounded before the conversion: (long) of a huge double is
+           undefined. */
+        if (header_number(name, line, key, val, &v, e) || v != floor(v) || v < 0 ||
+            v > 1e9)
             return rv_fail(e, RV_EINPUT, "%s:%ld: header sleeper: \"%s\" is "
                            "not a sleeper index", name, line, val);
         h->sleeper = (long)v;
@@ -204,6 +215,15 @@ int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e)
         if (!complete) {
             rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record is cut off in the "
                          "middle of a line (truncated?)", name, line);
+        } else if (!columns && buf[0] != '#' && !(seen & 1u)) {
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: not a load record (no "
+                         "\"# format: %s %d\" line first)", name, line,
+                         RV_LOAD_FORMAT, RV_LOAD_VERSION);
+        } else if (memchr(buf, '\0', (size_t)len)) {
+            /* The text functions below would stop at it and read a cut
+               line as a whole one. */
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: a NUL byte: not a text record",
+                         name, line);
         } else if (buf[0] == '#') {
             if (columns)
                 rc = rv_fail(e, RV_EINPUT, "%s:%ld: header line after the "
@@ -211,11 +231,7 @@ int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e)
             else
                 rc = load_header_line(name, line, buf, &out->h, &seen, e);
         } else if (!columns) {
-            if (!(seen & 1u))
-                rc = rv_fail(e, RV_EINPUT, "%s:%ld: not a load record (no "
-                             "\"# format: %s %d\" line first)", name, line,
-                             RV_LOAD_FORMAT, RV_LOAD_VERSION);
-            else if (strcmp(buf, "t_s\tforce_N") != 0)
+            if (strcmp(buf, "t_s\tforce_N") != 0)
                 rc = rv_fail(e, RV_EINPUT, "%s:%ld: expected the columns "
                              "\"t_s<TAB>force_N\", got \"%.60s\"", name, line, buf);
             columns = 1;

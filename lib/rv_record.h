@@ -34,8 +34,9 @@ typedef struct rv_load {
 /*
  * Read a load record from f (name used in messages, e.g. "stdin").  Rejects
  * another format or version, a missing header key or column, a non-number,
- * NaN/Inf, time that does not increase, fewer than two rows, and a file cut
- * mid-line — each with a message naming the line (RV_EINPUT).
+ * NaN/Inf, a sleeper that is not an index (0 to 1e9), time that does not
+ * increase, fewer than two rows, a NUL byte, and a file cut mid-line — each
+ * with a message naming the line (RV_EINPUT).
  */
 int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e);
 void rv_load_free(rv_load *l);

@@ -6,14 +6,21 @@
 #include <string.h>
 #include <yaml.h>
 
-/* Deep aliases are copied; this bounds the copy (a "billion laughs" file). */
+/* Deep aliases are copied; these bound the copy (a "billion laughs" file).
+   Nodes written out are bounded by the file's size; nodes copied through
+   aliases are bounded separately and more tightly, since a few bytes of
+   aliases can ask for millions and every later copy of the tree (the
+   pipeline's runs) pays for them again. */
 #define RV_TREE_MAX_DEPTH 64
 #define RV_TREE_MAX_NODES 1000000
+#define RV_TREE_MAX_ALIASED 10000
 
 typedef struct build_ctx {
     yaml_document_t *doc;
     const char *origin;
     size_t made;
+    size_t aliased;       /* nodes built a second time (through an alias) */
+    unsigned char *built; /* per document node: built once already */
     rv_err *e;
 } build_ctx;
 
@@ -121,11 +128,18 @@ static rv_node *build(build_ctx *c, yaml_node_t *y, int depth)
 {
     int line = (int)y->start_mark.line + 1, col = (int)y->start_mark.column + 1;
     rv_node *n = NULL;
+    size_t idx = (size_t)(y - c->doc->nodes.start);
     if (depth > RV_TREE_MAX_DEPTH || ++c->made > RV_TREE_MAX_NODES) {
         rv_fail(c->e, RV_EINPUT, "%s:%d:%d: document nests or repeats too "
                 "deeply (aliases?)", c->origin, line, col);
         return NULL;
     }
+    if (c->built[idx] && ++c->aliased > RV_TREE_MAX_ALIASED) {
+        rv_fail(c->e, RV_EINPUT, "%s:%d:%d: aliases expand to more than %d "
+                "nodes", c->origin, line, col, RV_TREE_MAX_ALIASED);
+        return NULL;
+    }
+    c->built[idx] = 1;
     switch (y->type) {
     case YAML_SCALAR_NODE:
         n = node_new(RV_NODE_SCALAR, c->origin, line, col);
@@ -194,38 +208,68 @@ fail:
     return NULL;
 }
 
-static int parser_error(const yaml_parser_t *p, const char *origin, rv_err *e)
+static int parser_error(const yaml_parser_t *p, const char *text, size_t len,
+                        const char *origin, rv_err *e)
 {
     const yaml_mark_t *m = p->problem ? &p->problem_mark : &p->context_mark;
+    if (p->error == YAML_READER_ERROR) {
+        /* Bad encoding or a control character: libyaml gives the byte
+           offset only, so find its line and column in the text. */
+        size_t i, end = p->problem_offset < len ? p->problem_offset : len;
+        int line = 1, col = 1;
+        for (i = 0; i < end; i++) {
+            if (text[i] == '\n') {
+                line++;
+                col = 1;
+            } else {
+                col++;
+            }
+        }
+        return rv_fail(e, RV_EINPUT, "%s:%d:%d: YAML syntax error: %s (byte %zu)",
+                       origin, line, col, p->problem ? p->problem : "unreadable text",
+                       p->problem_offset);
+    }
     return rv_fail(e, RV_EINPUT, "%s:%d:%d: YAML syntax error: %s%s%s",
                    origin, (int)m->line + 1, (int)m->column + 1,
                    p->problem ? p->problem : "malformed document",
                    p->context ? " " : "", p->context ? p->context : "");
 }
 
-/* Load one document from an initialized parser into a tree rooted at a MAP. */
-static int load_from_parser(yaml_parser_t *parser, const char *origin,
-                            int allow_any_root, rv_node **root, rv_tree *t,
-                            rv_err *e)
+/* Load one document of text (len bytes, which may hold NULs libyaml then
+   rejects) into a tree rooted at a MAP. */
+static int load_text(const char *text, size_t len, const char *origin,
+                     int allow_any_root, rv_node **root, rv_tree *t, rv_err *e)
 {
+    yaml_parser_t parser;
+    int rc;
+    const char *org = add_origin(t, origin);
     yaml_document_t doc, extra;
     yaml_node_t *top;
     build_ctx c;
-    const char *org = add_origin(t, origin);
     if (!org)
         return rv_fail(e, RV_EIO, "out of memory");
-    if (!yaml_parser_load(parser, &doc))
-        return parser_error(parser, origin, e);
+    if (!yaml_parser_initialize(&parser))
+        return rv_fail(e, RV_EIO, "out of memory");
+    yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
+    if (!yaml_parser_load(&parser, &doc)) {
+        rc = parser_error(&parser, text, len, origin, e);
+        yaml_parser_delete(&parser);
+        return rc;
+    }
     top = yaml_document_get_root_node(&doc);
     if (!top) {
         yaml_document_delete(&doc);
+        yaml_parser_delete(&parser);
         return rv_fail(e, RV_EINPUT, "%s:1:1: empty document (expected a "
                        "mapping of sections such as track:, vehicle:)", origin);
     }
-    if (!yaml_parser_load(parser, &extra)) {
+    if (!yaml_parser_load(&parser, &extra)) {
+        rc = parser_error(&parser, text, len, origin, e);
         yaml_document_delete(&doc);
-        return parser_error(parser, origin, e);
+        yaml_parser_delete(&parser);
+        return rc;
     }
+    yaml_parser_delete(&parser);
     if (yaml_document_get_root_node(&extra)) {
         int line = (int)yaml_document_get_root_node(&extra)->start_mark.line + 1;
         yaml_document_delete(&extra);
@@ -243,8 +287,15 @@ static int load_from_parser(yaml_parser_t *parser, const char *origin,
     c.doc = &doc;
     c.origin = org;
     c.made = 0;
+    c.aliased = 0;
     c.e = e;
+    c.built = calloc((size_t)(doc.nodes.top - doc.nodes.start) + 1, 1);
+    if (!c.built) {
+        yaml_document_delete(&doc);
+        return rv_fail(e, RV_EIO, "out of memory reading %s", origin);
+    }
     *root = build(&c, top, 0);
+    free(c.built);
     yaml_document_delete(&doc);
     return *root ? RV_OK : (e && e->code ? e->code : RV_EIO);
 }
@@ -257,30 +308,47 @@ static int tree_new(rv_tree **out, rv_err *e)
 
 int rv_tree_load_file(const char *path, rv_tree **out, rv_err *e)
 {
-    yaml_parser_t parser;
+    char *text = NULL;
+    size_t len = 0, cap = 0;
     FILE *f;
     int rc;
     *out = NULL;
     f = fopen(path, "rb");
     if (!f)
         return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
-    if ((rc = tree_new(out, e)) != RV_OK) {
+    /* The whole text first: a read error (a folder, say) is then an I/O
+       error rather than libyaml's "input error" at 1:1, and messages about
+       bad bytes can name their line. */
+    for (;;) {
+        size_t got;
+        if (len + 1 >= cap) {
+            size_t nc = cap ? 2 * cap : 65536;
+            char *nt = realloc(text, nc);
+            if (!nt) {
+                free(text);
+                fclose(f);
+                return rv_fail(e, RV_EIO, "%s: out of memory", path);
+            }
+            text = nt;
+            cap = nc;
+        }
+        got = fread(text + len, 1, cap - len - 1, f);
+        len += got;
+        if (got == 0)
+            break;
+    }
+    if (ferror(f)) {
+        rc = rv_fail(e, RV_EIO, "%s: cannot read: %s", path, strerror(errno));
+        free(text);
         fclose(f);
         return rc;
     }
-    if (!yaml_parser_initialize(&parser)) {
-        fclose(f);
-        rv_tree_free(out);
-        return rv_fail(e, RV_EIO, "out of memory");
-    }
-    yaml_parser_set_input_file(&parser, f);
-    rc = load_from_parser(&parser, path, 0, &(*out)->root, *out, e);
-    yaml_parser_delete(&parser);
-    if (rc == RV_OK && ferror(f))
-        rc = rv_fail(e, RV_EIO, "%s: read error", path);
     fclose(f);
-    if (rc != RV_OK)
+    text[len] = '\0';
+    if ((rc = tree_new(out, e)) == RV_OK &&
+        (rc = load_text(text, len, path, 0, &(*out)->root, *out, e)) != RV_OK)
         rv_tree_free(out);
+    free(text);
     return rc;
 }
 
@@ -288,32 +356,16 @@ int rv_tree_load_file(const char *path, rv_tree **out, rv_err *e)
 static int parse_value(rv_tree *t, const char *text, const char *origin,
                        rv_node **out, rv_err *e)
 {
-    yaml_parser_t parser;
-    int rc;
-    if (!yaml_parser_initialize(&parser))
-        return rv_fail(e, RV_EIO, "out of memory");
-    yaml_parser_set_input_string(&parser, (const unsigned char *)text,
-                                 strlen(text));
-    rc = load_from_parser(&parser, origin, 1, out, t, e);
-    yaml_parser_delete(&parser);
-    return rc;
+    return load_text(text, strlen(text), origin, 1, out, t, e);
 }
 
 int rv_tree_load_string(const char *text, const char *origin, rv_tree **out,
                         rv_err *e)
 {
-    yaml_parser_t parser;
     int rc;
     if ((rc = tree_new(out, e)) != RV_OK)
         return rc;
-    if (!yaml_parser_initialize(&parser)) {
-        rv_tree_free(out);
-        return rv_fail(e, RV_EIO, "out of memory");
-    }
-    yaml_parser_set_input_string(&parser, (const unsigned char *)text,
-                                 strlen(text));
-    rc = load_from_parser(&parser, origin, 0, &(*out)->root, *out, e);
-    yaml_parser_delete(&parser);
+    rc = load_text(text, strlen(text), origin, 0, &(*out)->root, *out, e);
     if (rc != RV_OK)
         rv_tree_free(out);
     return rc;
@@ -583,99 +635,119 @@ void rv_tree_remove(rv_tree *t, const char *key)
     t->root->n--;
 }
 
-/* A double-quoted YAML scalar with the escapes it needs. */
-static size_t quote(const char *s, char *buf, size_t size)
+/*
+ * Where YAML text goes: a FILE (no limit), or a buffer of size bytes that
+ * keeps what fits and counts the rest, so a value that does not fit is
+ * reported, never read or written past the buffer.
+ */
+typedef struct sink {
+    FILE *f;
+    char *buf;
+    size_t size, used;
+} sink;
+
+static void sink_putc(sink *k, char c)
 {
-    size_t n = 0;
-#define PUT(c) do { if (n + 1 < size) buf[n] = (c); n++; } while (0)
-    PUT('"');
+    if (k->f)
+        putc(c, k->f);
+    else if (k->used + 1 < k->size)
+        k->buf[k->used] = c;
+    k->used++;
+}
+
+static void sink_puts(sink *k, const char *s)
+{
+    while (*s)
+        sink_putc(k, *s++);
+}
+
+/* A double-quoted YAML scalar with the escapes it needs. */
+static void quote(const char *s, sink *k)
+{
+    char hex[8];
+    sink_putc(k, '"');
     for (; *s; s++) {
         unsigned char c = (unsigned char)*s;
         if (c == '"' || c == '\\') {
-            PUT('\\');
-            PUT((char)c);
+            sink_putc(k, '\\');
+            sink_putc(k, (char)c);
         } else if (c == 0xC2 && (unsigned char)s[1] >= 0x80 && (unsigned char)s[1] <= 0x9F) {
             /* C1 controls (and NEL, which YAML folds) as \u escapes */
-            char hex[8];
-            int k;
             snprintf(hex, sizeof hex, "\\u%04x", (unsigned char)s[1]);
-            for (k = 0; hex[k]; k++)
-                PUT(hex[k]);
+            sink_puts(k, hex);
             s++;
         } else if (c == 0xE2 && (unsigned char)s[1] == 0x80 &&
                    ((unsigned char)s[2] == 0xA8 || (unsigned char)s[2] == 0xA9)) {
             /* line and paragraph separators, which YAML treats as breaks */
-            char hex[8];
-            int k;
             snprintf(hex, sizeof hex, "\\u%04x", 0x2000 + ((unsigned char)s[2] - 0x80));
-            for (k = 0; hex[k]; k++)
-                PUT(hex[k]);
+            sink_puts(k, hex);
             s += 2;
         } else if (c < 0x20 || c == 0x7F) {
-            char hex[8];
-            int k;
             snprintf(hex, sizeof hex, "\\x%02x", c);
-            for (k = 0; hex[k]; k++)
-                PUT(hex[k]);
+            sink_puts(k, hex);
         } else {
-            PUT((char)c);
+            sink_putc(k, (char)c);
         }
     }
-    PUT('"');
-#undef PUT
-    if (size)
-        buf[n < size ? n : size - 1] = '\0';
-    return n;
+    sink_putc(k, '"');
+}
+
+static void flow(const rv_node *n, sink *k)
+{
+    size_t i;
+    if (n->kind == RV_NODE_SCALAR) {
+        if (n->is_null)
+            sink_puts(k, "null");
+        else
+            quote(n->text, k);
+        return;
+    }
+    sink_putc(k, n->kind == RV_NODE_MAP ? '{' : '[');
+    for (i = 0; i < n->n; i++) {
+        if (i)
+            sink_puts(k, ", ");
+        if (n->kind == RV_NODE_MAP) {
+            quote(n->keys[i], k);
+            sink_puts(k, ": ");
+        }
+        flow(n->items[i], k);
+    }
+    sink_putc(k, n->kind == RV_NODE_MAP ? '}' : ']');
 }
 
 int rv_node_flow(const rv_node *n, char *buf, size_t size)
 {
-    size_t used = 0, i;
-    if (n->kind == RV_NODE_SCALAR) {
-        used = n->is_null ? (size_t)snprintf(buf, size, "null") : quote(n->text, buf, size);
-        return used < size ? 0 : -1;
-    }
-    used += (size_t)snprintf(buf, size, "%c", n->kind == RV_NODE_MAP ? '{' : '[');
-    for (i = 0; i < n->n && used < size; i++) {
-        if (i)
-            used += (size_t)snprintf(buf + used, size - used, ", ");
-        if (n->kind == RV_NODE_MAP && used < size) {
-            used += quote(n->keys[i], buf + used, size - used);
-            if (used < size)
-                used += (size_t)snprintf(buf + used, size - used, ": ");
-        }
-        if (used < size && rv_node_flow(n->items[i], buf + used, size - used) != 0)
-            return -1;
-        used += strlen(buf + used);
-    }
-    if (used < size)
-        used += (size_t)snprintf(buf + used, size - used, "%c",
-                                 n->kind == RV_NODE_MAP ? '}' : ']');
-    return used < size ? 0 : -1;
+    sink k = {NULL, buf, size, 0};
+    flow(n, &k);
+    if (size)
+        buf[k.used < size ? k.used : size - 1] = '\0';
+    return k.used < size ? 0 : -1;
 }
 
-static int write_node(const rv_node *n, FILE *f, int indent)
+static void write_node(const rv_node *n, sink *k, int indent)
 {
     size_t i;
-    char buf[65536];
+    int j;
     for (i = 0; i < n->n; i++) {
         const rv_node *v = n->items[i];
-        quote(n->keys[i], buf, sizeof buf);
-        fprintf(f, "%*s%s:", indent, "", buf);
+        for (j = 0; j < indent; j++)
+            sink_putc(k, ' ');
+        quote(n->keys[i], k);
+        sink_putc(k, ':');
         if (v->kind == RV_NODE_MAP && v->n > 0) {
-            fputc('\n', f);
-            if (write_node(v, f, indent + 2) != 0)
-                return -1;
+            sink_putc(k, '\n');
+            write_node(v, k, indent + 2);
         } else {
-            if (rv_node_flow(v, buf, sizeof buf) != 0)
-                return -1;
-            fprintf(f, " %s\n", buf);
+            sink_putc(k, ' ');
+            flow(v, k);
+            sink_putc(k, '\n');
         }
     }
-    return 0;
 }
 
 int rv_tree_write(const rv_tree *t, FILE *f)
 {
-    return write_node(t->root, f, 0) == 0 && !ferror(f) ? RV_OK : RV_EIO;
+    sink k = {f, NULL, 0, 0};
+    write_node(t->root, &k, 0);
+    return ferror(f) ? RV_EIO : RV_OK;
 }

@@ -39,8 +39,10 @@ typedef struct rv_tree {
  * Read a YAML file into a new tree.
  *   path (in)   file name (also the origin used in messages)
  *   out  (out)  the tree, caller frees with rv_tree_free
- * Errors: RV_EIO if unreadable, RV_EINPUT for syntax errors, an empty file,
- * more than one document, or a top level that is not a mapping.
+ * Errors: RV_EIO if unreadable (a folder too), RV_EINPUT for syntax errors
+ * and bytes that are not UTF-8 text (each at its line and column), an empty
+ * file, more than one document, a top level that is not a mapping, or
+ * aliases that expand to more than 10000 nodes.
  */
 int rv_tree_load_file(const char *path, rv_tree **out, rv_err *e);
 

@@ -237,6 +237,9 @@ int main(int argc, char **argv)
     } else if (rc == RV_OK && cli.n_positional == 2 &&
                strcmp(cli.positional[0], "fit") == 0) {
         rc = fit_file(&cli, cli.positional[1], &e);
+    } else if (rc == RV_OK && cli.n_positional != 2 && cli.n_positional > 0 &&
+               strcmp(cli.positional[0], "merge") == 0) {
+        rc = rv_fail(&e, RV_EUSAGE, "pipeline merge needs one DIR (the -o of the sweep)");
     } else if (rc == RV_OK && cli.n_positional == 2 &&
                strcmp(cli.positional[0], "merge") == 0) {
         rc = run_sweep(&cli, cli.positional[1], (int)jobs, 2, 0, &e);
@@ -249,6 +252,10 @@ int main(int argc, char **argv)
     }
     if (rc != RV_OK)
         rv_cli_report("pipeline", &e);
+    if (rc == RV_OK && (fflush(stdout) != 0 || ferror(stdout))) {
+        fprintf(stderr, "pipeline: stdout: write error: %s\n", strerror(errno));
+        rc = RV_EIO;
+    }
     rv_cli_free(&cli);
     free(args);
     return rc;

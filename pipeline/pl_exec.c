@@ -1,5 +1,6 @@
 #include "pl_exec.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -81,8 +82,9 @@ static int exists(const char *path)
     return stat(path, &st) == 0;
 }
 
-/* A run is complete when every output of its stages is there. */
-static int run_complete(const char *rd)
+/* The first output of a run's stages missing from rd, or NULL: a run is
+   complete when every one is there. */
+static const char *missing_output(const char *rd)
 {
     static const char *const outputs[] = {"load.tsv", "ppv.tsv", "surface.tsv",
                                           "velocity.tsv"};
@@ -91,9 +93,31 @@ static int run_complete(const char *rd)
     for (i = 0; i < sizeof outputs / sizeof outputs[0]; i++) {
         snprintf(path, sizeof path, "%s/%s", rd, outputs[i]);
         if (!exists(path))
-            return 0;
+            return outputs[i];
     }
-    return 1;
+    return NULL;
+}
+
+static int run_complete(const char *rd)
+{
+    return missing_output(rd) == NULL;
+}
+
+/* Remove temporaries NAME.tmp.XXXXXX that a killed stage (SIGKILL) left in
+   rd: no stage of this run is running now. */
+static void remove_stale_temporaries(const char *rd)
+{
+    DIR *d = opendir(rd);
+    struct dirent *de;
+    char path[4400];
+    if (!d)
+        return;
+    while ((de = readdir(d)))
+        if (strstr(de->d_name, ".tmp.")) {
+            snprintf(path, sizeof path, "%s/%s", rd, de->d_name);
+            unlink(path);
+        }
+    closedir(d);
 }
 
 static void remove_outputs(const char *rd)
@@ -122,6 +146,7 @@ static int prepare(const pl_sweep *s, const char *dir, size_t r, int *unchanged,
     pl_run_dir(dir, r, rd, sizeof rd);
     if ((rc = mkdirs(rd, e)) || (rc = pl_sweep_case(s, r, &text, e)))
         return rc;
+    remove_stale_temporaries(rd);
     snprintf(path, sizeof path, "%s/case.yaml", rd);
     *unchanged = file_equals(path, text);
     if (*unchanged) {
@@ -264,10 +289,12 @@ void pl_scan_runs(const pl_sweep *s, const char *dir, pl_run_status *st)
             st[r].state = PL_RUN_REUSED;
         } else {
             st[r].state = PL_RUN_FAILED;
-            st[r].exit_code = RV_ENUM;
+            st[r].exit_code = RV_EIO;
             last_message(dir, r, st[r].message, sizeof st[r].message);
             if (!st[r].message[0])
-                snprintf(st[r].message, sizeof st[r].message, "no outputs (not run?)");
+                snprintf(st[r].message, sizeof st[r].message, "%.300s/%s is missing "
+                         "(the run's job did not run, or was killed)", rd,
+                         missing_output(rd));
         }
     }
 }
@@ -467,12 +494,20 @@ static int response_current(const char *path, const pl_ground *g)
     return ok;
 }
 
-static void track_job(pl_job *j, const char *bindir, const char *rd, size_t r)
+/* A stage of run r in folder rd: the program on the run's case, its
+   stderr to the run's log. */
+static void stage_job(pl_job *j, const char *bindir, const char *prog, const char *rd,
+                      size_t r)
 {
     j->run = r;
     snprintf(j->log, sizeof j->log, "%s/log.txt", rd);
-    job_word(j, "%s/track2d", bindir);
+    job_word(j, "%s/%s", bindir, prog);
     job_word(j, "%s/case.yaml", rd);
+}
+
+static void track_job(pl_job *j, const char *bindir, const char *rd, size_t r)
+{
+    stage_job(j, bindir, "track2d", rd, r);
     job_word(j, "-o");
     job_word(j, "%s/load.tsv", rd);
     job_word(j, "--no-progress");
@@ -482,10 +517,7 @@ static void track_job(pl_job *j, const char *bindir, const char *rd, size_t r)
 static void ground_job(pl_job *j, const char *bindir, const char *rd, size_t r,
                        const char *response)
 {
-    j->run = r;
-    snprintf(j->log, sizeof j->log, "%s/log.txt", rd);
-    job_word(j, "%s/ground2d", bindir);
-    job_word(j, "%s/case.yaml", rd);
+    stage_job(j, bindir, "ground2d", rd, r);
     job_word(j, "--load");
     job_word(j, "%s/load.tsv", rd);
     if (response) {

@@ -16,9 +16,11 @@ void pl_sweep_free(pl_sweep *s)
         for (i = 0; i < s->axes[a].n; i++) {
             free(s->axes[a].flow[i]);
             free(s->axes[a].label[i]);
+            free(s->axes[a].at[i]);
         }
         free(s->axes[a].flow);
         free(s->axes[a].label);
+        free(s->axes[a].at);
         free(s->axes[a].si);
     }
     rv_tree_free(&s->base);
@@ -70,8 +72,9 @@ static int read_axis(const rv_node *list, const char *path, pl_axis *ax, rv_err 
     ax->n = ax->n_product = list->n;
     ax->flow = calloc(ax->n, sizeof *ax->flow);
     ax->label = calloc(ax->n, sizeof *ax->label);
+    ax->at = calloc(ax->n, sizeof *ax->at);
     ax->si = malloc(ax->n * sizeof *ax->si);
-    if (!ax->flow || !ax->label || !ax->si)
+    if (!ax->flow || !ax->label || !ax->at || !ax->si)
         return rv_fail(e, RV_EIO, "out of memory");
     ax->numeric = k->kind == RV_KEY_NUMBER || k->kind == RV_KEY_INT;
     ax->dim = k->dim;
@@ -79,13 +82,20 @@ static int read_axis(const rv_node *list, const char *path, pl_axis *ax, rv_err 
         const rv_node *v = list->items[i];
         char why[256];
         if (rv_node_flow(v, buf, sizeof buf) != 0)
-            return rv_fail(e, RV_EINPUT, "sweep.%s: value %zu is too long", path, i);
+            return rv_fail(e, RV_EINPUT, "%s: sweep.%s: value %zu is longer than %zu "
+                           "bytes", rv_node_where(v, where, sizeof where), path, i,
+                           sizeof buf - 1);
         ax->flow[i] = strdup(buf);
         ax->label[i] = strdup(v->kind == RV_NODE_SCALAR ? v->text : buf);
-        if (!ax->flow[i] || !ax->label[i])
+        ax->at[i] = strdup(rv_node_where(v, where, sizeof where));
+        if (!ax->flow[i] || !ax->label[i] || !ax->at[i])
             return rv_fail(e, RV_EIO, "out of memory");
         ax->si[i] = NAN;
-        if (ax->numeric && v->kind == RV_NODE_SCALAR &&
+        if (ax->numeric && (v->kind != RV_NODE_SCALAR || v->is_null))
+            return rv_fail(e, RV_EINPUT, "%s: sweep.%s: value %zu: expected a number, "
+                           "not a list, mapping or empty value",
+                           rv_node_where(v, where, sizeof where), path, i);
+        if (ax->numeric &&
             rv_quantity_parse(v->text, k->kind == RV_KEY_INT ? RV_DIM_NONE : k->dim,
                               &ax->si[i], why, sizeof why, NULL) != 0)
             return rv_fail(e, RV_EINPUT, "%s: sweep.%s: %s",
@@ -95,7 +105,7 @@ static int read_axis(const rv_node *list, const char *path, pl_axis *ax, rv_err 
 }
 
 /* Resolve `base:` and merge the sweep file's own sections over it. */
-static int resolve_base(const char *path, rv_tree *sw, rv_tree **out, rv_err *e)
+static int resolve_base(const char *path, const rv_tree *sw, rv_tree **out, rv_err *e)
 {
     const rv_node *b = rv_tree_get(sw, "base");
     int rc;
@@ -158,17 +168,22 @@ static int read_regression(const rv_tree *sw, pl_sweep *s, rv_err *e)
     const rv_node *r = rv_tree_get(sw, "regression");
     char where[512];
     size_t a, i;
-    if (r && r->kind == RV_NODE_MAP)
+    if (r && r->kind != RV_NODE_MAP)
+        return rv_fail(e, RV_EINPUT, "%s: regression: expected a mapping (x: PATH, "
+                       "group_by: [PATHS])", rv_node_where(r, where, sizeof where));
+    if (x && (x->kind != RV_NODE_SCALAR || x->is_null))
+        return rv_fail(e, RV_EINPUT, "%s: regression.x: expected a swept path, e.g. "
+                       "track.support.k", rv_node_where(x, where, sizeof where));
+    if (r)
         for (i = 0; i < r->n; i++)
             if (strcmp(r->keys[i], "x") != 0 && strcmp(r->keys[i], "group_by") != 0)
                 return rv_fail(e, RV_EINPUT, "%s: unknown key \"regression.%s\" "
                                "(known here: x, group_by)",
                                rv_node_where(r->items[i], where, sizeof where), r->keys[i]);
-    s->x_axis = axis_of(s, x && x->kind == RV_NODE_SCALAR ? x->text : "track.support.k");
+    s->x_axis = axis_of(s, x ? x->text : "track.support.k");
     if (x && s->x_axis < 0)
         return rv_fail(e, RV_EINPUT, "%s: regression.x: \"%s\" is not a swept path",
-                       rv_node_where(x, where, sizeof where),
-                       x->kind == RV_NODE_SCALAR ? x->text : "?");
+                       rv_node_where(x, where, sizeof where), x->text);
     if (s->x_axis >= 0 && !s->axes[s->x_axis].numeric)
         return rv_fail(e, RV_EINPUT, "%s: regression.x: %s is not a number key",
                        x ? rv_node_where(x, where, sizeof where) : "sweep",
@@ -208,7 +223,6 @@ int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
                   pl_sweep *s, rv_err *e)
 {
     rv_tree *sw = NULL;
-    const rv_node *list;
     size_t i;
     int rc;
     memset(s, 0, sizeof *s);
@@ -216,18 +230,34 @@ int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
         return rc;
     for (i = 0; i < n_sets && rc == RV_OK; i++)
         rc = rv_tree_set(sw, sets[i], e);
+    if (rc == RV_OK)
+        rc = pl_sweep_load_tree(path, sw, s, e);
+    rv_tree_free(&sw);
+    return rc;
+}
+
+int pl_sweep_load_tree(const char *path, const rv_tree *sw, pl_sweep *s, rv_err *e)
+{
+    const rv_node *list;
+    size_t i;
+    int rc = RV_OK;
+    memset(s, 0, sizeof *s);
     list = rv_tree_get(sw, "sweep");
-    if (rc == RV_OK && (!list || list->kind != RV_NODE_MAP || list->n == 0))
+    if (!list || list->kind != RV_NODE_MAP || list->n == 0)
         rc = rv_fail(e, RV_EINPUT, "%s: no sweep section (sweep: {PATH: [values], "
                      "...})", path);
-    if (rc == RV_OK && list->n > PL_MAX_PATHS)
-        rc = rv_fail(e, RV_EINPUT, "%s: at most %d swept paths", path, PL_MAX_PATHS);
+    if (rc == RV_OK && list->n > PL_MAX_PATHS) {
+        char where[512];
+        rc = rv_fail(e, RV_EINPUT, "%s: sweep: at most %d swept paths",
+                     rv_node_where(list, where, sizeof where), PL_MAX_PATHS);
+    }
     s->n_runs = 1;
     for (i = 0; rc == RV_OK && i < list->n; i++) {
         rc = read_axis(list->items[i], list->keys[i], &s->axes[i], e);
         s->n_axes = i + 1;
         if (rc == RV_OK && s->axes[i].n > 100000 / s->n_runs)
-            rc = rv_fail(e, RV_EINPUT, "%s: the sweep has more than 100000 runs", path);
+            rc = rv_fail(e, RV_EINPUT, "%s: sweep.%s: the sweep has more than 100000 runs",
+                         s->axes[i].at[0], s->axes[i].path);
         else
             s->n_runs *= s->axes[i].n;
     }
@@ -243,7 +273,6 @@ int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
         rc = resolve_base(path, sw, &s->spec, e);
     if (rc == RV_OK && (rc = tree_copy(s->spec, &s->base, e)) == RV_OK)
         remove_sweep_sections(s->base);
-    rv_tree_free(&sw);
     if (rc)
         pl_sweep_free(s);
     return rc;
@@ -267,12 +296,22 @@ static int axis_value(pl_axis *ax, const rv_node *v, size_t *idx, rv_err *e)
     const rv_key *k = find_key(ax->path);
     double si = NAN;
     if (rv_node_flow(v, buf, sizeof buf) != 0)
-        return rv_fail(e, RV_EINPUT, "rows: a value of %s is too long", ax->path);
-    if (ax->numeric && k && v->kind == RV_NODE_SCALAR &&
+        return rv_fail(e, RV_EINPUT, "%s: rows: a value of %s is longer than %zu bytes",
+                       rv_node_where(v, where, sizeof where), ax->path, sizeof buf - 1);
+    if (ax->numeric && (v->kind != RV_NODE_SCALAR || v->is_null))
+        return rv_fail(e, RV_EINPUT, "%s: rows: %s: expected a number, not a list, "
+                       "mapping or empty value", rv_node_where(v, where, sizeof where),
+                       ax->path);
+    if (ax->numeric && k &&
         rv_quantity_parse(v->text, k->kind == RV_KEY_INT ? RV_DIM_NONE : k->dim, &si, why,
                           sizeof why, NULL) != 0)
         return rv_fail(e, RV_EINPUT, "%s: rows: %s: %s", rv_node_where(v, where, sizeof where),
                        ax->path, why);
+    /* Checked before anything is added: a failure must leave the axis as
+       it was (its strings would not be freed). */
+    if (ax->numeric && isnan(si))
+        return rv_fail(e, RV_EINPUT, "%s: rows: %s: expected a number",
+                       rv_node_where(v, where, sizeof where), ax->path);
     /* The same value however it is written (100 MN/m = 1e8). */
     for (i = 0; i < ax->n; i++)
         if (strcmp(ax->flow[i], buf) == 0 ||
@@ -290,6 +329,10 @@ static int axis_value(pl_axis *ax, const rv_node *v, size_t *idx, rv_err *e)
         if (!nl)
             return rv_fail(e, RV_EIO, "out of memory");
         ax->label = nl;
+        nl = realloc(ax->at, (ax->n + 1) * sizeof *nl);
+        if (!nl)
+            return rv_fail(e, RV_EIO, "out of memory");
+        ax->at = nl;
         ns = realloc(ax->si, (ax->n + 1) * sizeof *ns);
         if (!ns)
             return rv_fail(e, RV_EIO, "out of memory");
@@ -297,15 +340,14 @@ static int axis_value(pl_axis *ax, const rv_node *v, size_t *idx, rv_err *e)
     }
     ax->flow[ax->n] = strdup(buf);
     ax->label[ax->n] = strdup(v->kind == RV_NODE_SCALAR ? v->text : buf);
+    ax->at[ax->n] = strdup(rv_node_where(v, where, sizeof where));
     ax->si[ax->n] = si;
-    if (!ax->flow[ax->n] || !ax->label[ax->n]) {
+    if (!ax->flow[ax->n] || !ax->label[ax->n] || !ax->at[ax->n]) {
         free(ax->flow[ax->n]);
         free(ax->label[ax->n]);
+        free(ax->at[ax->n]);
         return rv_fail(e, RV_EIO, "out of memory");
     }
-    if (ax->numeric && isnan(si))
-        return rv_fail(e, RV_EINPUT, "%s: rows: %s: expected a number",
-                       rv_node_where(v, where, sizeof where), ax->path);
     *idx = ax->n++;
     return RV_OK;
 }
@@ -354,6 +396,13 @@ static int read_rows(const rv_tree *sw, pl_sweep *s, rv_err *e)
     return RV_OK;
 }
 
+/* Name in a message about a run the swept value it is about and where the
+   sweep file wrote it: the run's case gets it through a --set of its own. */
+static void note_swept(rv_err *e, const pl_axis *ax, size_t v)
+{
+    rv_err_prefix(e, "%s: sweep.%s: ", ax->at[v], ax->path);
+}
+
 int pl_sweep_case(const pl_sweep *s, size_t r, char **out, rv_err *e)
 {
     rv_tree *t = NULL;
@@ -374,23 +423,42 @@ int pl_sweep_case(const pl_sweep *s, size_t r, char **out, rv_err *e)
         char assign[8192];
         snprintf(assign, sizeof assign, "%s=%s", s->axes[a].path,
                  s->axes[a].flow[pl_sweep_index(s, r, a)]);
-        rc = rv_tree_set(t, assign, e);
+        if ((rc = rv_tree_set(t, assign, e)) != RV_OK)
+            note_swept(e, &s->axes[a], pl_sweep_index(s, r, a));
     }
-    /* Both stages must accept the case before anything runs. */
-    if (rc == RV_OK && (rc = t2_case_load(t, &tc, e)) == RV_OK)
+    /* Both stages must accept the case before anything runs.  A load that
+       fails may have read some lists already: free in either case. */
+    if (rc == RV_OK) {
+        rc = t2_case_load(t, &tc, e);
         t2_case_free(&tc);
-    if (rc == RV_OK && (rc = g2_case_load(t, &gc, e)) == RV_OK)
+    }
+    if (rc == RV_OK) {
+        rc = g2_case_load(t, &gc, e);
         g2_case_free(&gc);
+    }
     if (rc == RV_OK) {
         f = open_memstream(&text, &len);
         if (!f)
             rc = rv_fail(e, RV_EIO, "out of memory");
         else {
             rc = rv_tree_write(t, f);
-            fclose(f);
+            if (fclose(f) != 0 && rc == RV_OK)
+                rc = RV_EIO;
+            if (rc != RV_OK)
+                rc = rv_fail(e, rc, "out of memory writing the case");
         }
     }
     rv_tree_free(&t);
+    /* A swept value the stages reject is reported at the --set it became:
+       name where it was written too. */
+    for (a = 0; e && rc == RV_EINPUT && a < s->n_axes; a++) {
+        char set[300];
+        size_t n = (size_t)snprintf(set, sizeof set, "--set %s", s->axes[a].path);
+        if (strncmp(e->msg, set, n) == 0 && (e->msg[n] == ':' || e->msg[n] == '\0')) {
+            note_swept(e, &s->axes[a], pl_sweep_index(s, r, a));
+            break;
+        }
+    }
     if (rc) {
         free(text);
         rv_err_prefix(e, "run %zu: ", r + 1);

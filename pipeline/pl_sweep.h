@@ -23,6 +23,7 @@ typedef struct pl_axis {
     double *si;        /* SI value, NaN when not a number */
     rv_dim dim;        /* of the key, if known */
     int numeric;
+    char **at;         /* where each value was written ("file:line:col") */
 } pl_axis;
 
 typedef struct pl_sweep {
@@ -42,6 +43,13 @@ typedef struct pl_sweep {
 /* Read a sweep file (after its --set overrides in `sets`). */
 int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
                   pl_sweep *s, rv_err *e);
+
+/*
+ * Read a sweep from a tree already loaded and overridden (sw is not kept or
+ * changed); path names the file it came from, for messages and for `base:`,
+ * which is relative to it.  pl_sweep_load is this after reading the file.
+ */
+int pl_sweep_load_tree(const char *path, const rv_tree *sw, pl_sweep *s, rv_err *e);
 void pl_sweep_free(pl_sweep *s);
 
 /* The value index of axis a in run r. */

@@ -1,6 +1,7 @@
 #include "pl_table.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -25,6 +26,11 @@ int pl_groups_add(pl_groups *gs, const char *group, double x, double y, rv_err *
 {
     size_t i;
     pl_group *g = NULL;
+    /* A longer name would be cut when stored and then never match itself,
+       making a group per point. */
+    if (strlen(group) >= sizeof gs->g->name)
+        return rv_fail(e, RV_EINPUT, "group name \"%.20s...\" is longer than %zu bytes",
+                       group, sizeof gs->g->name - 1);
     for (i = 0; i < gs->n; i++)
         if (strcmp(gs->g[i].name, group) == 0)
             g = &gs->g[i];
@@ -55,42 +61,64 @@ int pl_groups_add(pl_groups *gs, const char *group, double x, double y, rv_err *
     return RV_OK;
 }
 
-/* Split a line at tabs in place; returns the field count (at most cap). */
-static int split_tabs(char *line, char **fields, int cap)
+/* Split a line at tabs in place into *fields (grown as needed); returns the
+   field count, or -1 when out of memory. */
+static long split_tabs(char *line, char ***fields, size_t *cap)
 {
-    int n = 0;
-    char *p = line;
-    while (n < cap) {
-        fields[n++] = p;
+    size_t n = 1;
+    char *p;
+    for (p = line; (p = strchr(p, '\t')) != NULL; p++)
+        n++;
+    if (n > *cap) {
+        char **nf = realloc(*fields, n * sizeof *nf);
+        if (!nf)
+            return -1;
+        *fields = nf;
+        *cap = n;
+    }
+    n = 0;
+    p = line;
+    for (;;) {
+        (*fields)[n++] = p;
         p = strchr(p, '\t');
         if (!p)
             break;
         *p++ = '\0';
     }
-    return n;
+    return (long)n;
 }
 
 int pl_groups_read(FILE *f, const char *name, pl_groups *out, rv_err *e)
 {
-    char line[4096], *fields[64];
-    long lineno = 0;
-    int ix = -1, iy = -1, ig = -1, ncol = 0, rc = RV_OK;
+    char *line = NULL, **fields = NULL;
+    size_t cap = 0, fcap = 0;
+    ssize_t got;
+    long lineno = 0, ncol = 0;
+    long ix = -1, iy = -1, ig = -1;
+    int rc = RV_OK;
     memset(out, 0, sizeof *out);
-    while (rc == RV_OK && fgets(line, sizeof line, f)) {
-        size_t len = strlen(line);
-        int nf, k;
+    /* getline: no length limit, and the true length, so a NUL byte (a
+       binary file) is seen rather than cutting the line short. */
+    while (rc == RV_OK && (got = getline(&line, &cap, f)) >= 0) {
+        size_t len = (size_t)got;
+        long nf, k;
         double x, y;
         lineno++;
+        if (memchr(line, '\0', len)) {
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: a NUL byte: not a text table", name,
+                         lineno);
+            break;
+        }
         if (len && line[len - 1] == '\n')
             line[--len] = '\0';
-        else if (!feof(f))
-            return rv_fail(e, RV_EINPUT, "%s:%ld: line longer than %zu bytes", name,
-                           lineno, sizeof line - 1);
         if (len && line[len - 1] == '\r')
             line[--len] = '\0';
         if (line[0] == '#' || len == 0)
             continue;
-        nf = split_tabs(line, fields, 64);
+        if ((nf = split_tabs(line, &fields, &fcap)) < 0) {
+            rc = rv_fail(e, RV_EIO, "out of memory");
+            break;
+        }
         if (ix < 0) {
             for (k = 0; k < nf; k++) {
                 if (strcmp(fields[k], "x") == 0)
@@ -101,16 +129,16 @@ int pl_groups_read(FILE *f, const char *name, pl_groups *out, rv_err *e)
                     ig = k;
             }
             if (ix < 0 || iy < 0) {
-                pl_groups_free(out);
-                return rv_fail(e, RV_EINPUT, "%s:%ld: the header must name the "
-                               "columns x and y (tab-separated; group optional)",
-                               name, lineno);
+                rc = rv_fail(e, RV_EINPUT, "%s:%ld: the header must name the "
+                             "columns x and y (tab-separated; group optional)",
+                             name, lineno);
+                break;
             }
             ncol = nf;
             continue;
         }
         if (nf != ncol) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: %d fields, the header has %d", name,
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: %ld fields, the header has %ld", name,
                          lineno, nf, ncol);
             break;
         }
@@ -119,8 +147,11 @@ int pl_groups_read(FILE *f, const char *name, pl_groups *out, rv_err *e)
                          "(\"%s\", \"%s\")", name, lineno, fields[ix], fields[iy]);
             break;
         }
-        rc = pl_groups_add(out, ig >= 0 ? fields[ig] : "all", x, y, e);
+        if ((rc = pl_groups_add(out, ig >= 0 ? fields[ig] : "all", x, y, e)) != RV_OK)
+            rv_err_prefix(e, "%s:%ld: ", name, lineno);
     }
+    free(line);
+    free(fields);
     if (rc == RV_OK && ferror(f))
         rc = rv_fail(e, RV_EIO, "%s: read error", name);
     if (rc == RV_OK && ix < 0)

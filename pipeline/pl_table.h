@@ -23,12 +23,14 @@ typedef struct pl_groups {
 /*
  * Read a TSV whose header names columns x and y (and optionally group), in
  * any order among other columns; rows group in order of first appearance.
- * Errors name the line (RV_EINPUT).
+ * Lines and columns have no length limit; a NUL byte or a group name longer
+ * than 127 bytes is an error.  Errors name the line (RV_EINPUT).
  */
 int pl_groups_read(FILE *f, const char *name, pl_groups *out, rv_err *e);
 void pl_groups_free(pl_groups *g);
 
-/* Add a point to the named group (created at the end if new). */
+/* Add a point to the named group (created at the end if new); a name
+   longer than 127 bytes is RV_EINPUT. */
 int pl_groups_add(pl_groups *gs, const char *group, double x, double y, rv_err *e);
 
 /* The header line and one row per model of a group. */

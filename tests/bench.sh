@@ -1,30 +1,80 @@
 #!/bin/sh
-# make bench: the reference track2d passage and ground2d run, median wall
-# time of 5 runs each, their DOFs, steps and DOF·steps per second (as
-# --stats reports them), and peak memory (GNU time).  Figures only: nothing
-# here passes or fails.
+# make bench: speed and memory figures (SPEC §8, issue 6).  Nothing here
+# passes or fails; docs/performance.md records a run of it.
+#   - track2d reference passage and ground2d reference run: median wall
+#     time of REPS runs, DOFs, steps, DOF·steps/s (--stats), peak memory
+#     (GNU time, median);
+#   - ground2d's unit response and one run by convolution;
+#   - the direct solvers on both stages' matrices, the cost of a step
+#     against one back-substitution, and scaling with the DOFs
+#     (bench_solvers, CPU time);
+#   - the Lamb problem of issue 3 by order and scheme against the
+#     spectral-element peer of issue 6 (test_lamb bench);
+#   - the whole seed sweep with -j 2, with response reuse (median of
+#     SWEEP_REPS) and without (one run: it takes minutes).
+# Environment: BUILD, BIN; REPS (default 5), SWEEP_REPS (default 3).
 set -eu
 BIN=${BIN:-bin}
+BUILD=${BUILD:-build}
+REPS=${REPS:-5}
+SWEEP_REPS=${SWEEP_REPS:-3}
+export OPENBLAS_NUM_THREADS=1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for i in 1 2 3 4 5; do
-    /usr/bin/time -f "%e %M" -o "$tmp/t$i" \
-        "$BIN/track2d" cases/reference.yaml --stats -o "$tmp/r.tsv" 2>"$tmp/s$i"
-done
-median=$(for i in 1 2 3 4 5; do cut -d' ' -f1 "$tmp/t$i"; done | sort -g | sed -n 3p)
-mem=$(for i in 1 2 3 4 5; do cut -d' ' -f2 "$tmp/t$i"; done | sort -g | sed -n 3p)
-echo "track2d reference passage: median $median s wall of 5 runs, peak memory $mem KiB"
-echo "  last run: $(sed 's/^track2d: //' "$tmp/s5")"
-for i in 1 2 3 4 5; do
-    /usr/bin/time -f "%e %M" -o "$tmp/g$i" \
-        "$BIN/ground2d" cases/reference.yaml --load "$tmp/r.tsv" --stats -o "$tmp/p.tsv" 2>"$tmp/gs$i"
-done
-median=$(for i in 1 2 3 4 5; do cut -d' ' -f1 "$tmp/g$i"; done | sort -g | sed -n 3p)
-mem=$(for i in 1 2 3 4 5; do cut -d' ' -f2 "$tmp/g$i"; done | sort -g | sed -n 3p)
-echo "ground2d reference run: median $median s wall of 5 runs, peak memory $mem KiB"
-echo "  last run: $(sed 's/^ground2d: //' "$tmp/gs5")"
+ref=cases/reference.yaml
 
-# The whole reference sweep with -j 2 (fresh folder: no reuse).
-rm -rf "$tmp/sweep"
-/usr/bin/time -f "%e %M" -o "$tmp/sw" "$BIN/pipeline" cases/seed-sweep.yaml -o "$tmp/sweep" -j 2 2>/dev/null
-echo "seed sweep (72 runs, -j 2): $(cut -d' ' -f1 "$tmp/sw") s wall, pipeline process peak memory $(cut -d' ' -f2 "$tmp/sw") KiB"
+# median FIELD FILES...: the median of one field of GNU time's "%e %M" files
+median() {
+    f=$1; shift
+    for x in "$@"; do cut -d' ' -f"$f" "$x"; done | sort -g |
+        awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}'
+}
+
+# timed NAME REPS CMD...: run CMD REPS times; median wall time and memory
+timed() {
+    name=$1; n=$2; shift 2
+    files=""
+    i=1
+    while [ "$i" -le "$n" ]; do
+        /usr/bin/time -f "%e %M" -o "$tmp/$name.t$i" "$@" 2>"$tmp/$name.err$i" || {
+            echo "bench: $name failed: $(tail -1 "$tmp/$name.err$i")" >&2; exit 1; }
+        files="$files $tmp/$name.t$i"
+        i=$((i + 1))
+    done
+    # shellcheck disable=SC2086
+    echo "median $(median 1 $files) s wall of $n, peak memory $(median 2 $files) KiB"
+}
+
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "track2d reference passage: $(timed t2 "$REPS" "$BIN/track2d" $ref --stats -o "$tmp/load.tsv")"
+echo "  $(sed 's/^track2d: //' "$tmp/t2.err$REPS")"
+echo "ground2d reference run (implicit): $(timed g2 "$REPS" "$BIN/ground2d" $ref --load "$tmp/load.tsv" --stats -o "$tmp/p.tsv")"
+echo "  $(sed 's/^ground2d: //' "$tmp/g2.err$REPS")"
+echo "ground2d reference unit response: $(timed g2u 3 "$BIN/ground2d" $ref --unit-response "$tmp/soil.rvr" "$tmp/load.tsv")"
+echo "ground2d reference run by convolution: $(timed g2c "$REPS" "$BIN/ground2d" $ref --load "$tmp/load.tsv" --response "$tmp/soil.rvr" --surface "$tmp/s.tsv" -o "$tmp/pc.tsv")"
+echo "ground2d reference run, explicit scheme: $(timed g2e 1 "$BIN/ground2d" $ref --set ground.scheme=explicit --load "$tmp/load.tsv" --stats -o "$tmp/pe.tsv")"
+echo "  $(sed 's/^ground2d: //' "$tmp/g2e.err1")"
+echo
+"$BUILD/bench/bench_solvers" $ref "$tmp/load.tsv"
+echo
+"$BUILD/tests/test_lamb" bench
+echo
+
+# The whole seed sweep with -j 2, fresh folders each time.
+i=1
+files=""
+while [ "$i" -le "$SWEEP_REPS" ]; do
+    rm -rf "$tmp/sweep"
+    /usr/bin/time -f "%e %M" -o "$tmp/sw$i" "$BIN/pipeline" cases/seed-sweep.yaml -o "$tmp/sweep" -j 2 2>/dev/null
+    files="$files $tmp/sw$i"
+    i=$((i + 1))
+done
+# shellcheck disable=SC2086
+echo "seed sweep (72 runs, -j 2, response reuse: $(ls "$tmp/sweep/responses" | grep -c '\.rvr$') grounds): median $(median 1 $files) s wall of $SWEEP_REPS"
+mv "$tmp/sweep" "$tmp/reuse"
+/usr/bin/time -f "%e %M" -o "$tmp/swn" "$BIN/pipeline" cases/seed-sweep.yaml -o "$tmp/sweep" -j 2 --no-reuse 2>/dev/null
+echo "seed sweep (72 runs, -j 2, --no-reuse): $(cut -d' ' -f1 "$tmp/swn") s wall (one run)"
+paste "$tmp/reuse/runs.tsv" "$tmp/sweep/runs.tsv" | awk -F'\t' '
+    NR == 1 {n = NF / 2; next}
+    {for (i = n - 2; i <= n; i++) {d = ($i - $(i + n)) / $(i + n); if (d < 0) d = -d; if (d > m) m = d}}
+    END {printf "  PPV with reuse vs --no-reuse: largest relative difference %.3g\n", m}'

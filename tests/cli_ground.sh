@@ -148,3 +148,23 @@ $G2 "$ref" --set ground.duration=1s --unit-response "$tmp/short.rvr" "$tmp/load.
 expect "ground2d --response: one too short for the run" 3 "short.rvr: covers 1 s" \
     $G2 "$ref" --load "$tmp/load.tsv" --response "$tmp/short.rvr" -o "$tmp/short.tsv"
 [ ! -e "$tmp/short.tsv" ] && pass "ground2d: a refused --response leaves no table" || fail "refused response" "left a table"
+# the explicit scheme: the response's time step is the stability limit's
+cat >"$tmp/ex.yaml" <<'YAML'
+name: explicit convolution
+ground:
+  layers: [{name: soil, thickness: auto, E: from_support, nu: 0.3, rho: 1800 kg/m^3, damping: 0.02}]
+  scheme: explicit
+  receivers: [3 m, 6 m]
+  width: 15 m
+  depth: 15 m
+YAML
+if $G2 "$tmp/ex.yaml" --load "$tmp/load.tsv" -o "$tmp/ex_d.tsv" --surface "$tmp/ex_ds.tsv" 2>"$tmp/err" &&
+   $G2 "$tmp/ex.yaml" --unit-response "$tmp/ex.rvr" "$tmp/load.tsv" 2>>"$tmp/err" &&
+   $G2 "$tmp/ex.yaml" --load "$tmp/load.tsv" --response "$tmp/ex.rvr" -o "$tmp/ex_c.tsv" \
+       --surface "$tmp/ex_cs.tsv" 2>>"$tmp/err"; then
+    close_tables "$tmp/ex_d.tsv" "$tmp/ex_c.tsv" && close_tables "$tmp/ex_ds.tsv" "$tmp/ex_cs.tsv" &&
+        pass "ground2d --response, explicit scheme: equals time stepping to 1e-9" ||
+        fail "explicit convolution" "$(paste "$tmp/ex_d.tsv" "$tmp/ex_c.tsv" | tail -3)"
+else
+    fail "explicit --unit-response / --response" "$(cat "$tmp/err")"
+fi

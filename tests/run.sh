@@ -41,6 +41,7 @@ else
     run cli sh tests/cli.sh
     run cli_ground sh tests/cli_ground.sh
     run cli_pipeline sh tests/cli_pipeline.sh
+    run cli_errors sh tests/cli_errors.sh
 fi
 grep -E "^(FAIL|NOTE)" "$log"
 passed=$(grep -c "^PASS" "$log")

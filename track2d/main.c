@@ -2,6 +2,7 @@
  * track2d — the vehicle–track stage: runs a vehicle over a track with
  * unsupported sleepers and writes the load record (SPEC §4–5).
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <time.h>
@@ -75,8 +76,12 @@ static int history_observe(void *ctx, const t2_model *m, const t2_state *st,
         h->row[n++] = st->F_sleeper[j];
     }
     rv_record_row(h->out.f, h->row, n);
+    /* Checked every row: a disk that fills stops the run at once, not at
+       its end. */
     if (ferror(h->out.f))
-        return rv_fail(e, RV_EIO, "history: write error");
+        return rv_fail(e, RV_EIO, "%s: write error: %s",
+                       h->out.path ? h->out.path : "stdout (--history)",
+                       strerror(errno));
     return RV_OK;
 }
 
@@ -98,16 +103,17 @@ static void check_time_step(const rv_cli *cli, const t2_model *m)
         double period = 2.0 * M_PI * sqrt(0.5 * c->wheelset_mass / k);
         if (c->dt > period / 20.0)
             rv_cli_warn(cli, "solver.dt = %g s resolves the wheel–rail contact "
-                        "resonance (%.0f Hz) with %.1f steps per period (want "
+                        "resonance (%.4g Hz) with %.3g steps per period (want "
                         ">= 20); reduce solver.dt below %.3g s", c->dt,
                         1.0 / period, period / c->dt, period / 20.0);
     }
 }
 
-static int write_record(const rv_cli *cli, const t2_case *c,
-                        const t2_result *res, rv_err *e)
+/* Write the load record into an open output and finish it (the name is
+   replaced on commit, with the other outputs). */
+static int write_record(rv_out *out, const t2_case *c, const t2_result *res,
+                        rv_err *e)
 {
-    rv_out out;
     rv_load_header h;
     int rc;
     memset(&h, 0, sizeof h);
@@ -119,13 +125,8 @@ static int write_record(const rv_cli *cli, const t2_case *c,
     h.peak_sleeper_displacement_m = res->peak_sleeper_displacement;
     h.support_k_N_m = c->support_k;
     h.speed_m_s = c->speed;
-    if ((rc = rv_out_open(&out, cli->output, e)))
-        return rc;
-    rc = rv_record_write_load(out.f, &h, res->t, res->force, res->n, e);
-    if (rc == RV_OK)
-        return rv_out_commit(&out, e);
-    rv_out_abort(&out);
-    return rc;
+    rc = rv_record_write_load(out->f, &h, res->t, res->force, res->n, e);
+    return rc ? rc : rv_out_finish(out, e);
 }
 
 static double wall_seconds(void)
@@ -144,7 +145,9 @@ static int run(rv_cli *cli, const char *hist_path, long every, int stats,
     t2_model m;
     t2_result res;
     history h;
+    rv_out rec;
     int rc;
+    memset(&rec, 0, sizeof rec);
     memset(&c, 0, sizeof c);
     memset(&m, 0, sizeof m);
     memset(&res, 0, sizeof res);
@@ -154,6 +157,10 @@ static int run(rv_cli *cli, const char *hist_path, long every, int stats,
         (rc = t2_case_load(tree, &c, e)) || (rc = t2_model_build(&c, tree, &m, e)))
         goto done;
     check_time_step(cli, &m);
+    /* Every output is opened before the passage: a name that cannot be
+       written fails now, not after minutes of computing. */
+    if ((rc = rv_out_open(&rec, cli->output, e)))
+        goto done;
     if (hist_path) {
         h.row = malloc((1 + 3 * (size_t)m.n_wheels + 2 * (size_t)c.sleepers) *
                        sizeof *h.row);
@@ -169,7 +176,9 @@ static int run(rv_cli *cli, const char *hist_path, long every, int stats,
     if (rc == RV_OK && hist_path)
         rc = rv_out_finish(&h.out, e);
     if (rc == RV_OK)
-        rc = write_record(cli, &c, &res, e);
+        rc = write_record(&rec, &c, &res, e);
+    if (rc == RV_OK)
+        rc = rv_out_commit(&rec, e);
     if (rc == RV_OK && hist_path && (rc = rv_out_commit(&h.out, e)) == RV_OK)
         hist_path = NULL;
     if (rc == RV_OK && stats) {
@@ -179,6 +188,7 @@ static int run(rv_cli *cli, const char *hist_path, long every, int stats,
                 wall, (double)m.n * (double)res.steps / wall, res.max_iterations);
     }
 done:
+    rv_out_abort(&rec);
     if (hist_path)
         rv_out_abort(&h.out);
     free(h.row);
@@ -210,12 +220,26 @@ int main(int argc, char **argv)
             rc = rv_fail(&e, RV_EUSAGE, "--history-every needs a whole number "
                          ">= 1, got \"%s\"", every_s);
     }
+    /* Two outputs under one name: the second rename would silently win, and
+       on stdout the two tables would be interleaved. */
+    if (rc == RV_OK && hist) {
+        int rec_stdout = !cli.output || strcmp(cli.output, "-") == 0;
+        if (strcmp(hist, "-") == 0 && rec_stdout)
+            rc = rv_fail(&e, RV_EUSAGE, "--history - and the load record "
+                         "cannot both go to stdout: give one of them a file "
+                         "(-o FILE or --history FILE)");
+        else if (!rec_stdout && strcmp(hist, cli.output) == 0)
+            rc = rv_fail(&e, RV_EUSAGE, "-o and --history name the same file "
+                         "\"%s\"", hist);
+    }
     if (rc == RV_OK && cli.help) {
         fputs(usage, stdout);
     } else if (rc == RV_OK && cli.version) {
         printf("track2d (railvib) %s\n", RV_VERSION);
     } else if (rc == RV_OK && list_keys) {
         rc = rv_case_write_docs(t2_case_schema(), stdout);
+        if (rc != RV_OK)
+            rc = rv_fail(&e, rc, "stdout: write error: %s", strerror(errno));
     } else if (rc == RV_OK && cli.n_positional != 1) {
         rc = rv_fail(&e, RV_EUSAGE, "expected one CASE file (see --help)");
     } else if (rc == RV_OK) {
@@ -224,7 +248,7 @@ int main(int argc, char **argv)
     if (rc != RV_OK)
         rv_cli_report("track2d", &e);
     if (rc == RV_OK && (fflush(stdout) != 0 || ferror(stdout))) {
-        fprintf(stderr, "track2d: stdout: write error\n");
+        fprintf(stderr, "track2d: stdout: write error: %s\n", strerror(errno));
         rc = RV_EIO;
     }
     rv_cli_free(&cli);

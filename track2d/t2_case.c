@@ -292,6 +292,16 @@ int t2_case_load(const rv_tree *t, t2_case *c, rv_err *e)
     if (c->irr_type == T2_IRR_GERMAN_LOW && c->irr_lambda_min >= c->irr_lambda_max)
         return rv_case_fail_at(t, "irregularity.wavelength_min", e,
                                "must be shorter than irregularity.wavelength_max");
+    /* A moving_loads key with the ten_dof vehicle would be ignored without
+       a word: most likely vehicle.model was forgotten. */
+    if (c->vehicle_model == T2_VEHICLE_TEN_DOF &&
+        (c->axles.n > 0 || !isnan(c->axle_load)))
+        return rv_case_fail_at(t, c->axles.n > 0 ? "vehicle.axles"
+                                                 : "vehicle.axle_load", e,
+                               "applies to vehicle.model moving_loads only "
+                               "(the ten_dof vehicle's wheels and loads follow "
+                               "from its geometry and masses); set "
+                               "vehicle.model: moving_loads or remove the key");
     if (c->vehicle_model == T2_VEHICLE_MOVING_LOADS && c->axles.n > 0) {
         size_t i;
         if (c->axles.v[0] != 0.0)

@@ -102,6 +102,32 @@ static void choose(collect *co, size_t rows, t2_result *res)
     res->peak_sleeper_displacement = co->peak_disp;
 }
 
+/*
+ * The static state is solved with the linear track stiffness, in which an
+ * open void carries nothing: with fewer than two supported sleepers nothing
+ * keeps the rail from sinking or tilting and the factorization could only
+ * say "singular".  Say so with the key that removed the supports.  It stays
+ * a numerical failure (exit 5, SPEC §6): the case is valid YAML with values
+ * in range, only its system cannot be solved.
+ */
+static int check_held(const t2_model *m, rv_err *e)
+{
+    const t2_case *c = m->c;
+    long held = c->sleepers - (long)c->n_voids;
+    if (held >= 2)
+        return RV_OK;
+    rv_case_fail_at(m->tree, c->unsup_list.n > 0 ? "track.unsupported.sleepers"
+                                                   : "track.unsupported.count",
+                    e, "%zu of the %ld sleepers are unsupported: an open void "
+                    "carries nothing and a rail on fewer than 2 supported "
+                    "sleepers is not held, so the static track stiffness "
+                    "matrix (step 0, t = 0 s) is singular; leave at least 2 "
+                    "sleepers supported", c->n_voids, c->sleepers);
+    if (e)
+        e->code = RV_ENUM;
+    return RV_ENUM;
+}
+
 int t2_run(t2_model *m, t2_observer obs, void *ctx, int progress,
            t2_result *res, rv_err *e)
 {
@@ -115,7 +141,15 @@ int t2_run(t2_model *m, t2_observer obs, void *ctx, int progress,
     int rc, k, last_pct = -1;
     memset(res, 0, sizeof *res);
     /* Factorize first: a singular track is the more useful message. */
-    if ((rc = t2_sim_new(m, &sim, e)) || (rc = t2_model_plan(m, e))) {
+    if ((rc = check_held(m, e)))
+        return rc;
+    if ((rc = t2_sim_new(m, &sim, e)) == RV_ENUM) {
+        rv_err_prefix(e, "before the first step (t = 0 s): ");
+        rv_err_suffix(e, "; check the stiffnesses (track.rail.E, track.rail.I, "
+                      "track.fastener.k, track.support.k) and masses for "
+                      "values far out of scale");
+    }
+    if (rc || (rc = t2_model_plan(m, e))) {
         t2_sim_free(&sim);
         return rc;
     }
@@ -124,18 +158,21 @@ int t2_run(t2_model *m, t2_observer obs, void *ctx, int progress,
        (a speed in the wrong unit) is likelier than intent. */
     if (!(nsteps <= 1e8)) {
         t2_sim_free(&sim);
-        return rv_fail(e, RV_EINPUT, "the passage needs %.3g time steps "
-                       "(vehicle.speed %g m/s, solver.dt %g s); at most 1e8 are "
-                       "allowed: check the speed's unit or the time step",
-                       nsteps, c->speed, c->dt);
+        return rv_case_fail_at(m->tree, "vehicle.speed", e, "the passage "
+                               "needs %.3g time steps (vehicle.speed %g m/s, "
+                               "solver.dt %g s); at most 1e8 are allowed: "
+                               "check the speed's unit or the time step",
+                               nsteps, c->speed, c->dt);
     }
     steps = nsteps < 1.0 ? 1 : (long)nsteps;
     rows = (size_t)steps + 1;
     memset(&co, 0, sizeof co);
     co.peak_disp = -HUGE_VAL;
     co.adj = malloc(((size_t)c->sleepers + 1) * sizeof *co.adj);
-    if (!co.adj)
+    if (!co.adj) {
+        t2_sim_free(&sim);
         return rv_fail(e, RV_EIO, "out of memory");
+    }
     co.n_adj = t2_adjacent_sleepers(c, co.adj, (size_t)c->sleepers + 1);
     co.hist = malloc(co.n_adj * rows * sizeof *co.hist);
     res->t = malloc(rows * sizeof *res->t);

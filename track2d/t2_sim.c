@@ -303,8 +303,13 @@ int t2_sim_new(const t2_model *m, t2_sim **out, rv_err *e)
         if (rc)
             goto fail;
     }
-    if ((rc = rv_lu_factor(&s->A, "dynamic (Newmark effective)", &s->lu_dyn, e)) ||
-        (rc = rv_lu_factor(&m->K_track, "static track stiffness", &s->lu_static, e)))
+    /* Both matrices are symmetric positive definite when the track is held
+       (a singular one is reported as not positive definite): Cholesky
+       back-substitutions cost 0.56 of UMFPACK's here (make bench). */
+    if ((rc = rv_lu_factor_with(&s->A, "dynamic (Newmark effective)", RV_SOLVER_CHOLMOD,
+                                &s->lu_dyn, e)) ||
+        (rc = rv_lu_factor_with(&m->K_track, "static track stiffness", RV_SOLVER_CHOLMOD,
+                                &s->lu_static, e)))
         goto fail;
     /* A step asks for one column per voided sleeper and five per wheel
        (its own DOF and the four of the rail element under it); twice the
@@ -439,6 +444,28 @@ static int solve_reduced(t2_sim *s, int nr, double a1, rv_err *e)
         s->iterations = it;
         return RV_OK;
     }
+    if (!isfinite(norm)) {
+        /* Overflow, not slow convergence: a smaller step would not help. */
+        const elem *el = NULL;
+        char what[64];
+        /* Name the element whose force overflowed (the cause) before one
+           whose residual only inherits it. */
+        for (i = 0; i < nr && !el; i++)
+            if (!isfinite(s->F[i]))
+                el = &s->el[i];
+        for (i = 0; i < nr && !el; i++)
+            if (!isfinite(s->h[i]))
+                el = &s->el[i];
+        if (!el)
+            el = &s->el[0];
+        if (el->wheel >= 0)
+            snprintf(what, sizeof what, "contact force of wheel %d", el->wheel + 1);
+        else
+            snprintf(what, sizeof what, "support force of sleeper %d", el->sleeper);
+        return rv_fail(e, RV_ENUM, "step %ld (t = %.6g s): the %s is not finite "
+                       "(divergence); check the loads, masses and stiffnesses "
+                       "for values far out of scale", s->step, s->t, what);
+    }
     {
         int worst = 0;
         const elem *el;
@@ -486,15 +513,37 @@ static int form_Y(t2_sim *s, colcache *cc, int i, int n, rv_err *e)
     return RV_OK;
 }
 
+/* What DOF d is, in the user's terms, for messages. */
+static void describe_dof(const t2_model *m, int d, char *buf, size_t n)
+{
+    static const char *const vehicle[T2_VEHICLE_DOFS] = {
+        "the car body (bounce)", "the car body (pitch)", "bogie 1 (bounce)",
+        "bogie 1 (pitch)", "bogie 2 (bounce)", "bogie 2 (pitch)", "wheel 1",
+        "wheel 2", "wheel 3", "wheel 4"};
+    if (d < m->sleeper0)
+        snprintf(buf, n, "the rail at x = %.6g m (%s)", (double)(d / 2) * m->Le,
+                 d % 2 ? "rotation" : "deflection");
+    else if (d < m->n_track)
+        snprintf(buf, n, "sleeper %d", d - m->sleeper0);
+    else if (m->vehicle0 >= 0 && d - m->vehicle0 < T2_VEHICLE_DOFS)
+        snprintf(buf, n, "%s", vehicle[d - m->vehicle0]);
+    else
+        snprintf(buf, n, "DOF %d", d);
+}
+
 static int check_finite(const t2_sim *s, const double *x, int n,
                         const char *what, rv_err *e)
 {
     int i;
+    char dof[96];
     for (i = 0; i < n; i++)
-        if (!isfinite(x[i]))
-            return rv_fail(e, RV_ENUM, "step %ld (t = %.6g s): %s is not a "
-                           "finite number at DOF %d (divergence)", s->step,
-                           s->t, what, i);
+        if (!isfinite(x[i])) {
+            describe_dof(s->m, i, dof, sizeof dof);
+            return rv_fail(e, RV_ENUM, "step %ld (t = %.6g s): %s of %s is "
+                           "%s (divergence); check the loads, masses and "
+                           "stiffnesses for values far out of scale", s->step,
+                           s->t, what, dof, isnan(x[i]) ? "NaN" : "infinite");
+        }
     return RV_OK;
 }
 
@@ -570,6 +619,10 @@ int t2_sim_static(t2_sim *s, double x1, rv_err *e)
     add_wheel_loads(s, m->wheel_load, s->f);
     if ((rc = rv_lu_solve(s->lu_static, s->f, s->ulin, e)))
         return rc;
+    /* An overflow here would otherwise surface as a gap iteration that
+       "does not converge". */
+    if ((rc = check_finite(s, s->ulin, nt, "the static displacement", e)))
+        return rc;
     for (i = 0; i < ng; i++) {
         s->el[i].rho = 0.0;
         if ((rc = form_Y(s, &s->cache_static, i, nt, e)))
@@ -603,8 +656,10 @@ int t2_sim_static(t2_sim *s, double x1, rv_err *e)
             s->F[ng + k] = Q;
             s->q[ng + k] = elem_dot(&s->el[ng + k], s->u);
         }
-        if ((rc = vehicle_static(s, e)))
+        if ((rc = vehicle_static(s, e))) {
+            rv_err_prefix(e, "static equilibrium (step 0, t = 0 s): ");
             return rc;
+        }
     }
     if ((rc = check_finite(s, s->u, s->n, "the static displacement", e)))
         return rc;

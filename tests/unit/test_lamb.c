@@ -67,6 +67,7 @@ static void lamb(double h, int order, int scheme, double dt, errors *er)
     o.footprint = G2_FOOTPRINT_POINT;
     o.f1 = 5.0;
     o.f2 = 50.0;
+    o.linear_solver = RV_SOLVER_CHOLMOD;   /* ground2d's default */
     if (g2_model_build(&soil, 1, &o, &m, &e) != RV_OK) {
         printf("FAIL Lamb model: %s\n", e.msg);
         exit(1);
@@ -137,6 +138,7 @@ int main(int argc, char **argv)
         static const struct { int order, scheme; double ppw; const char *what; } runs[] = {
             {4, G2_SCHEME_EXPLICIT, 6, "spectral p4, explicit"},
             {4, G2_SCHEME_IMPLICIT, 6, "spectral p4, implicit"},
+            {4, G2_SCHEME_EXPLICIT, 7, "spectral p4, explicit"},
             {4, G2_SCHEME_EXPLICIT, 5, "spectral p4, explicit"},
             {2, G2_SCHEME_EXPLICIT, 12, "quadratic, explicit"},
             {2, G2_SCHEME_IMPLICIT, 12, "quadratic, implicit"},
