@@ -162,21 +162,13 @@ static int commit_outputs(rv_out *out, rv_err *e)
 
 static int read_load(const char *path, rv_load *l, rv_err *e)
 {
-    FILE *f;
-    int rc;
-    if (!path || strcmp(path, "-") == 0) {
-        /* A terminal would wait silently for a record that never comes. */
-        if (isatty(STDIN_FILENO))
-            return rv_fail(e, RV_EUSAGE, "no load record: pipe one in (track2d "
-                           "CASE | ground2d CASE) or give --load FILE");
-        return rv_load_read(stdin, "stdin", l, e);
-    }
-    f = fopen(path, "rb");
-    if (!f)
-        return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
-    rc = rv_load_read(f, path, l, e);
-    fclose(f);
-    return rc;
+    if (path && strcmp(path, "-") != 0)
+        return rv_load_read_path(path, l, e);
+    /* A terminal would wait silently for a record that never comes. */
+    if (isatty(STDIN_FILENO))
+        return rv_fail(e, RV_EUSAGE, "no load record: pipe one in (track2d "
+                       "CASE | ground2d CASE) or give --load FILE");
+    return rv_load_read(stdin, "stdin", l, e);
 }
 
 /* Everything one invocation holds, freed by session_free. */

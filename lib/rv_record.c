@@ -1,5 +1,6 @@
 #include "rv_record.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -38,6 +39,7 @@ int rv_record_write_load(FILE *f, const rv_load_header *h, const double *t,
                          h->peak_sleeper_displacement_m);
     rv_record_header_num(f, "support_k_N_m", h->support_k_N_m);
     rv_record_header_num(f, "speed_m_s", h->speed_m_s);
+    fprintf(f, "# rows: %zu\n", n);
     fputs("t_s\tforce_N\n", f);
     for (i = 0; i < n; i++) {
         const double row[2] = {t[i], force[i]};
@@ -45,6 +47,19 @@ int rv_record_write_load(FILE *f, const rv_load_header *h, const double *t,
     }
     (void)e; /* write errors are caught where the output is committed */
     return RV_OK;
+}
+
+int rv_load_read_path(const char *path, rv_load *out, rv_err *e)
+{
+    FILE *f = fopen(path, "rb");
+    int rc;
+    if (!f) {
+        memset(out, 0, sizeof *out);
+        return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
+    }
+    rc = rv_load_read(f, path, out, e);
+    fclose(f);
+    return rc;
 }
 
 void rv_load_free(rv_load *l)
@@ -139,6 +154,13 @@ static int load_header_line(const char *name, long line, char *text,
             return rv_fail(e, RV_EINPUT, "%s:%ld: header sleeper: \"%s\" is "
                            "not a sleeper index", name, line, val);
         h->sleeper = (long)v;
+    } else if (strcmp(key, "rows") == 0) {
+        double v;
+        if (header_number(name, line, key, val, &v, e) || v != floor(v) || v < 2 ||
+            v > 1e12)
+            return rv_fail(e, RV_EINPUT, "%s:%ld: header rows: \"%s\" is not a "
+                           "row count", name, line, val);
+        h->rows = (long)v;
     } else {
         static const struct { const char *key; size_t off; } nums[] = {
             {"spacing_m", offsetof(rv_load_header, spacing_m)},
@@ -258,6 +280,9 @@ int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e)
     if (rc == RV_OK && out->n < 2)
         rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; at least "
                      "two are needed (truncated?)", name, line, out->n);
+    if (rc == RV_OK && out->h.rows > 0 && (size_t)out->h.rows != out->n)
+        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; its header "
+                     "says %ld (truncated?)", name, line, out->n, out->h.rows);
     if (rc != RV_OK)
         rv_load_free(out);
     return rc;

@@ -22,6 +22,9 @@ typedef struct rv_load_header {
     double peak_force_N, peak_time_s, peak_sleeper_displacement_m;
     double support_k_N_m;     /* the support stiffness of the run */
     double speed_m_s;
+    long rows;                /* the rows that follow (0: not said; a record
+                                 that says is checked against it, so a cut
+                                 at a line boundary is caught) */
 } rv_load_header;
 
 /* A load record read back. */
@@ -39,6 +42,9 @@ typedef struct rv_load {
  * with a message naming the line (RV_EINPUT).
  */
 int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e);
+/* The same from a file by name (RV_EIO, with the reason, if it cannot be
+   opened). */
+int rv_load_read_path(const char *path, rv_load *out, rv_err *e);
 void rv_load_free(rv_load *l);
 
 /* Write a load record: header, then n rows t_s, force_N. */

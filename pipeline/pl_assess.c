@@ -20,6 +20,10 @@ int pl_criteria_read(const pl_sweep *s, pl_criteria *c, rv_err *e)
     char where[512];
     size_t i;
     memset(c, 0, sizeof *c);
+    if (a && a->kind != RV_NODE_MAP)
+        return rv_fail(e, RV_EINPUT, "%s: assessment: expected a mapping "
+                       "(levels: [0.3 mm/s, 1 mm/s])",
+                       rv_node_where(a, where, sizeof where));
     if (a && a->kind == RV_NODE_MAP)
         for (i = 0; i < a->n; i++)
             if (strcmp(a->keys[i], "levels") != 0)

@@ -1,6 +1,5 @@
 #include "pl_ground.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -8,17 +7,6 @@
 
 #include "g2_response.h"
 #include "pl_exec.h"
-
-static int read_load_file(const char *path, rv_load *l, rv_err *e)
-{
-    FILE *f = fopen(path, "rb");
-    int rc;
-    if (!f)
-        return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
-    rc = rv_load_read(f, path, l, e);
-    fclose(f);
-    return rc;
-}
 
 /*
  * Run r's ground as ground2d would set it up: its key (with or without
@@ -43,7 +31,7 @@ static int run_ground(const pl_sweep *s, const char *dir, size_t r, double f_max
     snprintf(path, sizeof path, "%s/load.tsv", rd);
     if ((rc = pl_sweep_case(s, r, &text, e)) ||
         (rc = rv_tree_load_string(text, "case.yaml", &t, e)) ||
-        (rc = g2_case_load(t, &c, e)) || (rc = read_load_file(path, &l, e)))
+        (rc = g2_case_load(t, &c, e)) || (rc = rv_load_read_path(path, &l, e)))
         goto done;
     if (!isnan(f_max))
         c.max_frequency = f_max;

@@ -324,21 +324,21 @@ expect "L4 truncated in a line" 3 "cut.tsv:16: the record is cut off in the midd
     $G2 "$ref" --load "$tmp/cut.tsv"
 head -n 5 "$tmp/load.tsv" >"$tmp/cut5.tsv"
 expect "L5 truncated in the header" 3 "cut5.tsv:5: the record ends before its column names (truncated?)$" $G2 "$ref" --load "$tmp/cut5.tsv"
-head -n 11 "$tmp/load.tsv" >"$tmp/cut11.tsv"
-expect "L6 fewer than two rows" 3 "cut11.tsv:11: the record has 1 rows; at least two are needed (truncated?)$" \
-    $G2 "$ref" --load "$tmp/cut11.tsv"
+head -n 12 "$tmp/load.tsv" >"$tmp/cut12.tsv"
+expect "L6 fewer than two rows" 3 "cut12.tsv:12: the record has 1 rows; at least two are needed (truncated?)$" \
+    $G2 "$ref" --load "$tmp/cut12.tsv"
 head -n 500 "$tmp/load.tsv" >"$tmp/cut500.tsv"
-known "L7 a record cut at a line boundary is refused" "lib/rv_record.c: no row count in the header" \
-    sh -c "'$G2' '$ref' $(echo $SMALL) --load '$tmp/cut500.tsv' >/dev/null 2>&1; [ \$? -eq 3 ]"
+expect "L7 a record cut at a line boundary is refused" 3 "cut500.tsv:500: the record has [0-9]* rows; its header says [0-9]* (truncated?)$" \
+    $G2 "$ref" $SMALL --load "$tmp/cut500.tsv"
 awk 'NR == 15 {print "0.0004\tnan"; next} {print}' "$tmp/load.tsv" >"$tmp/nan.tsv"
 expect "L8 NaN in a row" 3 'nan.tsv:15: "0.0004	nan" is not two finite numbers$' $G2 "$ref" --load "$tmp/nan.tsv"
 awk 'NR == 15 {print "0.0004\t-inf"; next} {print}' "$tmp/load.tsv" >"$tmp/inf.tsv"
 expect "L8 Inf in a row" 3 'inf.tsv:15: "0.0004	-inf" is not two finite numbers$' $G2 "$ref" --load "$tmp/inf.tsv"
-awk 'NR == 16 {print "0.0001\t2558"; next} {print}' "$tmp/load.tsv" >"$tmp/time.tsv"
-expect "L9 time not increasing" 3 "time.tsv:16: time 0.0001 does not increase (previous 0.00040000000000000002)$" \
+awk 'NR == 17 {print "0.0001\t2558"; next} {print}' "$tmp/load.tsv" >"$tmp/time.tsv"
+expect "L9 time not increasing" 3 "time.tsv:17: time 0.0001 does not increase (previous 0.00040000000000000002)$" \
     $G2 "$ref" --load "$tmp/time.tsv"
 sed 's/^t_s	force_N$/t_s	F_N/' "$tmp/load.tsv" >"$tmp/col.tsv"
-expect "L10 wrong column names" 3 'col.tsv:10: expected the columns "t_s<TAB>force_N", got "t_s	F_N"$' $G2 "$ref" --load "$tmp/col.tsv"
+expect "L10 wrong column names" 3 'col.tsv:11: expected the columns "t_s<TAB>force_N", got "t_s	F_N"$' $G2 "$ref" --load "$tmp/col.tsv"
 awk 'NR == 20 {print "1\t2\t3"; next} {print}' "$tmp/load.tsv" >"$tmp/fields.tsv"
 expect "L11 three fields in a row" 3 "fields.tsv:20: expected two tab-separated numbers (t_s, force_N)$" $G2 "$ref" --load "$tmp/fields.tsv"
 sed 's/^# spacing_m: .*/# spacing_m: abc/' "$tmp/load.tsv" >"$tmp/hdr.tsv"

@@ -262,3 +262,6 @@ if $PL "$tmp/reuse.yaml" -o "$tmp/reuse" -j 2 2>"$tmp/err" &&
 else
     fail "pipeline reuse check runs" "$(cat "$tmp/err")"
 fi
+printf 'base: %s/cases/reference.yaml\nsweep: {track.support.k: [50 MN/m]}\nassessment: 5\n' "$(pwd)" >"$tmp/badass.yaml"
+expect "assessment: anything but a mapping is refused, with its place" 3 "badass.yaml:3:13: assessment: expected a mapping" \
+    $PL "$tmp/badass.yaml" -o "$tmp/badass"

@@ -39,6 +39,14 @@ checkg "ground2d implicit with history and surface" 0 cases/reference.yaml --loa
 checkg "ground2d explicit, viscous-spring, sleeper footprint" 0 cases/reference.yaml --load "$tmp/load.tsv" \
     --set ground.scheme=explicit --set ground.boundary=viscous_spring --set ground.load.footprint=sleeper \
     --set ground.duration=0.02 $gsmall
+checkg "ground2d --unit-response" 0 cases/reference.yaml --unit-response "$tmp/soil.rvr" "$tmp/load.tsv" \
+    --set ground.duration=0.3 $gsmall
+checkg "ground2d --response (convolution) with history and surface" 0 cases/reference.yaml \
+    --load "$tmp/load.tsv" --response "$tmp/soil.rvr" --history "$tmp/ch.tsv" --surface "$tmp/cs.tsv" \
+    --set ground.duration=0.3 $gsmall
+head -c 3000 "$tmp/soil.rvr" >"$tmp/cut.rvr"
+checkg "ground2d truncated response" 3 cases/reference.yaml --load "$tmp/load.tsv" --response "$tmp/cut.rvr" \
+    --set ground.duration=0.3 $gsmall
 printf 'garbage\n' >"$tmp/g.tsv"
 checkg "ground2d bad record" 3 cases/reference.yaml --load "$tmp/g.tsv"
 head -c 300 "$tmp/load.tsv" >"$tmp/cut.tsv"
