@@ -209,9 +209,12 @@ static int check_layers(const rv_tree *t, g2_case *c, rv_err *e)
         if (!(c->receivers.v[i] > c->receivers.v[i - 1]))
             return rv_case_fail_at(t, "ground.receivers", e, "distances must "
                                    "increase");
-    if (!(c->f2 > c->f1))
-        return rv_case_fail_at(t, "ground.damping.f2", e, "must be above "
-                               "ground.damping.f1");
+    if (!(c->f2 > c->f1)) {
+        const char *at = rv_case_written(t, "ground.damping.f2", "ground.damping.f1");
+        return rv_case_fail_at(t, at, e, at[sizeof "ground.damping.f" - 1] == '2'
+                                   ? "must be above ground.damping.f1"
+                                   : "must be below ground.damping.f2");
+    }
     return RV_OK;
 }
 

@@ -88,10 +88,11 @@ int g2_setup_init(const g2_case *c, const rv_tree *t, const rv_load *load,
     memset(s, 0, sizeof *s);
     s->mesh.width = isnan(c->width) ? xmax + 15.0 : c->width;
     s->mesh.depth = isnan(c->depth) ? s->mesh.width : c->depth;
-    if (xmax > s->mesh.width)
+    /* On the edge, a receiver would sit on the absorbing dashpots. */
+    if (xmax >= s->mesh.width)
         return rv_case_fail_at(t, "ground.receivers", e, "a receiver at %g m "
-                               "lies outside the model (ground.width = %g m)",
-                               xmax, s->mesh.width);
+                               "lies outside the model or on its absorbing edge "
+                               "(ground.width = %g m)", xmax, s->mesh.width);
     if ((rc = resolve_layers(c, t, load, s->mesh.depth, s, e)))
         return rc;
     cs = slowest_shear(s->layers, s->n_layers);

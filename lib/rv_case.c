@@ -253,6 +253,11 @@ static int check_unknown(const rv_schema *s, const rv_node *n,
     return RV_OK;
 }
 
+const char *rv_case_written(const rv_tree *t, const char *a, const char *b)
+{
+    return !rv_tree_get(t, a) && rv_tree_get(t, b) ? b : a;
+}
+
 int rv_case_fail_at(const rv_tree *t, const char *path, rv_err *e,
                     const char *fmt, ...)
 {

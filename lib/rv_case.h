@@ -90,6 +90,13 @@ void rv_case_free_values(const rv_schema *s, void *out);
 int rv_case_fail_at(const rv_tree *t, const char *path, rv_err *e,
                     const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 
+/*
+ * Of two keys in conflict, the one to report: a if the case writes it (or
+ * neither is written), else b, so the message points at what the user
+ * wrote rather than at a default.
+ */
+const char *rv_case_written(const rv_tree *t, const char *a, const char *b);
+
 /* Write the key reference as a Markdown table. */
 int rv_case_write_docs(const rv_schema *s, FILE *f);
 

@@ -268,7 +268,8 @@ int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e)
         rc = rv_fail(e, RV_EIO, "out of memory");
     free(buf);
     if (rc == RV_OK && ferror(f))
-        rc = rv_fail(e, RV_EIO, "%s: read error", name);
+        rc = rv_fail(e, RV_EIO, "%s: read error%s%s", name, errno ? ": " : "",
+                     errno ? strerror(errno) : "");
     if (rc == RV_OK && line == 0)
         rc = rv_fail(e, RV_EINPUT, "%s: empty input (expected a load record "
                      "from track2d)", name);

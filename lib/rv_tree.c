@@ -467,6 +467,10 @@ int rv_tree_set(rv_tree *t, const char *assignment, rv_err *e)
                        "--set track.support.k=\"100 MN/m\"", assignment);
     snprintf(origin, sizeof origin, "--set %.*s", (int)(eq - assignment),
              assignment);
+    if (eq[1] == '\0')
+        return rv_fail(e, RV_EUSAGE, "--set %s empty value: give one, e.g. "
+                       "--set %.*s=VALUE", assignment, (int)(eq - assignment),
+                       assignment);
     if ((rc = parse_value(t, eq + 1, origin, &value, e)) != RV_OK)
         return rc;
     n = t->root;

@@ -268,7 +268,7 @@ static int convert_number(const char *s, size_t len, double *value)
     errno = 0;
     *value = strtod(buf, &end);
     if (errno == ERANGE && fabs(*value) > 1.0)
-        return -1;
+        return -2;   /* overflow: a number, too large for a double */
     if (*end != '\0' || !isfinite(*value))
         return -1;
     return 0;
@@ -297,13 +297,17 @@ int rv_quantity_parse(const char *text, rv_dim want, double *value,
     double number, factor;
     rv_dim dim;
     char want_s[64], got_s[64];
+    int conv = 0;
     if (offset)
         *offset = 0;
     while (*s == ' ' || *s == '\t')
         s++;
     len = number_span(s);
-    if (len == 0 || convert_number(s, len, &number) != 0) {
-        snprintf(why, n, "\"%s\" is not a number (expected %s)", text,
+    if (len == 0 || (conv = convert_number(s, len, &number)) != 0) {
+        /* A number too large for a double (1e400) is a number all the same:
+           say what is wrong with it. */
+        snprintf(why, n, conv == -2 ? "\"%s\" is out of range (expected %s)"
+                                    : "\"%s\" is not a number (expected %s)", text,
                  rv_dim_describe(want, want_s, sizeof want_s));
         return -1;
     }

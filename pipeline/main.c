@@ -190,9 +190,15 @@ static int fit_file(const rv_cli *cli, const char *path, rv_err *e)
             rv_err_prefix(e, "group \"%s\": ", gs.g[i].name);
             break;
         }
-        for (m = 0; m < PL_N_MODELS; m++)
-            if (!fits[m].ok)
+        /* One line per distinct reason: degenerate data fail every model
+           for the same one. */
+        for (m = 0; m < PL_N_MODELS; m++) {
+            int k, seen = 0;
+            for (k = 0; k < m; k++)
+                seen |= !fits[k].ok && strcmp(fits[k].why, fits[m].why) == 0;
+            if (!fits[m].ok && !seen)
                 rv_cli_warn(cli, "group \"%s\": %s", gs.g[i].name, fits[m].why);
+        }
         pl_table_rows(out.f, gs.g[i].name, fits);
     }
     pl_groups_free(&gs);

@@ -1,5 +1,6 @@
 #include "pl_table.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -153,7 +154,8 @@ int pl_groups_read(FILE *f, const char *name, pl_groups *out, rv_err *e)
     free(line);
     free(fields);
     if (rc == RV_OK && ferror(f))
-        rc = rv_fail(e, RV_EIO, "%s: read error", name);
+        rc = rv_fail(e, RV_EIO, "%s: read error%s%s", name, errno ? ": " : "",
+                     errno ? strerror(errno) : "");
     if (rc == RV_OK && ix < 0)
         rc = rv_fail(e, RV_EINPUT, "%s: empty input (expected a header x, y and rows)",
                      name);

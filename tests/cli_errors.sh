@@ -121,7 +121,8 @@ expect "T6 an empty list" 3 "ground.receivers: the list is empty$" $G2 "$ref" --
 expect "T7 a list item that is not a mapping" 3 "track.unsupported.sleepers.0: expected a mapping such as" \
     $T2 "$ref" --set 'track.unsupported.sleepers=[3]'
 expect "T8 NaN or Inf as a value" 3 'vehicle.speed: "nan" is not a number' $T2 "$ref" --set vehicle.speed=nan
-expect "T8 a number too large for a double" 3 'track.support.k: "1e400" is not a number' $T2 "$ref" --set track.support.k=1e400
+expect "T8 a number too large for a double" 3 'track.support.k: "1e400" is out of range (expected stiffness' $T2 "$ref" --set track.support.k=1e400
+expect "T2 an empty --set value" 2 '^track2d: --set vehicle.speed= empty value: give one, e.g. --set vehicle.speed=VALUE$' $T2 "$ref" --set vehicle.speed=
 
 # ----------------------------------------------------------------- units (3)
 printf 'track:\n  support:\n    k: 50 MN\n' >"$tmp/unit.yaml"
@@ -168,7 +169,7 @@ expect "R9 vehicle longer than the track" 3 "track.sleepers: the track is too sh
     $T2 "$ref" --set 'vehicle.bogie_spacing=80 m'
 expect "R9 track too short: sleepers needed" 3 "^track2d: --set track.sleepers:1:1: track.sleepers: the track is too short .*use at least 98 sleepers" \
     $T2 "$ref" --set track.sleepers=40
-expect "R10 receiver outside the ground model" 3 "ground.receivers: a receiver at 13 m lies outside the model (ground.width = 12 m)$" \
+expect "R10 receiver outside the ground model" 3 "ground.receivers: a receiver at 13 m lies outside the model or on its absorbing edge (ground.width = 12 m)$" \
     $G2 "$ref" --load "$tmp/load.tsv" $SMALL --set 'ground.receivers=[3, 13]'
 expect "R10 receivers not increasing" 3 "ground.receivers: distances must increase$" $G2 "$ref" --load "$tmp/load.tsv" \
     --set 'ground.receivers=[6, 3]'
@@ -199,6 +200,16 @@ expect "R15 damping band upside down" 3 "ground.damping.f2: must be above ground
     --load "$tmp/load.tsv" --set 'ground.damping.f2=4 Hz'
 expect "R16 irregularity wavelengths upside down" 3 "irregularity.wavelength_min: must be shorter than irregularity.wavelength_max$" \
     $T2 "$ref" --set irregularity.type=german_low --set 'irregularity.wavelength_min=60 m'
+# A conflict with a default is reported at the key the case writes.
+printf 'ground:\n  damping: {f1: 60 Hz}\n' >"$tmp/f1.yaml"
+expect "R15 damping band: at the key written" 3 "f1.yaml:2:17: ground.damping.f1: must be below ground.damping.f2$" \
+    $G2 "$tmp/f1.yaml" --load "$tmp/load.tsv"
+printf 'irregularity:\n  type: german_low\n  wavelength_max: 0.5 m\n' >"$tmp/wl.yaml"
+expect "R16 wavelengths: at the key written" 3 "wl.yaml:3:19: irregularity.wavelength_max: must be longer than irregularity.wavelength_min$" \
+    $T2 "$tmp/wl.yaml"
+printf 'solver:\n  newmark: {gamma: 0.9}\n' >"$tmp/nm.yaml"
+expect "R12 Newmark: at the key written" 3 "nm.yaml:2:20: solver.newmark.gamma: β = 0.25 with γ = 0.9 is only conditionally stable" \
+    $T2 "$tmp/nm.yaml"
 
 # -------------------------------------------------------- files and I/O (4)
 expect "F1 missing case file" 4 "^track2d: $tmp/nosuch.yaml: cannot open: No such file or directory$" $T2 "$tmp/nosuch.yaml"
@@ -304,7 +315,7 @@ no_output "F12 failed ground2d run keeps no --history/--surface" "$tmp/f12v.tsv"
 expect "F12 ground2d: one file for two outputs" 2 "is given for two outputs" \
     $G2 "$ref" $SMALL --load "$tmp/load.tsv" --history "$tmp/f12w.tsv" --surface "$tmp/f12w.tsv"
 expect "F13 missing load record" 4 "^ground2d: $tmp/none.tsv: cannot open: No such file or directory$" $G2 "$ref" --load "$tmp/none.tsv"
-expect "F14 load record is a directory" 4 "adir: read error" $G2 "$ref" --load "$tmp/adir"
+expect "F14 load record is a directory" 4 "adir: read error: Is a directory$" $G2 "$ref" --load "$tmp/adir"
 
 # ------------------------------------------------------ load records (3)
 printf 'garbage\n' >"$tmp/garbage.tsv"
@@ -444,7 +455,7 @@ expect "P13 a killed run is run again, never counted as done" 0 "" $PL "$tmp/job
 printf 'garbage\n' >"$tmp/jobs/runs/0002/ppv.tsv"
 expect "P10 merge: a run's table is corrupt" 3 "^pipeline: $tmp/jobs/runs/0002/ppv.tsv: not a PPV table$" $PL merge "$tmp/jobs"
 expect "P11 fit: missing file" 4 "none.tsv: cannot open: No such file or directory$" $PL fit "$tmp/none.tsv"
-expect "P11 fit: a directory" 4 "adir: read error" $PL fit "$tmp/adir"
+expect "P11 fit: a directory" 4 "adir: read error: Is a directory$" $PL fit "$tmp/adir"
 expect "P11 fit: empty file" 3 "empty.tsv: empty input (expected a header x, y and rows)$" $PL fit "$tmp/empty.tsv"
 printf 'a\tb\n1\t2\n' >"$tmp/fit1.tsv"
 expect "P11 fit: header without x and y" 3 "fit1.tsv:1: the header must name the columns x and y" $PL fit "$tmp/fit1.tsv"

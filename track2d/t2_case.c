@@ -285,13 +285,18 @@ int t2_case_load(const rv_tree *t, t2_case *c, rv_err *e)
     /* Unconditional stability of Newmark's method: 2β >= γ >= 1/2. */
     g2 = 0.5 * c->newmark_gamma;
     if (c->newmark_beta < g2 * (1.0 - 1e-12))
-        return rv_case_fail_at(t, "solver.newmark.beta", e,
+        return rv_case_fail_at(t, rv_case_written(t, "solver.newmark.beta",
+                                                  "solver.newmark.gamma"), e,
                                "β = %g with γ = %g is only conditionally "
                                "stable; need β >= γ/2 = %g",
                                c->newmark_beta, c->newmark_gamma, g2);
-    if (c->irr_type == T2_IRR_GERMAN_LOW && c->irr_lambda_min >= c->irr_lambda_max)
-        return rv_case_fail_at(t, "irregularity.wavelength_min", e,
-                               "must be shorter than irregularity.wavelength_max");
+    if (c->irr_type == T2_IRR_GERMAN_LOW && c->irr_lambda_min >= c->irr_lambda_max) {
+        const char *at = rv_case_written(t, "irregularity.wavelength_min",
+                                         "irregularity.wavelength_max");
+        return rv_case_fail_at(t, at, e, at[sizeof "irregularity.wavelength_m" - 1] == 'i'
+                                   ? "must be shorter than irregularity.wavelength_max"
+                                   : "must be longer than irregularity.wavelength_min");
+    }
     /* A moving_loads key with the ten_dof vehicle would be ignored without
        a word: most likely vehicle.model was forgotten. */
     if (c->vehicle_model == T2_VEHICLE_TEN_DOF &&
