@@ -239,7 +239,8 @@ static void case_regressions(void)
           starts(e.msg, ORIGIN ":1:7: base: cases/.: cannot read"), "rc=%d %s", rc, e.msg);
 
     /* A key left at its default that conflicts with a written one was
-       reported at "(default)", without a place. */
+       reported at "(default)", without a place; it is now reported at the
+       key that is written. */
     {
         rv_tree *t = NULL;
         t2_case c;
@@ -251,8 +252,9 @@ static void case_regressions(void)
             rc = t2_case_load(t, &c, &e);
         t2_case_free(&c);
         rv_tree_free(&t);
-        CHECK("fuzz: conflict with a default names the section", rc == RV_EINPUT &&
-              starts(e.msg, ORIGIN ":1:15: irregularity.wavelength_min (default):"),
+        CHECK("fuzz: conflict with a default names the key written", rc == RV_EINPUT &&
+              starts(e.msg, ORIGIN ":1:50: irregularity.wavelength_max: must be longer "
+                     "than irregularity.wavelength_min"),
               "rc=%d %s", rc, e.msg);
         rv_err_clear(&e);
         rc = rv_tree_load_string("name: x\n", ORIGIN, &t, &e);
@@ -263,7 +265,8 @@ static void case_regressions(void)
         g2_case_free(&g);
         rv_tree_free(&t);
         CHECK("fuzz: conflict with a default names the override", rc == RV_EINPUT &&
-              starts(e.msg, "--set ground.damping.f1: ground.damping.f2 (default):"),
+              starts(e.msg, "--set ground.damping.f1:1:1: ground.damping.f1: must be "
+                     "below ground.damping.f2"),
               "rc=%d %s", rc, e.msg);
     }
 
