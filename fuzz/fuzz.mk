@@ -28,7 +28,7 @@ $(FUZZ_BUILD)/librailvib-fuzz.a: $(FUZZ_LIB_OBJ)
 	rm -f $@
 	$(AR) rcs $@ $^
 
-$(FUZZ_BUILD)/fuzz_%: fuzz/fuzz_%.c $(FUZZ_BUILD)/librailvib-fuzz.a
+$(FUZZ_BUILD)/fuzz_%: fuzz/fuzz_%.c fuzz/fuzz_stream.h $(FUZZ_BUILD)/librailvib-fuzz.a
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $< $(FUZZ_BUILD)/librailvib-fuzz.a \
 	    $(LDLIBS) -o $@
 

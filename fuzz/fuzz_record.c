@@ -9,14 +9,10 @@
  * increasing time.  Anything else aborts so that libFuzzer keeps the input.
  */
 #include <math.h>
-#include <stdint.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
+
+#include "fuzz_stream.h"
 
 #include "rv_record.h"
-
-#define NAME "fuzz.tsv"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -27,19 +23,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FILE *f;
     int rc;
     size_t i;
-    if (size == 0)
-        return 0; /* fmemopen rejects an empty buffer */
-    f = fmemopen((void *)(uintptr_t)data, size, "rb");
-    if (!f)
+    if (!(f = fuzz_stream_open(data, size)))
         return 0;
     rv_err_clear(&e);
     rc = rv_load_read(f, NAME, &l, &e);
     fclose(f);
     if (rc != RV_OK) {
-        if (rc != RV_EINPUT || e.code != rc || strncmp(e.msg, NAME ":", strlen(NAME) + 1) != 0) {
-            fprintf(stderr, "fuzz_record: status %d (error %d): %s\n", rc, e.code, e.msg);
-            abort();
-        }
+        fuzz_check_rejection("fuzz_record", rc, &e);
         if (l.t || l.force || l.n) {
             fprintf(stderr, "fuzz_record: a rejected record keeps its rows\n");
             abort();

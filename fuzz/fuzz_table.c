@@ -7,14 +7,10 @@
  * line; anything else aborts so that libFuzzer keeps the input.
  */
 #include <math.h>
-#include <stdint.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
+
+#include "fuzz_stream.h"
 
 #include "pl_table.h"
-
-#define NAME "fuzz.tsv"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -25,19 +21,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FILE *f;
     int rc;
     size_t g, i;
-    if (size == 0)
-        return 0; /* fmemopen rejects an empty buffer */
-    f = fmemopen((void *)(uintptr_t)data, size, "rb");
-    if (!f)
+    if (!(f = fuzz_stream_open(data, size)))
         return 0;
     rv_err_clear(&e);
     rc = pl_groups_read(f, NAME, &gs, &e);
     fclose(f);
     if (rc != RV_OK) {
-        if (rc != RV_EINPUT || e.code != rc || strncmp(e.msg, NAME ":", strlen(NAME) + 1) != 0) {
-            fprintf(stderr, "fuzz_table: status %d (error %d): %s\n", rc, e.code, e.msg);
-            abort();
-        }
+        fuzz_check_rejection("fuzz_table", rc, &e);
         if (gs.n || gs.g) {
             fprintf(stderr, "fuzz_table: a rejected table keeps its groups\n");
             abort();

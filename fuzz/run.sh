@@ -8,8 +8,12 @@
 set -u
 h=$1 build=$2 seconds=$3
 top=$(pwd)
-bin=$top/$build/fuzz_$h
-run=$top/$build/run/$h
+case $build in
+    /*) ;;                  # an absolute FUZZ_BUILD stays as it is
+    *) build=$top/$build ;;
+esac
+bin=$build/fuzz_$h
+run=$build/run/$h
 rm -rf "$run"
 mkdir -p "$run/corpus"
 cp "$top/fuzz/corpus/$h"/* "$run/corpus/"

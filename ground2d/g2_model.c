@@ -522,11 +522,10 @@ static int run_implicit(const g2_model *m, double dt, size_t n, const double *q,
     double *u = calloc((size_t)nd, sizeof *u), *v = calloc((size_t)nd, sizeof *v);
     double *acc = calloc((size_t)nd, sizeof *acc), *f = malloc((size_t)nd * sizeof *f);
     double *w = malloc((size_t)nd * sizeof *w), *un = malloc((size_t)nd * sizeof *un);
-    double *zero = calloc((size_t)nd, sizeof *zero);
     size_t k;
     int i, rc, last = -1;
     memset(&A, 0, sizeof A);
-    if (!u || !v || !acc || !f || !w || !un || !zero) {
+    if (!u || !v || !acc || !f || !w || !un) {
         rc = rv_fail(e, RV_EIO, "out of memory");
         goto done;
     }
@@ -538,8 +537,8 @@ static int run_implicit(const g2_model *m, double dt, size_t n, const double *q,
     record(m, v, 0, n, p);
     for (k = 1; k < n; k++) {
         /* f = q·load + M(a0 u + a2 v + a3 a) + (C + Kβ)(a1 u + a4 v + a5 a);
-           Kβ w matrix-free, as −K(0 + β·(−w)) (half the time of the
-           assembled product, measured) */
+           Kβ w matrix-free, as −Kβ(−w) (half the time of the assembled
+           product, measured) */
         for (i = 0; i < nd; i++) {
             f[i] = q[k] * m->load[i] +
                    m->M[i] * (a0 * u[i] + a2 * v[i] + a3 * acc[i]);
@@ -547,7 +546,7 @@ static int run_implicit(const g2_model *m, double dt, size_t n, const double *q,
             f[i] += m->C[i] * w[i];
             w[i] = -w[i];
         }
-        g2_model_internal_force(m, zero, w, f);
+        g2_model_internal_force(m, NULL, w, f);
         for (i = 0; i < nd; i++)
             if (m->fixed[i])
                 f[i] = 0.0;
@@ -578,7 +577,6 @@ done:
     free(f);
     free(w);
     free(un);
-    free(zero);
     return rc;
 }
 
@@ -606,19 +604,16 @@ internal_force_q(const g2_model *m, const double *u, const double *v, double *r,
             const double det = 0.25 * hx * hz, la = mt->lambda, mu = mt->mu;
             const double l2m = la + 2.0 * mu, be = v ? mt->beta : 0.0;
             const int base = ix * p + nx * iz * p;
-            /* gather u + β·v of the element's nodes */
+            /* gather u + β·v of the element's nodes (u NULL: 0) */
+            if (!u && be == 0.0)
+                continue;
             for (b = 0; b < q; b++) {
                 const int row = 2 * (base + nx * b);
-                if (be != 0.0)
-                    for (a = 0; a < q; a++) {
-                        ux[a + q * b] = u[row + 2 * a] + be * v[row + 2 * a];
-                        uz[a + q * b] = u[row + 2 * a + 1] + be * v[row + 2 * a + 1];
-                    }
-                else
-                    for (a = 0; a < q; a++) {
-                        ux[a + q * b] = u[row + 2 * a];
-                        uz[a + q * b] = u[row + 2 * a + 1];
-                    }
+                for (a = 0; a < q; a++) {
+                    const int i0 = row + 2 * a;
+                    ux[a + q * b] = (u ? u[i0] : 0.0) + (be != 0.0 ? be * v[i0] : 0.0);
+                    uz[a + q * b] = (u ? u[i0 + 1] : 0.0) + (be != 0.0 ? be * v[i0 + 1] : 0.0);
+                }
             }
             /* strains and weighted stresses at the GLL points */
             for (b = 0; b < q; b++)

@@ -93,7 +93,7 @@ enum { G2_SCHEME_IMPLICIT, G2_SCHEME_EXPLICIT };
 /*
  * r −= K u + Kβ v, element by element from the GLL derivative matrix (the
  * explicit scheme's kernel; equal to the assembled K and Kβ products to
- * round-off).  v may be NULL (r −= K u).
+ * round-off).  v may be NULL (r −= K u), and u (r −= Kβ v).
  */
 void g2_model_internal_force(const g2_model *m, const double *u, const double *v,
                              double *r);

@@ -539,11 +539,10 @@ static void response_path(const char *dir, size_t g, char *buf, size_t size)
 }
 
 /* Plan and run the unit responses of the grounds with runs to do; a
-   failed one fails its runs.  need[r] says which runs need their ground
-   stage; ok[g] which grounds have their response. */
+   failed one fails its runs (those that need it: need[r]). */
 static int run_responses(const char *dir, const char *bindir,
                          int jobs, int progress, const pl_grounds *gr,
-                         const int *need, int *ok, pl_run_status *st, rv_err *e)
+                         const int *need, pl_run_status *st, rv_err *e)
 {
     pl_job *js = calloc(gr->n + 1, sizeof *js);
     size_t g, k, n = 0;
@@ -562,7 +561,6 @@ static int run_responses(const char *dir, const char *bindir,
         for (k = 0; k < G->n_runs; k++)
             wanted |= need[G->runs[k]];
         response_path(dir, g, path, sizeof path);
-        ok[g] = 1;
         if (!wanted || response_current(path, G))
             continue;
         js[n].run = g;
@@ -587,7 +585,6 @@ static int run_responses(const char *dir, const char *bindir,
         if (js[k].code == 0)
             continue;
         g = js[k].run;
-        ok[g] = 0;
         last_line(js[k].log, msg, sizeof msg);
         for (i = 0; i < gr->g[g].n_runs; i++) {
             size_t r = gr->g[g].runs[i];
@@ -611,7 +608,6 @@ static int run_grounds(const pl_sweep *s, const char *dir, const char *bindir,
 {
     int *has_load = calloc(s->n_runs + 1, sizeof *has_load);
     int *need = calloc(s->n_runs + 1, sizeof *need);
-    int *ok = NULL;
     char (*why)[512] = calloc(s->n_runs + 1, sizeof *why);
     pl_job *js = calloc(s->n_runs + 1, sizeof *js);
     pl_grounds gr;
@@ -627,11 +623,6 @@ static int run_grounds(const pl_sweep *s, const char *dir, const char *bindir,
     if (reuse) {
         if ((rc = pl_grounds_find(s, dir, has_load, why, &gr, e)))
             goto done;
-        ok = calloc(gr.n + 1, sizeof *ok);
-        if (!ok) {
-            rc = rv_fail(e, RV_EIO, "out of memory");
-            goto done;
-        }
     }
     for (r = 0; r < s->n_runs; r++) {
         char rd[4096];
@@ -647,7 +638,7 @@ static int run_grounds(const pl_sweep *s, const char *dir, const char *bindir,
         need[r] = tracked[r] ||
                   !ground_current(rd, reuse ? &gr.g[gr.of_run[r]].hash : NULL);
     }
-    if (reuse && (rc = run_responses(dir, bindir, jobs, progress, &gr, need, ok, st, e)))
+    if (reuse && (rc = run_responses(dir, bindir, jobs, progress, &gr, need, st, e)))
         goto done;
     for (r = 0; r < s->n_runs; r++) {
         char rd[4096], resp[4200];
@@ -669,7 +660,6 @@ done:
     pl_grounds_free(&gr);
     free(has_load);
     free(need);
-    free(ok);
     free(why);
     return rc;
 }

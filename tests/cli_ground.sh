@@ -168,3 +168,24 @@ if $G2 "$tmp/ex.yaml" --load "$tmp/load.tsv" -o "$tmp/ex_d.tsv" --surface "$tmp/
 else
     fail "explicit --unit-response / --response" "$(cat "$tmp/err")"
 fi
+# the response's loads may come by --load as well (same bytes), not both ways
+if $G2 "$tmp/ex.yaml" --unit-response "$tmp/ex2.rvr" --load "$tmp/load.tsv" 2>"$tmp/err" &&
+   cmp -s "$tmp/ex.rvr" "$tmp/ex2.rvr"; then
+    pass "ground2d --unit-response --load FILE: the same response as the load after CASE"
+else
+    fail "--unit-response --load" "$(cat "$tmp/err")"
+fi
+expect "ground2d --unit-response: loads after CASE and --load together" 2 "either after CASE or with --load" \
+    $G2 "$tmp/ex.yaml" --unit-response "$tmp/ex3.rvr" "$tmp/load.tsv" --load "$tmp/load.tsv"
+
+# --- ground.linear_solver: UMFPACK's LU and CHOLMOD's Cholesky solve the
+# same Newmark system; their tables agree to round-off (1e-9 of each
+# column's peak, as the convolution test) and the case default is CHOLMOD.
+if $G2 "$ref" --load "$tmp/load.tsv" --set ground.linear_solver=umfpack -o "$tmp/lu.tsv" \
+       --history "$tmp/lu_h.tsv" 2>"$tmp/err"; then
+    close_tables "$tmp/ppv2.tsv" "$tmp/lu.tsv" && close_tables "$tmp/h.tsv" "$tmp/lu_h.tsv" &&
+        pass "ground.linear_solver: umfpack equals the default cholmod to 1e-9" ||
+        fail "umfpack vs cholmod" "$(paste "$tmp/ppv2.tsv" "$tmp/lu.tsv" | tail -3)"
+else
+    fail "ground.linear_solver=umfpack runs" "$(cat "$tmp/err")"
+fi

@@ -312,7 +312,8 @@ static void matrix_free(void)
         g2_model m;
         g2_mesh_opts o;
         rv_err e;
-        double *u, *v, *r1, *r2, worst = 0.0, big = 0.0;
+        double *u, *v, *r1, *r2, *r3, *r4, worst = 0.0, big = 0.0, worst_b = 0.0,
+               big_b = 0.0;
         int i;
         char name[128];
         memset(&o, 0, sizeof o);
@@ -332,6 +333,8 @@ static void matrix_free(void)
         v = malloc((size_t)m.n_dof * sizeof *v);
         r1 = calloc((size_t)m.n_dof, sizeof *r1);
         r2 = calloc((size_t)m.n_dof, sizeof *r2);
+        r3 = calloc((size_t)m.n_dof, sizeof *r3);
+        r4 = calloc((size_t)m.n_dof, sizeof *r4);
         srand(7);
         for (i = 0; i < m.n_dof; i++) {
             u[i] = (double)rand() / RAND_MAX - 0.5;
@@ -340,16 +343,29 @@ static void matrix_free(void)
         rv_csc_gemv_add(&m.K, u, r1);
         rv_csc_gemv_add(&m.Kb, v, r1);
         g2_model_internal_force(&m, u, v, r2);
+        /* the implicit scheme's use: Kβ v alone (u NULL) */
+        rv_csc_gemv_add(&m.Kb, v, r3);
+        g2_model_internal_force(&m, NULL, v, r4);
         for (i = 0; i < m.n_dof; i++) {
-            double d = fabs(r1[i] + r2[i]);
+            double d = fabs(r1[i] + r2[i]), db = fabs(r3[i] + r4[i]);
             if (d > worst)
                 worst = d;
+            if (db > worst_b)
+                worst_b = db;
             if (fabs(r1[i]) > big)
                 big = fabs(r1[i]);
+            if (fabs(r3[i]) > big_b)
+                big_b = fabs(r3[i]);
         }
         snprintf(name, sizeof name, "matrix-free K u + Kb v equals the assembled "
                  "matrices, order %d (layered, damped)", order);
         CHECK(name, worst <= 1e-12 * big, "worst %.3g of %.3g", worst, big);
+        snprintf(name, sizeof name, "matrix-free Kb v alone equals the assembled Kb, "
+                 "order %d", order);
+        CHECK(name, big_b > 0.0 && worst_b <= 1e-12 * big_b, "worst %.3g of %.3g",
+              worst_b, big_b);
+        free(r3);
+        free(r4);
         free(u);
         free(v);
         free(r1);

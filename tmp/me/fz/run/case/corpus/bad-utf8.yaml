@@ -1,0 +1,4 @@
+name: x
+track:
+  sleepers: 21
+  spacing: ÿ

@@ -1,0 +1,3 @@
+track:
+  sleepers: 21
+  sleepers: 22

@@ -1,0 +1,3 @@
+name:
+track: {support: {k: null}}
+ground: {receivers: []}

@@ -1,0 +1,1 @@
+track: {"": 1, "support.k": 2}

@@ -1,0 +1,2 @@
+base: .
+sweep: {track.support.k: [1]}

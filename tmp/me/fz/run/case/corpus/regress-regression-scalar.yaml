@@ -1,0 +1,2 @@
+sweep: {track.support.k: [1, 2]}
+regression: 5

@@ -1,0 +1,2 @@
+#set a..b=1
+name: bad path

@@ -1,0 +1,2 @@
+#set track.support.k=[1, 2
+name: bad value

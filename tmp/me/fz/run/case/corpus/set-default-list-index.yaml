@@ -1,0 +1,2 @@
+#set ground.layers.0.E=1 MPa
+name: index a default list

@@ -1,0 +1,2 @@
+#set track.support.k.x=1
+name: descend into scalar

@@ -1,0 +1,3 @@
+#set =1
+#set track.support.k
+name: no path

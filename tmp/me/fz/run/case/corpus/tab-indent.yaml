@@ -1,0 +1,2 @@
+track:
+	sleepers: 21

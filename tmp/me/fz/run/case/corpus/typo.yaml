@@ -1,0 +1,3 @@
+track:
+  suport:
+    k: 50 MN/m

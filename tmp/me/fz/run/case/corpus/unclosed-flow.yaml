@@ -1,0 +1,1 @@
+track: {sleepers: 21
