@@ -632,6 +632,71 @@ static void test_reciprocity(void)
     free(f2);
 }
 
+/*
+ * The Fourier convention, e^{+iωt}: a history F gives velocity iω·G·F̂; its
+ * rate Ḟ (rates mode) gives G·(Ḟ)^ — the same only if the forward
+ * transform is Σ f e^{−iωt} Δt, for which (Ḟ)^ = +iω F̂.  (The
+ * normalisation is that of rv_fft, whose Parseval identity test_fft
+ * checks, and the amplitudes agree with Lamb's problem above.)
+ */
+static void test_convention(void)
+{
+    const g3_layer hs = {0.0, 150.0, 300.0, 1800.0, 0.02};
+    const g3_point rec = {8.0, 0.0};
+    const double f0 = 12.0, t0 = 0.15, dt = 1.0 / 400.0;   /* F(0) = 1e-12 of its peak */
+    const size_t n = 200;
+    double *f = ricker(f0, t0, 1e3, dt, n), *fd = malloc(n * sizeof *fd), err;
+    g3_source src = {0.0, 0.0, 0, 1.0, 0.0};
+    g3_problem p;
+    g3_result a, b;
+    rv_err e;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        /* d/dt of F0(1 − 2x²)e^{−x²}, x = πf0(t − t0) */
+        double x = M_PI * f0 * ((double)i * dt - t0);
+        fd[i] = 1e3 * M_PI * f0 * (4.0 * x * x * x - 6.0 * x) * exp(-x * x);
+    }
+    memset(&p, 0, sizeof p);
+    p.layers = &hs;
+    p.n_layers = 1;
+    p.src = &src;
+    p.n_src = 1;
+    p.loads = f;
+    p.n_loads = 1;
+    p.n_t = n;
+    p.dt = dt;
+    p.duration = 1.0;
+    p.rec = &rec;
+    p.n_rec = 1;
+    p.f_max = 60.0;
+    p.sigma = 2.0;
+    p.k_factor = 10.0;
+    p.points_per_wavelength = 12.0;
+    rv_err_clear(&e);
+    if (g3_field_solve(&p, &a, &e) != RV_OK) {
+        printf("FAIL ground3d convention: %s\n", e.msg);
+        return;
+    }
+    p.loads = fd;
+    p.rates = 1;
+    if (g3_field_solve(&p, &b, &e) != RV_OK) {
+        printf("FAIL ground3d convention (rates): %s\n", e.msg);
+        g3_result_free(&a);
+        return;
+    }
+    err = rel_l2(b.vz, a.vz, a.n_t);
+    /* 1e-6: what tells the two apart is the history's value at its start
+       (1e-12 of its peak: the rate's transform has it as a boundary term)
+       and its spectrum beyond the band (1e-9); measured 1e-9.  A sign
+       error would give 100 % */
+    CHECK("ground3d: e^{+i omega t}: a force's history and its rate give the same velocity "
+          "(1e-6)", a.n_t == b.n_t && err < 1e-6, "relative L2 %.3g", err);
+    g3_result_free(&a);
+    g3_result_free(&b);
+    free(f);
+    free(fd);
+}
+
 int main(void)
 {
     test_kernel();
@@ -642,5 +707,6 @@ int main(void)
     test_dispersion();
     test_moving_load();
     test_reciprocity();
+    test_convention();
     return check_exit();
 }
