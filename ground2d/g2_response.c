@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rv_cache.h"
 #include "rv_fft.h"
 #include "rv_fmt.h"
 
@@ -95,12 +96,7 @@ int g2_ground_key(const rv_ground *c, const g2_setup *s, int with_resolution,
 
 unsigned long long g2_ground_hash(const char *key)
 {
-    unsigned long long h = 1469598103934665603ULL;
-    for (; *key; key++) {
-        h ^= (unsigned char)*key;
-        h *= 1099511628211ULL;
-    }
-    return h;
+    return rv_cache_hash(key);
 }
 
 int g2_cover_loads(const rv_ground *c, const rv_tree *t, const rv_load *loads,
@@ -211,122 +207,59 @@ done:
     return rc;
 }
 
+#define G2_MADE_BY "ground2d --unit-response"
+
 int g2_response_write(const g2_response *r, FILE *f, rv_err *e)
 {
     char b1[RV_FMT_NUM], b2[RV_FMT_NUM], b3[RV_FMT_NUM];
-    const double one = 1.0;
     size_t cells = r->n_nodes * r->n;
     fprintf(f, "# format: railvib-response 1\n# key: %s\n", r->key);
     fprintf(f, "# f_max_Hz: %s\n# dt_s: %s\n# duration_s: %s\n", rv_fmt_num(r->f_max, b1),
             rv_fmt_num(r->dt, b2), rv_fmt_num(r->duration, b3));
-    fprintf(f, "# steps: %zu\n# nodes: %zu\n# data: binary\n", r->n, r->n_nodes);
-    if (fwrite(&one, sizeof one, 1, f) != 1 ||
-        fwrite(r->x, sizeof *r->x, r->n_nodes, f) != r->n_nodes ||
+    fprintf(f, "# steps: %zu\n# nodes: %zu\n", r->n, r->n_nodes);
+    rv_cache_data_write(f);
+    if (fwrite(r->x, sizeof *r->x, r->n_nodes, f) != r->n_nodes ||
         fwrite(r->hx, sizeof *r->hx, cells, f) != cells ||
         fwrite(r->hz, sizeof *r->hz, cells, f) != cells)
         return rv_fail(e, RV_EIO, "cannot write the response");
     return RV_OK;
 }
 
-/* Read header line "# name: value" into buf (the value). */
-static int header_line(FILE *f, const char *name, const char *want, char **value,
-                       size_t *line_no, rv_err *e)
-{
-    char *line = NULL;
-    size_t cap = 0, len;
-    ssize_t got = getline(&line, &cap, f);
-    (*line_no)++;
-    len = strlen(want);
-    if (got <= 0 || strncmp(line, "# ", 2) != 0 || strncmp(line + 2, want, len) != 0 ||
-        strncmp(line + 2 + len, ": ", 2) != 0 || line[got - 1] != '\n') {
-        free(line);
-        return rv_fail(e, RV_EINPUT, "%s:%zu: expected the header line '# %s: ...' "
-                       "of a railvib response (made by ground2d --unit-response)",
-                       name, *line_no, want);
-    }
-    line[got - 1] = '\0';
-    memmove(line, line + 4 + len, (size_t)got - 4 - len);
-    *value = line;
-    return RV_OK;
-}
-
-static int header_num(FILE *f, const char *name, const char *want, double *v,
-                      size_t *line_no, rv_err *e)
-{
-    char *s, *end;
-    int rc = header_line(f, name, want, &s, line_no, e);
-    if (rc)
-        return rc;
-    *v = strtod(s, &end);
-    if (end == s || *end || !isfinite(*v) || !(*v > 0.0))
-        rc = rv_fail(e, RV_EINPUT, "%s:%zu: %s must be a positive number, not '%s'",
-                     name, *line_no, want, s);
-    free(s);
-    return rc;
-}
-
-static int header_count(FILE *f, const char *name, const char *want, size_t *v,
-                        size_t *line_no, rv_err *e)
-{
-    double d;
-    int rc = header_num(f, name, want, &d, line_no, e);
-    if (rc == RV_OK && (d != floor(d) || d > 1e12))
-        rc = rv_fail(e, RV_EINPUT, "%s:%zu: %s must be a whole number", name,
-                     *line_no, want);
-    *v = rc == RV_OK ? (size_t)d : 0;
-    return rc;
-}
-
 int g2_response_read(FILE *f, const char *name, g2_response *r, rv_err *e)
 {
-    char *fmt = NULL, *data = NULL;
+    char *fmt = NULL;
     size_t line = 0, cells;
-    double one = 0.0;
     int rc;
     memset(r, 0, sizeof *r);
-    if ((rc = header_line(f, name, "format", &fmt, &line, e)))
+    if ((rc = rv_cache_line(f, name, G2_MADE_BY, "format", &fmt, &line, e)))
         goto done;
     if (strcmp(fmt, "railvib-response 1") != 0) {
         rc = rv_fail(e, RV_EINPUT, "%s:1: format '%s' is not 'railvib-response 1'",
                      name, fmt);
         goto done;
     }
-    if ((rc = header_line(f, name, "key", &r->key, &line, e)) ||
-        (rc = header_num(f, name, "f_max_Hz", &r->f_max, &line, e)) ||
-        (rc = header_num(f, name, "dt_s", &r->dt, &line, e)) ||
-        (rc = header_num(f, name, "duration_s", &r->duration, &line, e)) ||
-        (rc = header_count(f, name, "steps", &r->n, &line, e)) ||
-        (rc = header_count(f, name, "nodes", &r->n_nodes, &line, e)) ||
-        (rc = header_line(f, name, "data", &data, &line, e)))
-        goto done;
-    if (strcmp(data, "binary") != 0) {
-        rc = rv_fail(e, RV_EINPUT, "%s:%zu: data must be 'binary'", name, line);
-        goto done;
-    }
-    if ((rc = response_alloc(r, e)))
+    if ((rc = rv_cache_line(f, name, G2_MADE_BY, "key", &r->key, &line, e)) ||
+        (rc = rv_cache_num(f, name, G2_MADE_BY, "f_max_Hz", 1, &r->f_max, &line, e)) ||
+        (rc = rv_cache_num(f, name, G2_MADE_BY, "dt_s", 1, &r->dt, &line, e)) ||
+        (rc = rv_cache_num(f, name, G2_MADE_BY, "duration_s", 1, &r->duration, &line, e)) ||
+        (rc = rv_cache_count(f, name, G2_MADE_BY, "steps", &r->n, &line, e)) ||
+        (rc = rv_cache_count(f, name, G2_MADE_BY, "nodes", &r->n_nodes, &line, e)))
         goto done;
     cells = r->n_nodes * r->n;
-    if (fread(&one, sizeof one, 1, f) != 1 ||
-        fread(r->x, sizeof *r->x, r->n_nodes, f) != r->n_nodes ||
-        fread(r->hx, sizeof *r->hx, cells, f) != cells ||
-        fread(r->hz, sizeof *r->hz, cells, f) != cells) {
-        rc = rv_fail(e, RV_EINPUT, "%s: truncated: the header promises %zu nodes "
-                     "by %zu steps", name, r->n_nodes, r->n);
+    if (r->n_nodes == 0 || r->n == 0 || cells / r->n != r->n_nodes ||
+        cells > ((size_t)-1) / sizeof(double) / 4) {
+        rc = rv_fail(e, RV_EINPUT, "%s: a response of %zu nodes by %zu steps is too "
+                     "large or empty", name, r->n_nodes, r->n);
         goto done;
     }
-    if (one != 1.0) {
-        rc = rv_fail(e, RV_EINPUT, "%s: written on a machine of another byte "
-                     "order: compute the response again here", name);
+    if ((rc = rv_cache_data(f, name, G2_MADE_BY, r->n_nodes + 2 * cells, &line, e)) ||
+        (rc = response_alloc(r, e)) ||
+        (rc = rv_cache_read(f, name, r->x, r->n_nodes, e)) ||
+        (rc = rv_cache_read(f, name, r->hx, cells, e)) ||
+        (rc = rv_cache_read(f, name, r->hz, cells, e)) || (rc = rv_cache_end(f, name, e)))
         goto done;
-    }
-    if (fgetc(f) != EOF) {
-        rc = rv_fail(e, RV_EINPUT, "%s: data after the %zu nodes by %zu steps the "
-                     "header promises", name, r->n_nodes, r->n);
-        goto done;
-    }
 done:
     free(fmt);
-    free(data);
     if (rc != RV_OK)
         g2_response_free(r);
     return rc;

@@ -62,26 +62,10 @@ static double slowest_decay(const g3_layer *l, size_t n, double omega)
     return d;
 }
 
-/*
- * The Green's functions of every frequency of the window, f/T for f = 0 ..
- * n_f: r·u_z and r·u_r for a unit force on a grid r_min + j·dr, out to the
- * distance damping leaves at that frequency (r_hi).  Frequencies are
- * computed in bands (f up to 1.25 times the band's first, at most 64)
- * that share one wavenumber sampling and one grid of distances, each as
- * fine as its finest member needs: g3_green_band then evaluates the
- * Bessel functions once a band.
- */
-typedef struct bank {
-    size_t n_freq;
-    double r0;
-    double *dr, *r_hi;          /* per frequency */
-    size_t *n_r, *off;          /* points and offset into hz, hr */
-    double complex *hz, *hr;
-    size_t n_k_total, n_r_total, n_bands;
-} bank;
-
-static void bank_free(bank *bk)
+void g3_bank_free(g3_bank *bk)
 {
+    if (!bk)
+        return;
     free(bk->dr);
     free(bk->r_hi);
     free(bk->n_r);
@@ -98,6 +82,9 @@ typedef struct need {
     g3_sampling smp;
 } freq_need;
 
+/* The largest step of the distance grid (m). */
+#define NEAR_FIELD_STEP 0.5
+
 static int need_at(const g3_problem *p, double complex wc, double r_min, double r_max,
                    double cs_min, freq_need *nd, rv_err *e)
 {
@@ -111,11 +98,14 @@ static int need_at(const g3_problem *p, double complex wc, double r_min, double 
         return RV_OK;
     }
     /* Points per wavelength of the slowest shear wave; at low frequency the
-       near field (r·G not quite constant over the first metres) sets the
-       step, not the wavelength. */
+       near field sets the step, not the wavelength: r·G varies over the
+       depth of the layers near the source (1.5 m on the reference track),
+       and a step of 0.5 m interpolates it to 0.1 % at 3 m from the track
+       where 1 m (or the nearest distance, 2.25 m) left 0.5 % and 1 %, and
+       the result then depends on where the grid starts. */
     nd->dr = cs_min / (freq * p->points_per_wavelength);
-    if (nd->dr > fmax(r_min, 1.0))
-        nd->dr = fmax(r_min, 1.0);
+    if (nd->dr > NEAR_FIELD_STEP)
+        nd->dr = NEAR_FIELD_STEP;
     if (nd->dr > (nd->r_hi - r_min) / 6.0 + 1e-9)
         nd->dr = fmax((nd->r_hi - r_min) / 6.0, 1e-3);
     if ((rc = g3_medium_init(&m, p->layers, p->n_layers, wc, e)))
@@ -139,10 +129,23 @@ static size_t band_end(const freq_need *nd, size_t lo, size_t n_f)
     return hi;
 }
 
-static int bank_compute(const g3_problem *p, const g3_bessel *bes, const g3_static *st_loss,
-                        const g3_static *st_elastic, double T, double wI, size_t n_f,
-                        double r_min, double r_max, double cs_min, bank *bk, rv_err *e)
+/* The highest frequency index of a window: f_max·T, below Nyquist. */
+static size_t window_top(const g3_window *w)
 {
+    size_t n_f = (size_t)floor(w->f_max * (double)w->n * w->dt);
+    if (n_f >= w->n / 2)
+        n_f = w->n / 2 - 1;
+    return n_f;
+}
+
+/* The tables of window w (the Bessel and static tables passed in). */
+static int bank_fill(const g3_problem *p, const g3_bessel *bes, const g3_static *st_loss,
+                     const g3_static *st_elastic, const g3_window *w, double cs_min,
+                     g3_bank *bk, rv_err *e)
+{
+    const double T = (double)w->n * w->dt, wI = w->sigma / T, r_min = w->r_min,
+                 r_max = w->r_max;
+    const size_t n_f = window_top(w);
     freq_need *nd = malloc((n_f + 1) * sizeof *nd);
     double complex *om = malloc(64 * sizeof *om), *uz = NULL, *ur = NULL;
     size_t f, lo, hi = 0, q, j, total = 0;
@@ -150,8 +153,8 @@ static int bank_compute(const g3_problem *p, const g3_bessel *bes, const g3_stat
     int rc = RV_OK;
     memset(bk, 0, sizeof *bk);
     memset(&ws, 0, sizeof ws);
+    bk->w = *w;
     bk->n_freq = n_f + 1;
-    bk->r0 = r_min;
     bk->dr = calloc(n_f + 1, sizeof *bk->dr);
     bk->r_hi = calloc(n_f + 1, sizeof *bk->r_hi);
     bk->n_r = calloc(n_f + 1, sizeof *bk->n_r);
@@ -185,6 +188,7 @@ static int bank_compute(const g3_problem *p, const g3_bessel *bes, const g3_stat
             total += n_r;
         }
     }
+    bk->n_total = total;
     bk->hz = malloc((total ? total : 1) * sizeof *bk->hz);
     bk->hr = malloc((total ? total : 1) * sizeof *bk->hr);
     if (!bk->hz || !bk->hr) {
@@ -239,8 +243,170 @@ done:
     free(uz);
     free(ur);
     if (rc)
-        bank_free(bk);
+        g3_bank_free(bk);
     return rc;
+}
+
+static double slowest_shear(const g3_problem *p)
+{
+    double cs_min = HUGE_VAL;
+    size_t i;
+    for (i = 0; i < p->n_layers; i++)
+        cs_min = fmin(cs_min, p->layers[i].cs);
+    return cs_min;
+}
+
+int g3_bank_compute(const g3_problem *p, const g3_window *w, g3_bank *bk, rv_err *e)
+{
+    double cs_min = slowest_shear(p);
+    g3_bessel bes;
+    g3_static st_loss, st_elastic;
+    int rc;
+    memset(bk, 0, sizeof *bk);
+    memset(&bes, 0, sizeof bes);
+    memset(&st_loss, 0, sizeof st_loss);
+    memset(&st_elastic, 0, sizeof st_elastic);
+    if (p->n_layers == 0 || !(w->dt > 0.0) || w->n < 4 || !(w->f_max > 0.0) ||
+        !(w->r_min > 0.0) || !(w->r_max >= w->r_min))
+        return rv_fail(e, RV_EINPUT, "ground3d: no ground or an empty window to tabulate "
+                       "the Green's functions on");
+    /* The Bessel table covers k_max·r_max of the highest frequency and of
+       the static transforms. */
+    {
+        double k_max = p->k_factor * 2.0 * M_PI * w->f_max / cs_min, x_max;
+        if (p->n_layers > 1 && p->layers[0].thickness > 0.0)
+            k_max = fmax(k_max, 30.0 / p->layers[0].thickness);
+        x_max = k_max * w->r_max * 1.05 + 10.0;
+        if (x_max > 2e5)
+            x_max = 2e5;   /* beyond: libm's j0/j1 */
+        rc = g3_bessel_init(&bes, x_max, e);
+    }
+    /* From f = 0: the mean velocity of a window is not zero when its
+       sources' forces do not come back to where they started (a block of a
+       long passage), and at −iω_I the transforms are those of the static
+       ground. */
+    if (rc == RV_OK)
+        rc = g3_static_init(&st_loss, p->layers, p->n_layers, 1, &bes, w->r_min, w->r_max, e);
+    if (rc == RV_OK)
+        rc = g3_static_init(&st_elastic, p->layers, p->n_layers, 0, &bes, w->r_min,
+                            w->r_max, e);
+    if (rc == RV_OK)
+        rc = bank_fill(p, &bes, &st_loss, &st_elastic, w, cs_min, bk, e);
+    g3_bessel_free(&bes);
+    g3_static_free(&st_loss);
+    g3_static_free(&st_elastic);
+    return rc;
+}
+
+/*
+ * How the sources are cut into blocks.  Every source's history is short
+ * (n_t samples), only its delay is long.  The field of the sources whose
+ * delays fall in one block of NB samples lives within the block, the
+ * history and the Green's function's own duration t_G (the slowest wave's
+ * travel to the farthest receiver and a decay); one short window of Ns
+ * samples holds it, so the Green's functions are needed only at that
+ * window's frequencies, however long the passage.  The blocks' fields are
+ * added into the long record.  A window is also started M samples before
+ * its block's first source: the band limit is a zero-phase filter, whose
+ * response to a change begins a little before it (5/f_max holds it); cut
+ * off, it would be missing where the previous block's sources hand over
+ * to this block's.
+ */
+typedef struct layout {
+    double *dist;                /* receivers × sources distances */
+    double r_min, r_max, max_delay;
+    size_t Ns, NB, n_blocks, M;
+} layout;
+
+static int lay_out(const g3_problem *p, size_t forced_Ns, layout *L, rv_err *e)
+{
+    size_t s, j, n_rep = p->repeats > 1 ? p->repeats : 1, Ns, N1;
+    double cs_min = slowest_shear(p), T_hist, t_G, avail;
+    memset(L, 0, sizeof *L);
+    if (p->n_layers == 0 || p->n_src == 0 || p->n_rec == 0 || p->n_t < 2 || !(p->dt > 0.0) ||
+        !(p->f_max > 0.0))
+        return rv_fail(e, RV_EINPUT, "ground3d: nothing to compute (no layer, source, "
+                       "receiver, time step or frequency)");
+    /* Every source–receiver distance, once. */
+    if (!(L->dist = malloc(p->n_rec * p->n_src * sizeof *L->dist)))
+        return rv_fail(e, RV_EIO, "out of memory");
+    L->r_min = HUGE_VAL;
+    for (j = 0; j < p->n_rec; j++)
+        for (s = 0; s < p->n_src; s++) {
+            double dx = p->rec[j].x - p->src[s].x, dy = p->rec[j].y - p->src[s].y;
+            double r = sqrt(dx * dx + dy * dy);
+            if (r < 1e-3) {
+                free(L->dist);
+                L->dist = NULL;
+                return rv_fail(e, RV_EINPUT, "a receiver at (%g, %g) m is on a source: "
+                               "move it off the rail seats", p->rec[j].x, p->rec[j].y);
+            }
+            L->dist[j * p->n_src + s] = r;
+            L->r_min = fmin(L->r_min, r);
+            L->r_max = fmax(L->r_max, r);
+        }
+    for (s = 0; s < p->n_src; s++)
+        L->max_delay = fmax(L->max_delay, p->src[s].delay);
+    L->max_delay += (double)(n_rep - 1) * p->repeat_delay;
+    T_hist = (double)p->n_t * p->dt;
+    t_G = L->r_max / (0.85 * cs_min) + 0.3;
+    L->M = (size_t)ceil((5.0 / p->f_max + 0.05) / p->dt);
+    Ns = rv_fft_size((size_t)ceil((2.0 * T_hist + t_G) / p->dt) + L->M);
+    while ((double)Ns * p->dt - (double)L->M * p->dt - T_hist - t_G < T_hist)
+        Ns *= 2;
+    /* One window for everything (and the duration asked for), unless
+       blocks of half its length or less would do. */
+    N1 = rv_fft_size((size_t)ceil(fmax(p->duration, L->max_delay + T_hist + t_G) / p->dt));
+    if (forced_Ns)
+        Ns = forced_Ns;
+    if (N1 <= Ns) {
+        L->Ns = L->NB = forced_Ns ? forced_Ns : N1;
+        L->n_blocks = 1;
+        return RV_OK;
+    }
+    avail = (double)Ns * p->dt - (double)L->M * p->dt - T_hist - t_G;
+    L->Ns = Ns;
+    L->NB = (size_t)floor(avail / p->dt);
+    L->n_blocks = (size_t)floor(L->max_delay / ((double)L->NB * p->dt)) + 1;
+    return RV_OK;
+}
+
+int g3_field_window(const g3_problem *p, g3_window *w, rv_err *e)
+{
+    layout L;
+    int rc = lay_out(p, 0, &L, e);
+    free(L.dist);
+    if (rc)
+        return rc;
+    w->dt = p->dt;
+    w->n = L.Ns;
+    w->f_max = p->f_max;
+    w->sigma = p->sigma;
+    w->r_min = L.r_min;
+    w->r_max = L.r_max;
+    return RV_OK;
+}
+
+/* Whether bank b serves problem p (own: the window p needs). */
+static int bank_fits(const g3_bank *b, const g3_window *own, rv_err *e)
+{
+    const g3_window *w = &b->w;
+    if (fabs(own->dt - w->dt) > 1e-9 * w->dt || fabs(own->f_max - w->f_max) > 1e-9 * w->f_max ||
+        fabs(own->sigma - w->sigma) > 1e-12 * fmax(1.0, w->sigma))
+        return rv_fail(e, RV_EINPUT, "the unit response was made for a step of %.6g s, "
+                       "frequencies to %.6g Hz and a decay of %.6g; this run needs %.6g s, "
+                       "%.6g Hz and %.6g", w->dt, w->f_max, w->sigma, own->dt, own->f_max,
+                       own->sigma);
+    if (own->n > w->n)
+        return rv_fail(e, RV_EINPUT, "the unit response's window (%.6g s) is shorter than "
+                       "this run needs (%.6g s): make it with this run's record among its "
+                       "records", (double)w->n * w->dt, (double)own->n * own->dt);
+    if (own->r_min < w->r_min * (1.0 - 1e-9) || own->r_max > w->r_max * (1.0 + 1e-9))
+        return rv_fail(e, RV_EINPUT, "the unit response covers source-receiver distances "
+                       "%.6g to %.6g m; this run needs %.6g to %.6g m (other receivers or "
+                       "a longer passage): make it with this run's record among its records",
+                       w->r_min, w->r_max, own->r_min, own->r_max);
+    return RV_OK;
 }
 
 /* A source as superposed: the problem's source (and car) with its delay
@@ -253,82 +419,40 @@ typedef struct placed {
 int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
 {
     size_t i, s, j, f, c, n_rep = p->repeats > 1 ? p->repeats : 1, os;
-    size_t Ns, n_f, NB, n_blocks, n_pl = 0, Nout, M, lead;
-    double cs_min = HUGE_VAL, r_min = HUGE_VAL, r_max = 0.0, max_delay = 0.0, T_hist, t_G;
-    double T, wI, *re = NULL, *im = NULL, *dist = NULL, t_start = rv_time_wall();
+    size_t Ns, n_f, NB, n_blocks, n_pl = 0, Nout, lead;
+    double T, wI, r0, *re = NULL, *im = NULL, t_start = rv_time_wall();
     double complex *F = NULL, *V = NULL, *Fs = NULL, *step = NULL, *phase = NULL;
     placed *pl = NULL;
-    bank bk;
-    g3_bessel bes;
-    g3_static st_loss, st_elastic;
-    int rc = RV_OK;
+    g3_bank own_bank;
+    const g3_bank *bk = p->bank;
+    g3_window w;
+    layout L;
+    int rc;
     memset(res, 0, sizeof *res);
-    memset(&bes, 0, sizeof bes);
-    memset(&st_loss, 0, sizeof st_loss);
-    memset(&st_elastic, 0, sizeof st_elastic);
-    memset(&bk, 0, sizeof bk);
-    if (p->n_layers == 0 || p->n_src == 0 || p->n_rec == 0 || p->n_t < 2 || !(p->dt > 0.0))
-        return rv_fail(e, RV_EINPUT, "ground3d: nothing to compute (no layer, source, "
-                       "receiver or time step)");
-    for (i = 0; i < p->n_layers; i++)
-        cs_min = fmin(cs_min, p->layers[i].cs);
-    /* Every source–receiver distance, once. */
-    if (!(dist = malloc(p->n_rec * p->n_src * sizeof *dist)))
-        return rv_fail(e, RV_EIO, "out of memory");
-    for (j = 0; j < p->n_rec; j++)
-        for (s = 0; s < p->n_src; s++) {
-            double dx = p->rec[j].x - p->src[s].x, dy = p->rec[j].y - p->src[s].y;
-            double r = sqrt(dx * dx + dy * dy);
-            if (r < 1e-3) {
-                rc = rv_fail(e, RV_EINPUT, "a receiver at (%g, %g) m is on a source: "
-                             "move it off the rail seats", p->rec[j].x, p->rec[j].y);
-                goto done;
-            }
-            dist[j * p->n_src + s] = r;
-            r_min = fmin(r_min, r);
-            r_max = fmax(r_max, r);
-        }
-    for (s = 0; s < p->n_src; s++)
-        max_delay = fmax(max_delay, p->src[s].delay);
-    max_delay += (double)(n_rep - 1) * p->repeat_delay;
-    /*
-     * Blocks: every source's history is short (n_t samples), only its delay
-     * is long.  The field of the sources whose delays fall in one block of
-     * length B lives within B + the history + the Green's function's own
-     * duration t_G (the slowest wave's travel to the farthest receiver and a
-     * decay); one short window Ns·dt holds it, so the Green's functions are
-     * needed only at that window's frequencies, however long the passage.
-     * The blocks' fields are added into the long record.
-     */
-    T_hist = (double)p->n_t * p->dt;
-    t_G = r_max / (0.85 * cs_min) + 0.3;
-    /* A block's window also starts a margin before its first source: the
-       band limit is a zero-phase filter, whose response to a change begins
-       a little before it (5/f_max holds it); cut off, it would be missing
-       where the previous block's sources hand over to this block's. */
-    M = (size_t)ceil((5.0 / p->f_max + 0.05) / p->dt);
-    Ns = rv_fft_size((size_t)ceil((2.0 * T_hist + t_G) / p->dt) + M);
-    while ((double)Ns * p->dt - (double)M * p->dt - T_hist - t_G < T_hist)
-        Ns *= 2;
-    {
-        /* One window for everything (and the duration asked for), unless
-           blocks of half its length or less would do. */
-        size_t N1 = rv_fft_size((size_t)ceil(fmax(p->duration, max_delay + T_hist + t_G) /
-                                              p->dt));
-        if (N1 <= Ns) {
-            Ns = N1;
-            NB = Ns;
-            n_blocks = 1;
-        } else {
-            NB = (size_t)floor(((double)Ns * p->dt - (double)M * p->dt - T_hist - t_G) / p->dt);
-            n_blocks = (size_t)floor(max_delay / ((double)NB * p->dt)) + 1;
-        }
+    memset(&own_bank, 0, sizeof own_bank);
+    if ((rc = lay_out(p, 0, &L, e)))
+        return rc;
+    w.dt = p->dt;
+    w.n = L.Ns;
+    w.f_max = p->f_max;
+    w.sigma = p->sigma;
+    w.r_min = L.r_min;
+    w.r_max = L.r_max;
+    if (bk) {
+        /* The bank's window, with the blocks laid out again in it. */
+        if ((rc = bank_fits(bk, &w, e)))
+            goto done;
+        free(L.dist);
+        if ((rc = lay_out(p, bk->w.n, &L, e)))
+            return rc;
+        w = bk->w;
     }
+    Ns = L.Ns;
+    NB = L.NB;
+    n_blocks = L.n_blocks;
     T = (double)Ns * p->dt;
     wI = p->sigma / T;
-    n_f = (size_t)floor(p->f_max * T);
-    if (n_f >= Ns / 2)
-        n_f = Ns / 2 - 1;
+    n_f = window_top(&w);
     os = p->oversample > 1 ? p->oversample : 1;
     Nout = n_blocks == 1 ? Ns : (n_blocks - 1) * NB + Ns;
     {
@@ -337,7 +461,7 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
             Nout = need;
     }
     /* The margin before each block (none in a single window). */
-    lead = n_blocks == 1 ? 0 : M;
+    lead = n_blocks == 1 ? 0 : L.M;
     /* The sources as placed in their blocks (each car a copy). */
     pl = malloc(p->n_src * n_rep * sizeof *pl);
     Fs = malloc(p->n_src * n_rep * sizeof *Fs);
@@ -382,39 +506,24 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
         for (j = 0; j <= n_f; j++)
             F[i * (n_f + 1) + j] = (re[j] + I * im[j]) * p->dt;
     }
-    /* The Bessel table covers k_max·r_max of the highest frequency and of
-       the static transforms. */
-    {
-        double k_max = p->k_factor * 2.0 * M_PI * p->f_max / cs_min, x_max;
-        if (p->n_layers > 1 && p->layers[0].thickness > 0.0)
-            k_max = fmax(k_max, 30.0 / p->layers[0].thickness);
-        x_max = k_max * r_max * 1.05 + 10.0;
-        if (x_max > 2e5)
-            x_max = 2e5;   /* beyond: libm's j0/j1 */
-        if ((rc = g3_bessel_init(&bes, x_max, e)) ||
-            (rc = g3_static_init(&st_loss, p->layers, p->n_layers, 1, &bes, r_min, r_max, e)) ||
-            (rc = g3_static_init(&st_elastic, p->layers, p->n_layers, 0, &bes, r_min, r_max, e)))
+    if (!bk) {
+        if ((rc = g3_bank_compute(p, &w, &own_bank, e)))
             goto done;
+        bk = &own_bank;
     }
-    /* From f = 0: the mean velocity of a window is not zero when its
-       sources' forces do not come back to where they started (a block of a
-       long passage), and at −iω_I the transforms are those of the static
-       ground. */
-    if ((rc = bank_compute(p, &bes, &st_loss, &st_elastic, T, wI, n_f, r_min, r_max, cs_min,
-                           &bk, e)))
-        goto done;
-    res->n_k_total = bk.n_k_total;
-    res->n_r_total = bk.n_r_total;
-    res->n_bands = bk.n_bands;
+    r0 = bk->w.r_min;
+    res->n_k_total = bk->n_k_total;
+    res->n_r_total = bk->n_r_total;
+    res->n_bands = bk->n_bands;
     res->t_green = rv_time_wall() - t_start;
     t_start = rv_time_wall();
     for (f = 0; f <= n_f; f++) {
         double complex wc = 2.0 * M_PI * (double)f / T - I * wI;
         /* Velocity: iω·G·F, or G·Ḟ for rates. */
         double complex vfac = p->rates ? 1.0 : I * wc;
-        const double complex *hz = bk.hz + bk.off[f], *hr = bk.hr + bk.off[f];
-        double dr = bk.dr[f], r_hi = bk.r_hi[f];
-        size_t n_r = bk.n_r[f], k;
+        const double complex *hz = bk->hz + bk->off[f], *hr = bk->hr + bk->off[f];
+        double dr = bk->dr[f], r_hi = bk->r_hi[f];
+        size_t n_r = bk->n_r[f], k;
         if (f > 0)
             for (k = 0; k < n_pl; k++)
                 phase[k] *= step[k];
@@ -438,12 +547,12 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
         for (j = 0; j < p->n_rec; j++) {
             for (k = 0; k < n_pl; k++) {
                 const g3_source *src = &p->src[pl[k].src];
-                double r = dist[j * p->n_src + pl[k].src];
+                double r = L.dist[j * p->n_src + pl[k].src];
                 double complex gz, gr, *Vb;
                 if (r > r_hi)
                     continue;
-                gz = interp(hz, n_r, r_min, dr, r) / r;
-                gr = interp(hr, n_r, r_min, dr, r) / r;
+                gz = interp(hz, n_r, r0, dr, r) / r;
+                gr = interp(hr, n_r, r0, dr, r) / r;
                 Vb = V + pl[k].block * 3 * p->n_rec * Ns;
                 Vb[(0 * p->n_rec + j) * Ns + f] += Fs[k] * gz;
                 Vb[(1 * p->n_rec + j) * Ns + f] += Fs[k] * gr * (p->rec[j].x - src->x) / r;
@@ -485,11 +594,8 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
 done:
     if (rc)
         g3_result_free(res);
-    g3_bessel_free(&bes);
-    g3_static_free(&st_loss);
-    g3_static_free(&st_elastic);
-    bank_free(&bk);
-    free(dist);
+    g3_bank_free(&own_bank);
+    free(L.dist);
     free(re);
     free(im);
     free(F);

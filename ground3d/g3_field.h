@@ -44,6 +44,8 @@ typedef struct g3_point {
     double x, y;
 } g3_point;
 
+typedef struct g3_bank g3_bank;
+
 typedef struct g3_problem {
     const g3_layer *layers;
     size_t n_layers;
@@ -73,7 +75,52 @@ typedef struct g3_problem {
                                      above f_max, so finer output is exact
                                      interpolation, and peaks between the
                                      loads' samples are not missed */
+    const g3_bank *bank;          /* Green's functions computed before (a
+                                     unit response, g3_response.h), on a
+                                     window that holds this problem's; NULL:
+                                     computed here */
 } g3_problem;
+
+/*
+ * The transform window a problem needs: the FFT length n at dt (a window
+ * of n·dt, holding the longest block of sources and the Green's
+ * functions' own duration), the frequencies to f_max, the decay σ, and the
+ * range of source–receiver distances the tables must cover.  A bank made
+ * for a window serves every problem on the same ground whose dt, f_max
+ * and σ are the window's, whose own n is not larger and whose distances
+ * lie in its range.
+ */
+typedef struct g3_window {
+    double dt;
+    size_t n;
+    double f_max, sigma;
+    double r_min, r_max;
+} g3_window;
+
+int g3_field_window(const g3_problem *p, g3_window *w, rv_err *e);
+
+/*
+ * The Green's functions of every frequency of window w, f/T for f = 0 ..
+ * n_f (T = n·dt): r·u_z and r·u_r for a unit vertical force, tabulated on
+ * a grid r_min + j·dr out to the distance damping leaves at that frequency
+ * (r_hi).  Frequencies are computed in bands (f up to 1.25 times the
+ * band's first, at most 64) that share one wavenumber sampling and one
+ * grid of distances, each as fine as its finest member needs.  Only the
+ * problem's ground and sampling settings (layers, k_factor,
+ * points_per_wavelength, extinction) are used.
+ */
+struct g3_bank {
+    g3_window w;
+    size_t n_freq;
+    double *dr, *r_hi;            /* per frequency */
+    size_t *n_r, *off;            /* points and offset into hz, hr */
+    double complex *hz, *hr;
+    size_t n_total;               /* points in hz (and hr) */
+    size_t n_k_total, n_r_total, n_bands;
+};
+
+int g3_bank_compute(const g3_problem *p, const g3_window *w, g3_bank *bk, rv_err *e);
+void g3_bank_free(g3_bank *bk);
 
 /* Velocities at the receivers: n_rec × n_t samples of each component
    (m/s; vz down +, vx across away from the track +, vy along +). */

@@ -11,7 +11,9 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "g3_ground.h"
 #include "g3_passage.h"
+#include "g3_response.h"
 #include "rv_cli.h"
 #include "rv_fft.h"
 #include "rv_fmt.h"
@@ -43,12 +45,17 @@ static const char usage[] =
     "  --surface FILE      PPV across the track (distance_m, ppv_mm_s)\n"
     "  --list-keys         print the ground keys with defaults (Markdown)\n"
     "  --stats             print frequencies, wavenumbers and time on stderr\n"
+    "  --unit-response FILE RECORD...\n"
+    "                      compute the Green's functions once for the runs of\n"
+    "                      these records (on CASE's ground) and write them to FILE\n"
+    "  --response FILE     use the Green's functions of FILE instead of\n"
+    "                      computing them (its f_max and step are imposed)\n"
     "  --no-follow, --lock FILE, --progress, --no-progress, -q, --help, --version\n"
     "\n"
     "exit codes: 0 ok, 2 usage, 3 invalid input, 4 I/O, 5 numerical failure\n";
 
 typedef struct opts {
-    const char *load, *history, *surface;
+    const char *load, *history, *surface, *unit_response, *response;
     int list_keys, stats;
 } opts;
 
@@ -93,8 +100,10 @@ typedef struct session {
     rv_forces forces;
     rv_load load;
     int kind;             /* RV_RECORD_FORCES or RV_RECORD_LOAD */
-    rv_layer *layers;
     g3_layer *g3;
+    char *key;            /* g3_ground_key */
+    g3_response resp;     /* --response */
+    int have_resp;
     double subgrade_E, support_k;
     g3_passage pass;
     g3_point *pts;
@@ -108,22 +117,24 @@ static void session_free(session *x)
     g3_passage_free(&x->pass);
     free(x->pts);
     free(x->g3);
-    free(x->layers);
+    free(x->key);
+    g3_response_free(&x->resp);
     rv_forces_free(&x->forces);
     rv_load_free(&x->load);
     rv_ground_free(&x->g);
     rv_tree_free(&x->tree);
 }
 
-static int read_record(const opts *o, session *x, rv_err *e)
+/* The record of path (NULL or "-": stdin) into x. */
+static int read_record(const char *path, session *x, rv_err *e)
 {
-    const char *name = o->load && strcmp(o->load, "-") != 0 ? o->load : "stdin";
+    const char *name = path && strcmp(path, "-") != 0 ? path : "stdin";
     FILE *f = stdin, *m;
     char *buf = NULL;
     size_t len = 0;
     int rc;
-    if (o->load && strcmp(o->load, "-") != 0 && !(f = fopen(o->load, "rb")))
-        return rv_fail(e, RV_EIO, "%s: cannot open: %s", o->load, strerror(errno));
+    if (path && strcmp(path, "-") != 0 && !(f = fopen(path, "rb")))
+        return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
     if (f == stdin && isatty(STDIN_FILENO))
         return rv_fail(e, RV_EUSAGE, "no record: pipe one in (track2d CASE --forces - | "
                        "ground3d CASE) or give --load FILE");
@@ -157,58 +168,32 @@ static int read_record(const opts *o, session *x, rv_err *e)
 
 /* The record's support stiffness is the run's; a case that writes another
    would silently describe another track. */
-static int check_record(const rv_cli *cli, session *x, const char *name, rv_err *e)
+static int check_record(int strict, session *x, const char *name, rv_err *e)
 {
     double k = x->kind == RV_RECORD_FORCES ? x->forces.h.support_k_N_m
                                            : x->load.h.support_k_N_m;
     x->support_k = k > 0.0 ? k : x->g.support_k;
-    if (k > 0.0 && rv_tree_get(x->tree, "track.support.k") &&
+    if (strict && k > 0.0 && rv_tree_get(x->tree, "track.support.k") &&
         fabs(k - x->g.support_k) > 1e-9 * k)
         return rv_case_fail_at(x->tree, "track.support.k", e, "%.6g N/m, but the record "
                                "%s was made with %.6g N/m: run track2d on this case again "
                                "(the record's stiffness would otherwise set the subgrade)",
                                x->g.support_k, name, k);
-    (void)cli;
     return RV_OK;
 }
 
+/* The layers under the record's support stiffness, and their key. */
 static int build_ground(session *x, rv_err *e)
 {
-    size_t i, n = x->g.layers.n;
-    double xmax = x->g.receivers.v[x->g.receivers.n - 1];
-    /* The compressible depth of the subgrade as ground2d's auto model
-       depth has it, so that both ground stages see one ground. */
-    double width = isnan(x->g.width) ? xmax + 15.0 : x->g.width;
-    double depth = isnan(x->g.depth) ? width : x->g.depth;
-    int rc;
-    x->layers = malloc(n * sizeof *x->layers);
-    x->g3 = malloc(n * sizeof *x->g3);
-    if (!x->layers || !x->g3)
-        return rv_fail(e, RV_EIO, "out of memory");
-    if ((rc = rv_ground_resolve_layers(&x->g, x->tree, x->support_k, depth, x->layers,
-                                       &x->subgrade_E, NULL, e)))
-        return rc;
-    for (i = 0; i < n; i++) {
-        x->g3[i].thickness = isnan(x->layers[i].thickness) ? 0.0 : x->layers[i].thickness;
-        x->g3[i].cs = rv_layer_cs(&x->layers[i]);
-        x->g3[i].cp = rv_layer_cp(&x->layers[i]);
-        x->g3[i].rho = x->layers[i].rho;
-        x->g3[i].damping = x->layers[i].damping;
-        if (i + 1 < n && !(x->g3[i].thickness > 0.0))
-            return rv_case_fail_at(x->tree, "ground.layers", e, "layer %zu needs a "
-                                   "thickness (only the last, the half-space, may be auto)",
-                                   i);
-    }
-    return RV_OK;
+    int rc = g3_ground_layers(&x->g, x->tree, x->support_k, &x->g3, &x->subgrade_E, e);
+    if (rc == RV_OK)
+        rc = g3_ground_key(&x->g, x->g3, x->g.layers.n, &x->key, e);
+    return rc;
 }
 
 static double slowest_shear(const session *x)
 {
-    double cs = HUGE_VAL;
-    size_t i;
-    for (i = 0; i < x->g.layers.n; i++)
-        cs = fmin(cs, x->g3[i].cs);
-    return cs;
+    return g3_ground_slowest(x->g3, x->g.layers.n);
 }
 
 /* Receivers, then the surface points (if wanted). */
@@ -269,6 +254,10 @@ static int write_table(FILE *f, const session *x, rv_err *e)
     rv_record_header_num(f, "receiver_y_m", x->pass.receiver_y);
     fprintf(f, "# sleepers_loaded: %ld\n", x->pass.sleepers_total);
     fprintf(f, "# cars: %zu\n", x->pass.repeats);
+    if (x->have_resp)
+        fprintf(f, "# green_functions: %016llx\n", g3_response_hash(&x->resp));
+    else
+        fputs("# green_functions: computed\n", f);
     rv_record_header_num(f, "dt_s", x->res.dt);
     rv_record_header_num(f, "duration_s", (double)n * x->res.dt);
     rv_record_header_num(f, "max_frequency_Hz", x->pass.f_max);
@@ -327,6 +316,184 @@ static void write_surface(FILE *f, const session *x)
 
 enum { OUT_TABLE, OUT_HISTORY, OUT_SURFACE, N_OUT };
 
+/* The case and the record of path (NULL, "-": stdin) into x, and its
+   ground.  strict: the record's support stiffness must be the case's. */
+static int open_session(rv_cli *cli, const char *path, int strict, session *x, rv_err *e)
+{
+    const char *name = path && strcmp(path, "-") != 0 ? path : "stdin";
+    int rc;
+    if ((rc = rv_cli_load_case(cli, cli->positional[0], &x->tree, e)) ||
+        (rc = rv_ground_load(x->tree, &x->g, e)) || (rc = read_record(path, x, e)) ||
+        (rc = check_record(strict, x, name, e)) || (rc = build_ground(x, e)))
+        return rc;
+    return RV_OK;
+}
+
+/* The loads of x's record and the points (surface: the profile too). */
+static int set_up(rv_cli *cli, const char *name, int surface, session *x, rv_err *e)
+{
+    int rc = x->kind == RV_RECORD_FORCES
+                 ? g3_passage_forces(&x->g, &x->forces, END_MARGIN_M, slowest_shear(x), name,
+                                     x->g.receivers.v, x->g.receivers.n, &x->pass, e)
+                 : g3_passage_load(&x->g, &x->load, slowest_shear(x), name, x->g.receivers.v,
+                                   x->g.receivers.n, &x->pass, e);
+    if (rc || (rc = build_points(x, surface, e)))
+        return rc;
+    if (x->kind == RV_RECORD_FORCES && x->pass.reference < 0)
+        rv_cli_warn(cli, "%s: no sleeper's whole passage is in the record (the car starts "
+                    "or ends too near the voids): only the modelled sleepers are loaded, "
+                    "so the train appears and stops there; lengthen solver.approach and "
+                    "solver.run_out", name);
+    return RV_OK;
+}
+
+static void fill_problem(const session *x, g3_problem *p)
+{
+    memset(p, 0, sizeof *p);
+    p->layers = x->g3;
+    p->n_layers = x->g.layers.n;
+    p->src = x->pass.src;
+    p->n_src = x->pass.n_src;
+    p->loads = x->pass.loads;
+    p->n_loads = x->pass.n_loads;
+    p->n_t = x->pass.n_t;
+    p->dt = x->pass.dt;
+    p->duration = x->pass.duration;
+    p->rec = x->pts;
+    p->n_rec = x->n_rec + x->n_surf;
+    p->f_max = x->pass.f_max;
+    p->sigma = x->g.spec_decay;
+    p->k_factor = x->g.spec_k_factor;
+    p->points_per_wavelength = x->g.spec_ppw;
+    p->extinction = x->g.spec_extinction;
+    p->repeats = x->pass.repeats;
+    p->repeat_delay = x->pass.repeat_delay;
+    p->rates = 1;
+    /* Output at 1/(16 f_max) or finer: a peak between samples is missed by
+       at most (π/16)²/2 = 2 % (at f_max; less below it). */
+    p->oversample = 1;
+    while (x->pass.dt / (double)p->oversample > 1.0 / (16.0 * x->pass.f_max) &&
+           p->oversample < 64)
+        p->oversample *= 2;
+    p->bank = x->have_resp ? &x->resp.bank : NULL;
+}
+
+/*
+ * --unit-response FILE RECORD...: the Green's functions of the window that
+ * holds every record's run on CASE's ground.  Two passes: the records' own
+ * band limits give the common f_max (the highest), which fixes each run's
+ * step and window; then the windows are merged (one step, the longest FFT,
+ * the widest range of distances) and the bank computed once.
+ */
+static int make_response(rv_cli *cli, const opts *o, rv_err *e)
+{
+    size_t n_rec = cli->n_positional - 1, i;
+    double f_common = 0.0, t0 = rv_time_wall();
+    char *key = NULL;
+    g3_window w;
+    g3_response resp;
+    g3_problem p;
+    rv_out out;
+    int rc = RV_OK, pass;
+    memset(&w, 0, sizeof w);
+    memset(&resp, 0, sizeof resp);
+    memset(&out, 0, sizeof out);
+    if (n_rec == 0)
+        return rv_fail(e, RV_EUSAGE, "--unit-response FILE needs the records of the runs "
+                       "it is for: ground3d CASE --unit-response FILE RECORD...");
+    if (o->load || o->response || o->history || o->surface || cli->output)
+        return rv_fail(e, RV_EUSAGE, "--unit-response writes only its FILE: leave out "
+                       "--load, --response, -o, --history and --surface");
+    for (i = 0; i < n_rec; i++) {
+        const rv_file_use names[] = {{cli->positional[1 + i], "a record", 0},
+                                     {o->unit_response, "--unit-response", 1}};
+        if (strcmp(cli->positional[1 + i], "-") == 0)
+            return rv_fail(e, RV_EUSAGE, "--unit-response reads its records from files, "
+                           "not stdin");
+        if ((rc = rv_out_check_names(names, 2, e)))
+            return rc;
+    }
+    for (pass = 0; pass < 2 && rc == RV_OK; pass++)
+        for (i = 0; i < n_rec && rc == RV_OK; i++) {
+            const char *name = cli->positional[1 + i];
+            session x;
+            memset(&x, 0, sizeof x);
+            if ((rc = open_session(cli, name, 0, &x, e)) == RV_OK && !key && !(key = strdup(x.key)))
+                rc = rv_fail(e, RV_EIO, "out of memory");
+            if (rc == RV_OK && strcmp(key, x.key) != 0)
+                rc = rv_fail(e, RV_EINPUT, "%s: this record's run stands on another ground "
+                             "than %s's (its support stiffness sets the subgrade modulus): "
+                             "one unit response per ground", name, cli->positional[1]);
+            if (rc == RV_OK && pass == 1)
+                x.g.spec_max_frequency = f_common;
+            if (rc == RV_OK)
+                rc = set_up(cli, name, 1, &x, e);
+            if (rc == RV_OK && pass == 0)
+                f_common = fmax(f_common, x.pass.f_max);
+            if (rc == RV_OK && pass == 1) {
+                g3_window own;
+                fill_problem(&x, &p);
+                if ((rc = g3_field_window(&p, &own, e)) == RV_OK && i == 0) {
+                    w = own;
+                } else if (rc == RV_OK) {
+                    if (fabs(own.dt - w.dt) > 1e-9 * w.dt)
+                        rc = rv_fail(e, RV_EINPUT, "%s: its ground step is %.6g s, that of "
+                                     "%s %.6g s (records of other time steps): one unit "
+                                     "response per step", name, own.dt,
+                                     cli->positional[1], w.dt);
+                    w.n = own.n > w.n ? own.n : w.n;
+                    w.r_min = fmin(w.r_min, own.r_min);
+                    w.r_max = fmax(w.r_max, own.r_max);
+                }
+            }
+            if (rc == RV_OK && pass == 1 && i == n_rec - 1) {
+                /* The ground and its settings, from the last record's run. */
+                fill_problem(&x, &p);
+                if ((rc = g3_bank_compute(&p, &w, &resp.bank, e)) == RV_OK)
+                    resp.key = key, key = NULL;
+            }
+            session_free(&x);
+        }
+    if (rc == RV_OK)
+        rc = rv_cli_open_output(cli, &out, o->unit_response, e);
+    if (rc == RV_OK && (rc = g3_response_write(&resp, out.f, e)) == RV_OK &&
+        (rc = rv_out_finish(&out, e)) == RV_OK)
+        rc = rv_out_commit(&out, e);
+    if (rc != RV_OK)
+        rv_out_abort(&out);
+    if (rc == RV_OK && o->stats)
+        fprintf(stderr, "ground3d: unit response for %zu records: %zu frequencies to %.4g Hz "
+                "in %zu bands, window %.4g s, distances %.4g to %.4g m, %zu points; wall "
+                "%.3f s\n", n_rec, resp.bank.n_freq, w.f_max, resp.bank.n_bands,
+                (double)w.n * w.dt, w.r_min, w.r_max, resp.bank.n_total,
+                rv_time_wall() - t0);
+    free(key);
+    g3_response_free(&resp);
+    return rc;
+}
+
+/* --response FILE into x, checked against x's ground; the run then takes
+   the response's band limit and step. */
+static int use_response(const char *path, session *x, rv_err *e)
+{
+    FILE *f = fopen(path, "rb");
+    int rc;
+    if (!f)
+        return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
+    rc = g3_response_read(f, path, &x->resp, e);
+    fclose(f);
+    if (rc)
+        return rc;
+    x->have_resp = 1;
+    if (strcmp(x->resp.key, x->key) != 0)
+        return rv_fail(e, RV_EINPUT, "%s: made for another ground or other ground.spectrum "
+                       "settings than this run's (make it from this case: ground3d CASE "
+                       "--unit-response FILE RECORD...)", path);
+    x->g.spec_max_frequency = x->resp.bank.w.f_max;
+    x->g.spec_dt = x->resp.bank.w.dt;
+    return RV_OK;
+}
+
 static int run(rv_cli *cli, const opts *o, rv_err *e)
 {
     session x;
@@ -347,65 +514,31 @@ static int run(rv_cli *cli, const opts *o, rv_err *e)
     {
         const rv_file_use names[] = {{cli->positional[0], "the case file", 0},
                                      {o->load, "--load", 0},
+                                     {o->response, "--response", 0},
                                      {cli->output, "-o", 1},
                                      {o->history, "--history", 1},
                                      {o->surface, "--surface", 1}};
-        if ((rc = rv_out_check_names(names, 5, e)))
+        if ((rc = rv_out_check_names(names, 6, e)))
             return rc;
     }
-    if ((rc = rv_cli_load_case(cli, cli->positional[0], &x.tree, e)) ||
-        (rc = rv_ground_load(x.tree, &x.g, e)) || (rc = read_record(o, &x, e)) ||
-        (rc = check_record(cli, &x, name, e)) || (rc = build_ground(&x, e)))
+    if ((rc = open_session(cli, o->load, 1, &x, e)) ||
+        (o->response && (rc = use_response(o->response, &x, e))))
         goto done;
     t_read = rv_time_wall() - t0;
     for (i = 0; i < N_OUT && rc == RV_OK; i++)
         if (i == OUT_TABLE || path[i])
             rc = rv_cli_open_output(cli, &out[i], path[i], e);
-    if (rc)
-        goto done;
-    rc = x.kind == RV_RECORD_FORCES
-             ? g3_passage_forces(&x.g, &x.forces, END_MARGIN_M, slowest_shear(&x), name,
-                                 x.g.receivers.v, x.g.receivers.n, &x.pass, e)
-             : g3_passage_load(&x.g, &x.load, slowest_shear(&x), name, x.g.receivers.v,
-                               x.g.receivers.n, &x.pass, e);
-    if (rc || (rc = build_points(&x, o->surface != NULL, e)))
+    if (rc || (rc = set_up(cli, name, o->surface != NULL, &x, e)))
         goto done;
     t_pass = rv_time_wall() - t0 - t_read;
-    if (x.kind == RV_RECORD_FORCES && x.pass.reference < 0)
-        rv_cli_warn(cli, "%s: no sleeper's whole passage is in the record (the car starts "
-                    "or ends too near the voids): only the modelled sleepers are loaded, "
-                    "so the train appears and stops there; lengthen solver.approach and "
-                    "solver.run_out", name);
     {
         g3_problem p;
-        memset(&p, 0, sizeof p);
-        p.layers = x.g3;
-        p.n_layers = x.g.layers.n;
-        p.src = x.pass.src;
-        p.n_src = x.pass.n_src;
-        p.loads = x.pass.loads;
-        p.n_loads = x.pass.n_loads;
-        p.n_t = x.pass.n_t;
-        p.dt = x.pass.dt;
-        p.duration = x.pass.duration;
-        p.rec = x.pts;
-        p.n_rec = x.n_rec + x.n_surf;
-        p.f_max = x.pass.f_max;
-        p.sigma = x.g.spec_decay;
-        p.k_factor = x.g.spec_k_factor;
-        p.points_per_wavelength = x.g.spec_ppw;
-        p.extinction = x.g.spec_extinction;
-        p.repeats = x.pass.repeats;
-        p.repeat_delay = x.pass.repeat_delay;
-        p.rates = 1;
-        /* Output at 1/(16 f_max) or finer: a peak between samples is missed
-           by at most (π/16)²/2 = 2 % (at f_max; less below it). */
-        p.oversample = 1;
-        while (x.pass.dt / (double)p.oversample > 1.0 / (16.0 * x.pass.f_max) &&
-               p.oversample < 64)
-            p.oversample *= 2;
-        if ((rc = g3_field_solve(&p, &x.res, e)))
+        fill_problem(&x, &p);
+        if ((rc = g3_field_solve(&p, &x.res, e))) {
+            if (x.have_resp)
+                rv_err_prefix(e, "%s: ", o->response);
             goto done;
+        }
     }
     t_out = rv_time_wall();
     if ((rc = write_table(out[OUT_TABLE].f, &x, e)))
@@ -428,9 +561,10 @@ static int run(rv_cli *cli, const opts *o, rv_err *e)
                 x.res.n_bands,
                 x.res.n_freq ? (double)x.res.n_k_total / (double)x.res.n_freq : 0.0,
                 x.res.n_freq ? (double)x.res.n_r_total / (double)x.res.n_freq : 0.0);
-        fprintf(stderr, "ground3d: wall %.3f s: reading %.3f, loads %.3f, Green's functions "
+        fprintf(stderr, "ground3d: wall %.3f s: reading %.3f, loads %.3f, Green's functions%s "
                 "%.3f, superposition %.3f, inverse transforms %.3f, output %.3f\n",
-                rv_time_wall() - t0, t_read, t_pass, x.res.t_green, x.res.t_sum,
+                rv_time_wall() - t0, t_read, t_pass, x.have_resp ? " (from the response: "
+                "load spectra only)" : "", x.res.t_green, x.res.t_sum,
                 x.res.t_back, rv_time_wall() - t_out);
     }
 done:
@@ -452,6 +586,8 @@ int main(int argc, char **argv)
                                 {"surface", 1, &o.surface, NULL},
                                 {"list-keys", 0, NULL, &o.list_keys},
                                 {"stats", 0, NULL, &o.stats},
+                                {"unit-response", 1, &o.unit_response, NULL},
+                                {"response", 1, &o.response, NULL},
                                 {NULL, 0, NULL, NULL}};
     memset(&o, 0, sizeof o);
     rv_err_clear(&e);
@@ -464,6 +600,8 @@ int main(int argc, char **argv)
         rc = rv_case_write_docs(rv_ground_schema(), stdout);
         if (rc != RV_OK)
             rc = rv_fail(&e, rc, "stdout: write error: %s", strerror(errno));
+    } else if (rc == RV_OK && o.unit_response && cli.n_positional >= 1) {
+        rc = make_response(&cli, &o, &e);
     } else if (rc == RV_OK && cli.n_positional != 1) {
         rc = rv_fail(&e, RV_EUSAGE, "expected one CASE file (see --help)");
     } else if (rc == RV_OK) {

@@ -7,7 +7,8 @@
  * by two independent solvers), ground2d's plane-strain finite elements
  * on the reference layers (a long line of point forces again), the steady field of a moving load (its
  * closed form on a half-space), and reciprocity, linearity and
- * convergence of the superposition.
+ * convergence of the superposition; the Green's functions kept in a unit
+ * response against those computed in the run.
  */
 #include <complex.h>
 #include <math.h>
@@ -17,6 +18,7 @@
 #include "check.h"
 #include "g2_model.h"
 #include "g3_field.h"
+#include "g3_response.h"
 #include "lamb2d.h"
 #include "lamb3d.h"
 
@@ -697,6 +699,115 @@ static void test_convention(void)
     free(fd);
 }
 
+
+/*
+ * The unit response: the Green's functions written to a file and read back
+ * give the run's own result exactly (same window: the same numbers); a
+ * response made for a wider window (a farther receiver, a longer passage)
+ * gives it to the accuracy of the tables (their grid and wavenumber
+ * sampling differ); a response that does not hold the run's
+ * window is refused.
+ */
+static void test_response(void)
+{
+    const g3_layer L[3] = {{0.5, 200, 380, 1800, 0.05}, {1.5, 115, 240, 1900, 0.05},
+                           {0.0, 142, 266, 1800, 0.05}};
+    const double dt = 1.0 / 256.0;
+    const size_t n = 256;
+    double *f = ricker(8.0, 0.2, 1e3, dt, n);
+    g3_source src[2] = {{0.75, 0.0, 0, 1.0, 0.0}, {-0.75, 0.6, 0, 1.0, 0.1}};
+    g3_point rec[2] = {{4.0, 0.0}, {12.0, 0.0}}, wide_rec[3] = {{2.0, 0.0}, {4.0, 0.0},
+                                                                 {30.0, 0.0}};
+    g3_problem p, wide;
+    g3_window w, ww;
+    g3_response resp, back;
+    g3_result r0, r1, r2, r3;
+    rv_err e;
+    FILE *tmp = tmpfile();
+    int rc_read, rc_far;
+    memset(&p, 0, sizeof p);
+    memset(&resp, 0, sizeof resp);
+    p.layers = L;
+    p.n_layers = 3;
+    p.src = src;
+    p.n_src = 2;
+    p.loads = f;
+    p.n_loads = 1;
+    p.n_t = n;
+    p.dt = dt;
+    p.duration = 1.0;
+    p.rec = rec;
+    p.n_rec = 2;
+    p.f_max = 40.0;
+    p.sigma = 2.0;
+    p.k_factor = 10.0;
+    p.points_per_wavelength = 12.0;
+    rv_err_clear(&e);
+    g3_field_solve(&p, &r0, &e);
+    /* the run's own window, through a file */
+    g3_field_window(&p, &w, &e);
+    g3_bank_compute(&p, &w, &resp.bank, &e);
+    resp.key = strdup("test");
+    g3_response_write(&resp, tmp, &e);
+    rewind(tmp);
+    rc_read = g3_response_read(tmp, "tmp", &back, &e);
+    fclose(tmp);
+    CHECK("ground3d: a unit response reads back", rc_read == RV_OK, "%s", e.msg);
+    p.bank = &back.bank;
+    g3_field_solve(&p, &r1, &e);
+    {
+        double worst = 0.0;
+        size_t i;
+        for (i = 0; i < r0.n_t * r0.n_rec && r1.n_t == r0.n_t; i++)
+            worst = fmax(worst, fabs(r1.vz[i] - r0.vz[i]) + fabs(r1.vx[i] - r0.vx[i]));
+        CHECK("ground3d: the run's own Green's functions from a file give its result "
+              "exactly", r1.n_t == r0.n_t && worst == 0.0, "difference %.3g", worst);
+    }
+    /* a wider window */
+    wide = p;
+    wide.rec = wide_rec;
+    wide.n_rec = 3;
+    wide.duration = 3.0;
+    wide.bank = NULL;
+    g3_field_window(&wide, &ww, &e);
+    g3_response_free(&resp);
+    g3_bank_compute(&wide, &ww, &resp.bank, &e);
+    p.bank = &resp.bank;
+    g3_field_solve(&p, &r2, &e);
+    {
+        size_t j, m = r0.n_t < r2.n_t ? r0.n_t : r2.n_t;
+        double worst = 0.0;
+        for (j = 0; j < 2; j++)
+            worst = fmax(worst, rel_l2(r2.vz + j * r2.n_t, r0.vz + j * r0.n_t, m));
+        /* Not closer than the tables' own accuracy where the run's farthest
+           receiver is at the edge of its distance range: the wavenumber
+           step π/(2 r_max) puts images of the field at 4 r_max, 0.4 % of
+           the 12 m receiver's here (a long-window, finer run agrees with the
+           wide tables to 0.2 % and with the run's own to 0.5 %). */
+        CHECK("ground3d: Green's functions of a wider window (a farther receiver, a longer "
+              "passage) give the run's result within 1 %", worst <= 1e-2,
+              "relative L2 %.3g", worst);
+        NOTE("unit response of a wider window: relative L2 %.2e", worst);
+    }
+    /* a window that does not hold the run's: the narrow one for the wide run */
+    g3_field_window(&p, &w, &e);
+    g3_response_free(&resp);
+    g3_bank_compute(&p, &w, &resp.bank, &e);
+    wide.bank = &resp.bank;
+    rv_err_clear(&e);
+    rc_far = g3_field_solve(&wide, &r3, &e);
+    CHECK("ground3d: a unit response that does not cover the run's distances and window "
+          "is refused", rc_far == RV_EINPUT && strstr(e.msg, "unit response"), "rc %d: %s",
+          rc_far, e.msg);
+    g3_result_free(&r0);
+    g3_result_free(&r1);
+    g3_result_free(&r2);
+    g3_result_free(&r3);
+    g3_response_free(&resp);
+    g3_response_free(&back);
+    free(f);
+}
+
 int main(void)
 {
     test_kernel();
@@ -708,5 +819,6 @@ int main(void)
     test_moving_load();
     test_reciprocity();
     test_convention();
+    test_response();
     return check_exit();
 }
