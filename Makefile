@@ -93,7 +93,9 @@ main: all
 	    -o results/reference/ppv.tsv --history results/reference/velocity.tsv \
 	    --surface results/reference/surface.tsv
 	$(BIN)/pipeline cases/seed-sweep.yaml -o results/seed-sweep -j 2
+	$(BIN)/pipeline cases/ground-stages.yaml -o results/ground-stages -j 2
 	@echo "tables: results/seed-sweep/runs.tsv, regression.tsv, regression.md; plots: results/seed-sweep/plots/"
+	@echo "both ground stages: results/ground-stages/runs.tsv; PPV against distance: results/ground-stages/plots/ppv_vs_distance.png"
 
 # Speed figures (never asserted by tests): see docs/performance.md.
 bench: all $(BUILD)/bench/bench_solvers

@@ -68,7 +68,7 @@ static int finish(const pl_sweep *s, pl_folder *f, const pl_run_status *st, rv_e
 {
     pl_results res;
     pl_batch b;
-    char title[256];
+    char title[512];
     size_t r, failed = 0;
     int rc = RV_OK, first_code = 0;
     memset(&res, 0, sizeof res);
@@ -101,6 +101,11 @@ static int finish(const pl_sweep *s, pl_folder *f, const pl_run_status *st, rv_e
        an earlier sweep's tables: they must not pass for this one's. */
     if (failed < s->n_runs)
         rc = pl_collect(s, f, st, &res, e);
+    /* The titles say which ground stage made the levels. */
+    if (rc == RV_OK && failed < s->n_runs && *pl_results_stages(&res)) {
+        size_t used = strlen(title);
+        snprintf(title + used, sizeof title - used, " - %s", pl_results_stages(&res));
+    }
     if (rc == RV_OK && failed < s->n_runs)
         rc = pl_write_outputs(s, &res, &b, st, title, e);
     if (rc == RV_OK)
@@ -185,7 +190,7 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
     } else if (rc == RV_OK && mode == 1) {
         rc = pl_prepare_all(&s, &f, NULL, e);
         if (rc == RV_OK)
-            pl_emit_jobs(&s, &f, bindir, stdout);
+            rc = pl_emit_jobs(&s, &f, bindir, stdout, e);
     } else if (rc == RV_OK) {
         pl_scan_runs(&s, &f, st);
         rc = finish(&s, &f, st, e);

@@ -1,10 +1,13 @@
 #include "pl_assess.h"
 
+#include "pl_stage.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "pl_stage.h"
 #include "rv_esc.h"
 #include "rv_fmt.h"
 #include "rv_units.h"
@@ -256,15 +259,30 @@ int pl_assess_write(const pl_sweep *s, const pl_results *res, pl_batch *b,
     fputc('\n', tsv);
     fputs("# Vibration assessment: ", md);
     rv_esc_markdown(md, title);
-    fprintf(md, "\n\nHuman response (BS 5228-2 Table B.1 or `assessment.levels`): the highest "
+    fputs("\n\nHuman response (BS 5228-2 Table B.1 or `assessment.levels`): the highest "
             "level PPV reaches at each receiver, and the distance from the track "
             "centreline beyond which PPV stays below each level (\"> edge\": still above "
             "it where the model ends). Buildings (DIN 4150-3 Table 1, short term, "
             "foundation): the lines whose guideline value the larger velocity component "
             "exceeds at the dominant frequency (1 commercial, 2 dwellings, 3 sensitive). "
             "Distances can be no larger than the model (ground.width: widen it to assess "
-            "farther), and plane strain overstates PPV at distance: see the README.\n\n"
-            "| run |");
+            "farther).", md);
+    {
+        /* What each stage's absolute levels mean, once per stage present. */
+        const pl_stage *seen[8];
+        size_t n_seen = 0, i, q;
+        for (i = 0; i < res->n_runs; i++) {
+            if (!res->stage || !res->stage[i])
+                continue;
+            for (q = 0; q < n_seen && seen[q] != res->stage[i]; q++)
+                ;
+            if (q == n_seen && n_seen < 8) {
+                seen[n_seen++] = res->stage[i];
+                fprintf(md, " %s", res->stage[i]->caveat);
+            }
+        }
+    }
+    fputs("\n\n| run |", md);
     for (a = 0; a < s->n_axes; a++) {
         fputc(' ', md);
         rv_esc_markdown(md, s->axes[a].path);

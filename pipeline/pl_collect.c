@@ -7,6 +7,7 @@
 
 #include "pl_assess.h"
 #include "pl_fit.h"
+#include "pl_stage.h"
 #include "pl_table.h"
 #include "rv_esc.h"
 #include "rv_fmt.h"
@@ -23,13 +24,28 @@ void pl_results_free(pl_results *r)
     free(r->ppv);
     free(r->ppv_comp);
     free(r->f_dom);
+    free(r->stage);
     memset(r, 0, sizeof *r);
+}
+
+const char *pl_results_stages(const pl_results *r)
+{
+    const pl_stage *one = NULL;
+    size_t i;
+    for (i = 0; i < r->n_runs; i++) {
+        if (!r->stage[i])
+            continue;
+        if (one && r->stage[i] != one)
+            return "ground2d (plane strain) and ground3d (layered, 3D)";
+        one = r->stage[i];
+    }
+    return one ? one->label : "";
 }
 
 /* Read a PPV table: distances, vector PPV, larger component (mm/s) and
    dominant frequency. */
 static int read_ppv(pl_folder *fo, size_t r, double **dist, double **ppv, double **comp,
-                    double **fd, size_t *n, rv_err *e)
+                    double **fd, size_t *n, const pl_stage **stage, rv_err *e)
 {
     FILE *f;
     char line[1024], path[4200];
@@ -42,6 +58,10 @@ static int read_ppv(pl_folder *fo, size_t r, double **dist, double **ppv, double
         return rc;
     while (fgets(line, sizeof line, f)) {
         double d, p, pz, px, fdom;
+        if (strncmp(line, "# method: ", 10) == 0) {
+            line[strcspn(line, "\n")] = '\0';
+            *stage = pl_stage_of_method(line + 10);
+        }
         if (line[0] == '#')
             continue;
         if (!header) {
@@ -96,7 +116,8 @@ int pl_collect(const pl_sweep *s, pl_folder *fo, const pl_run_status *st,
     res->n_runs = s->n_runs;
     res->peak_force = malloc(s->n_runs * sizeof *res->peak_force);
     res->peak_disp = malloc(s->n_runs * sizeof *res->peak_disp);
-    if (!res->peak_force || !res->peak_disp)
+    res->stage = calloc(s->n_runs + 1, sizeof *res->stage);
+    if (!res->peak_force || !res->peak_disp || !res->stage)
         return rv_fail(e, RV_EIO, "out of memory");
     for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
         char path[4200];
@@ -117,7 +138,7 @@ int pl_collect(const pl_sweep *s, pl_folder *fo, const pl_run_status *st,
         res->peak_force[r] = l.h.peak_force_N;
         res->peak_disp[r] = l.h.peak_sleeper_displacement_m;
         rv_load_free(&l);
-        if ((rc = read_ppv(fo, r, &dist, &ppv, &comp, &fd, &n, e)))
+        if ((rc = read_ppv(fo, r, &dist, &ppv, &comp, &fd, &n, &res->stage[r], e)))
             break;
         if (!res->rec) {
             res->n_rec = n;
@@ -667,10 +688,31 @@ static int plot_ppv_vs_distance(const pl_sweep *s, const pl_results *res, pl_bat
     pl_gp_title(f, title, line2);
     pl_gp_set(f, "xlabel", "distance from the track centreline [m]");
     pl_gp_set(f, "ylabel", "PPV [mm/s]");
-    fputs("set logscale y\nset grid\nunset key\n", f);
-    pl_plot_begin(f, base);
-    fprintf(f, "for [i=0:%zu] 'ppv_vs_distance.dat' index i with linespoints pt 7 ps 0.6\n}\n",
-            s->n_runs - 1);
+    fputs("set logscale y\nset logscale x\nset grid\n", f);
+    /* A legend while it stays readable: each run by its swept values. */
+    if (s->n_runs > 12) {
+        fputs("unset key\n", f);
+        pl_plot_begin(f, base);
+        fprintf(f, "for [i=0:%zu] 'ppv_vs_distance.dat' index i with linespoints pt 7 ps 0.6\n}\n",
+                s->n_runs - 1);
+    } else {
+        fputs("set key outside right\n", f);
+        pl_plot_begin(f, base);
+        for (r = 0; r < s->n_runs; r++) {
+            char name[1024], style[64];
+            size_t a, used = 0;
+            name[0] = '\0';
+            for (a = 0; a < s->n_axes && used < sizeof name; a++) {
+                const char *leaf = strrchr(s->axes[a].path, '.');
+                used += (size_t)snprintf(name + used, sizeof name - used, "%s%s %s",
+                                         a ? ", " : "", leaf ? leaf + 1 : s->axes[a].path,
+                                         s->axes[a].label[pl_sweep_index(s, r, a)]);
+            }
+            snprintf(style, sizeof style, "with linespoints pt 7 ps 0.8 lw 2 lc %zu", r + 1);
+            pl_gp_series(f, r == 0, "ppv_vs_distance.dat", r, style, name);
+        }
+        fputs("\n}\n", f);
+    }
     return pl_plot_finish(b, base, &d, &f, e);
 }
 

@@ -14,7 +14,13 @@ typedef struct pl_results {
     double *ppv;             /* n_runs × n_rec, mm/s (vector PPV) */
     double *ppv_comp;        /* the larger of the vertical and horizontal PPV */
     double *f_dom;           /* dominant frequency, Hz */
+    const struct pl_stage **stage;  /* the ground stage of each run's table
+                                       (NULL: the run failed) */
 } pl_results;
+
+/* What made the results: the one stage's label, or both programs' names
+   when a sweep ran both (for titles). */
+const char *pl_results_stages(const pl_results *r);
 
 /*
  * Pieces of gnuplot scripts.  Every text (titles, labels, legends, file

@@ -14,6 +14,7 @@
 #include "g2_response.h"
 #include "pl_ground.h"
 #include "pl_proc.h"
+#include "pl_stage.h"
 #include "rv_esc.h"
 #include "rv_out.h"
 
@@ -47,8 +48,8 @@ int pl_bindir(char *buf, size_t size, rv_err *e)
 }
 
 /* What the stages write in a run folder; log.txt last. */
-static const char *const run_outputs[] = {"load.tsv", "ppv.tsv", "surface.tsv",
-                                          "velocity.tsv", "log.txt"};
+static const char *const run_outputs[] = {"load.tsv", "forces.tsv", "ppv.tsv",
+                                          "surface.tsv", "velocity.tsv", "log.txt"};
 #define N_RUN_OUTPUTS (sizeof run_outputs / sizeof run_outputs[0])
 /* Those a complete run has (all but the log). */
 #define N_RUN_RESULTS (N_RUN_OUTPUTS - 1)
@@ -75,13 +76,21 @@ static int is_regular(int dfd, const char *name)
     return fstatat(dfd, name, &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode);
 }
 
-/* The first output of a run's stages missing from run r, or NULL: a run is
-   complete when every one is there, as a regular file. */
-static const char *missing_output(pl_folder *f, size_t r)
+/* Whether a run on ground stage g has output name: the forces record only
+   for the stage that reads it (the load record every run has: the tables
+   take the peak force from it). */
+static int stage_writes(const pl_stage *g, const char *name)
+{
+    return strcmp(name, "forces.tsv") != 0 || strcmp(g->record, name) == 0;
+}
+
+/* The first output of a run's stages missing from run r (on stage g), or
+   NULL: a run is complete when every one is there, as a regular file. */
+static const char *missing_output(pl_folder *f, size_t r, const pl_stage *g)
 {
     size_t i;
     for (i = 0; i < N_RUN_RESULTS; i++)
-        if (!pl_folder_run_has(f, r, run_outputs[i]))
+        if (stage_writes(g, run_outputs[i]) && !pl_folder_run_has(f, r, run_outputs[i]))
             return run_outputs[i];
     return NULL;
 }
@@ -187,7 +196,8 @@ static void last_line(FILE *f, char *buf, size_t size)
     buf[0] = '\0';
     while (fgets(line, sizeof line, f))
         if (strncmp(line, "track2d: warning", 16) != 0 &&
-            strncmp(line, "ground2d: warning", 17) != 0)
+            strncmp(line, "ground2d: warning", 17) != 0 &&
+            strncmp(line, "ground3d: warning", 17) != 0)
         {
             size_t n = strlen(line);
             if (n >= size)
@@ -229,10 +239,12 @@ int pl_prepare_all(const pl_sweep *s, pl_folder *f, int *reuse, rv_err *e)
     size_t r;
     int rc = write_spec(s, f, e);
     for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
+        const pl_stage *g = NULL;
         int unchanged = 0;
-        rc = prepare(s, f, r, &unchanged, e);
-        if (reuse)
-            reuse[r] = unchanged && !missing_output(f, r);
+        if ((rc = pl_stage_of_run(s, r, &g, e)) == RV_OK)
+            rc = prepare(s, f, r, &unchanged, e);
+        if (reuse && rc == RV_OK)
+            reuse[r] = unchanged && !missing_output(f, r, g);
     }
     return rc;
 }
@@ -263,22 +275,36 @@ static void emit_stage(FILE *out, const char *bindir, const char *prog, const ch
     rv_esc_shell(out, p);
 }
 
-void pl_emit_jobs(const pl_sweep *s, const pl_folder *f, const char *bindir, FILE *out)
+int pl_emit_jobs(const pl_sweep *s, const pl_folder *f, const char *bindir, FILE *out,
+                 rv_err *e)
 {
-    static const char *const track[] = {"-o", "load.tsv", NULL};
-    static const char *const ground[] = {"--load", "load.tsv", "--history", "velocity.tsv",
-                                         "--surface", "surface.tsv", "-o", "ppv.tsv", NULL};
     char lock[4200];
     size_t r;
     snprintf(lock, sizeof lock, "%s/.railvib-lock", f->abs);
     for (r = 0; r < s->n_runs; r++) {
+        const pl_stage *g;
         char rd[4200];
-        snprintf(rd, sizeof rd, "%s/runs/%04zu", f->abs, r + 1);
-        emit_stage(out, bindir, "track2d", rd, lock, track);
-        fputs(" && ", out);
-        emit_stage(out, bindir, "ground2d", rd, lock, ground);
-        fputc('\n', out);
+        int rc = pl_stage_of_run(s, r, &g, e);
+        if (rc)
+            return rc;
+        {
+            const char *track[5] = {"-o", "load.tsv", NULL, NULL, NULL};
+            const char *const ground[] = {"--load", g->record, "--history", "velocity.tsv",
+                                          "--surface", "surface.tsv", "-o", "ppv.tsv", NULL};
+            /* Every run has the load record (-o); a stage that reads
+               another has it written too. */
+            if (strcmp(g->track_option, "-o") != 0) {
+                track[2] = g->track_option;
+                track[3] = g->record;
+            }
+            snprintf(rd, sizeof rd, "%s/runs/%04zu", f->abs, r + 1);
+            emit_stage(out, bindir, "track2d", rd, lock, track);
+            fputs(" && ", out);
+            emit_stage(out, bindir, g->program, rd, lock, ground);
+            fputc('\n', out);
+        }
     }
+    return RV_OK;
 }
 
 void pl_scan_runs(const pl_sweep *s, pl_folder *f, pl_run_status *st)
@@ -286,7 +312,10 @@ void pl_scan_runs(const pl_sweep *s, pl_folder *f, pl_run_status *st)
     size_t r;
     memset(st, 0, s->n_runs * sizeof *st);
     for (r = 0; r < s->n_runs; r++) {
-        const char *missing = missing_output(f, r);
+        const pl_stage *g = NULL;
+        rv_err ignored;
+        const char *missing = pl_stage_of_run(s, r, &g, &ignored) ? "case.yaml"
+                                                                  : missing_output(f, r, g);
         if (!missing) {
             st[r].state = PL_RUN_REUSED;
         } else {
@@ -472,11 +501,17 @@ static int header_value(pl_folder *f, size_t r, const char *table, const char *n
 
 /* Whether run r holds a complete ground stage made as asked: by time
    stepping (hash NULL), or by convolution on the ground of hash. */
-static int ground_current(pl_folder *f, size_t r, const unsigned long long *hash)
+static int ground_current(pl_folder *f, size_t r, const pl_stage *g,
+                          const unsigned long long *hash)
 {
     char method[256], fp[64];
-    if (missing_output(f, r) || !header_value(f, r, "ppv.tsv", "method", method, sizeof method))
+    if (missing_output(f, r, g) ||
+        !header_value(f, r, "ppv.tsv", "method", method, sizeof method) ||
+        pl_stage_of_method(method) != g)
         return 0;
+    if (g->method)
+        return header_value(f, r, "ppv.tsv", "green_functions", fp, sizeof fp) &&
+               strcmp(fp, "computed") == 0;
     if (!hash)
         return strcmp(method, "time stepping") == 0;
     return header_value(f, r, "ppv.tsv", "ground", fp, sizeof fp) &&
@@ -515,21 +550,27 @@ static void stage_job(pl_job *j, const char *bindir, const char *prog, size_t r)
     job_word(j, "case.yaml");
 }
 
-static void track_job(pl_job *j, const char *bindir, size_t r)
+static void track_job(pl_job *j, const char *bindir, size_t r, const pl_stage *g)
 {
     stage_job(j, bindir, "track2d", r);
     job_word(j, "-o");
     job_word(j, "load.tsv");
+    if (strcmp(g->track_option, "-o") != 0) {
+        job_word(j, "%s", g->track_option);
+        job_word(j, "%s", g->record);
+    }
     job_word(j, "--no-follow");
     job_word(j, "--no-progress");
 }
 
-/* A ground2d run: by time stepping (response NULL) or convolution. */
-static void ground_job(pl_job *j, const char *bindir, size_t r, const char *response)
+/* A ground stage's run: ground2d by time stepping (response NULL) or
+   convolution; ground3d. */
+static void ground_job(pl_job *j, const char *bindir, size_t r, const pl_stage *g,
+                       const char *response)
 {
-    stage_job(j, bindir, "ground2d", r);
+    stage_job(j, bindir, g->program, r);
     job_word(j, "--load");
-    job_word(j, "load.tsv");
+    job_word(j, "%s", g->record);
     if (response) {
         job_word(j, "--response");
         job_word(j, "../../responses/%s", response);
@@ -618,44 +659,56 @@ static int run_grounds(const pl_sweep *s, pl_folder *f, const char *bindir, int 
 {
     int *has_load = calloc(s->n_runs + 1, sizeof *has_load);
     int *need = calloc(s->n_runs + 1, sizeof *need);
+    const pl_stage **stage = calloc(s->n_runs + 1, sizeof *stage);
     char (*why)[512] = calloc(s->n_runs + 1, sizeof *why);
     pl_job *js = calloc(s->n_runs + 1, sizeof *js);
     pl_grounds gr;
     size_t r, n = 0;
     int rc = RV_OK;
     memset(&gr, 0, sizeof gr);
-    if (!has_load || !need || !why || !js) {
+    if (!has_load || !need || !why || !js || !stage) {
         rc = rv_fail(e, RV_EIO, "out of memory");
         goto done;
     }
-    for (r = 0; r < s->n_runs; r++)
-        has_load[r] = st[r].state != PL_RUN_FAILED;
+    /* Only the stages that reuse a unit response are grouped by ground. */
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++)
+        if ((rc = pl_stage_of_run(s, r, &stage[r], e)) == RV_OK)
+            has_load[r] = st[r].state != PL_RUN_FAILED && stage[r]->reuses;
+    if (rc)
+        goto done;
     if (reuse) {
         if ((rc = pl_grounds_find(s, f, has_load, why, &gr, e)))
             goto done;
     }
     for (r = 0; r < s->n_runs; r++) {
-        if (!has_load[r])
+        if (st[r].state == PL_RUN_FAILED)
             continue;
+        if (!stage[r]->reuses) {
+            need[r] = tracked[r] || !ground_current(f, r, stage[r], NULL);
+            continue;
+        }
         if (reuse && gr.of_run[r] == (size_t)-1) {
             st[r].state = PL_RUN_FAILED;
             st[r].exit_code = RV_EINPUT;
             snprintf(st[r].message, sizeof st[r].message, "%s", why[r]);
             continue;
         }
-        need[r] = tracked[r] || !ground_current(f, r, reuse ? &gr.g[gr.of_run[r]].hash : NULL);
+        need[r] = tracked[r] ||
+                  !ground_current(f, r, stage[r], reuse ? &gr.g[gr.of_run[r]].hash : NULL);
     }
     if (reuse && (rc = run_responses(f, bindir, jobs, progress, &gr, need, st, e)))
         goto done;
     for (r = 0; r < s->n_runs; r++) {
         char resp[64];
+        int convolve = reuse && stage[r]->reuses;
         if (!need[r] || st[r].state == PL_RUN_FAILED)
             continue;
-        if (reuse)
+        if (convolve)
             response_name(gr.of_run[r], resp, sizeof resp);
-        ground_job(&js[n++], bindir, r, reuse ? resp : NULL);
+        ground_job(&js[n++], bindir, r, stage[r], convolve ? resp : NULL);
     }
-    rc = run_jobs(f, js, n, jobs, progress, reuse ? "ground2d (convolution)" : "ground2d", e);
+    rc = run_jobs(f, js, n, jobs, progress, reuse ? "ground stages (ground2d by convolution)"
+                                                  : "ground stages", e);
     note_failures(f, js, n, st);
     for (r = 0; r < s->n_runs; r++)
         if (st[r].state != PL_RUN_FAILED && !need[r] && !tracked[r])
@@ -664,6 +717,7 @@ done:
     if (js)
         jobs_free(js, s->n_runs + 1);
     pl_grounds_free(&gr);
+    free(stage);
     free(has_load);
     free(need);
     free(why);
@@ -687,13 +741,15 @@ int pl_exec_runs(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
         goto done;
     /* The track stage of every run whose case changed or lacks its load. */
     for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
+        const pl_stage *g;
         int unchanged = 0;
-        if ((rc = prepare(s, f, r, &unchanged, e)))
+        if ((rc = pl_stage_of_run(s, r, &g, e)) || (rc = prepare(s, f, r, &unchanged, e)))
             break;
-        if (unchanged && pl_folder_run_has(f, r, "load.tsv"))
+        if (unchanged && pl_folder_run_has(f, r, "load.tsv") &&
+            pl_folder_run_has(f, r, g->record))
             continue;
         tracked[r] = 1;
-        track_job(&js[n++], bindir, r);
+        track_job(&js[n++], bindir, r, g);
     }
     if (rc == RV_OK)
         rc = run_jobs(f, js, n, jobs, progress, "track2d", e);

@@ -1,7 +1,8 @@
 /*
  * pl_exec — runs a sweep's stages: for each run a folder DIR/runs/NNNN with
- * its resolved case.yaml, then `track2d case.yaml -o load.tsv` and
- * `ground2d case.yaml --load load.tsv [--response R] -o ppv.tsv --history
+ * its resolved case.yaml, then `track2d case.yaml -o load.tsv` (and
+ * `--forces forces.tsv` for ground3d) and the run's ground stage
+ * (pl_stage.h), e.g. `ground2d case.yaml --load load.tsv [--response R] -o ppv.tsv --history
  * velocity.tsv --surface surface.tsv`, up to `jobs` programs at a time.
  * Programs are spawned with argument vectors (no shell) inside their run's
  * folder, with plain names and --no-follow (pl_proc.h): no folder name
@@ -37,7 +38,8 @@ int pl_prepare_all(const pl_sweep *s, pl_folder *f, int *reuse, rv_err *e);
 /* One shell command per run (for GNU Parallel or a Slurm array): absolute
    paths, each a single-quoted word (the folder's name has no control
    character, so a command is one line). */
-void pl_emit_jobs(const pl_sweep *s, const pl_folder *f, const char *bindir, FILE *out);
+int pl_emit_jobs(const pl_sweep *s, const pl_folder *f, const char *bindir, FILE *out,
+                 rv_err *e);
 
 /* States of the runs of a folder from their files (for merge). */
 void pl_scan_runs(const pl_sweep *s, pl_folder *f, pl_run_status *st);

@@ -262,6 +262,55 @@ if $PL "$tmp/reuse.yaml" -o "$tmp/reuse" -j 2 2>"$tmp/err" &&
 else
     fail "pipeline reuse check runs" "$(cat "$tmp/err")"
 fi
+
+# --- both ground stages in one sweep (ground.model as a swept path)
+cat >"$tmp/stages.yaml" <<YAML
+base: $(pwd)/cases/reference.yaml
+name: stages
+sweep:
+  ground.model: [plane_strain, layered_3d]
+solver: {approach: 2 m, run_out: 1 m}
+ground:
+  receivers: [3 m, 6 m]
+  width: 15 m
+  depth: 15 m
+  mesh: {max_frequency: 15 Hz}
+  spectrum: {max_frequency: 30 Hz}
+YAML
+if $PL "$tmp/stages.yaml" -o "$tmp/stages" -j 2 2>"$tmp/err"; then
+    r2="$tmp/stages/runs/0001" r3="$tmp/stages/runs/0002"
+    [ "$(cut -f1 "$tmp/stages/runs.tsv" | tr '\n' ' ')" = "ground.model plane_strain layered_3d " ] &&
+        grep -q '^# method: layered half-space (3D)' "$r3/ppv.tsv" &&
+        grep -q '^# method: time stepping\|^# method: convolution' "$r2/ppv.tsv" &&
+        [ -f "$r3/forces.tsv" ] && [ ! -e "$r2/forces.tsv" ] &&
+        pass "pipeline: ground.model swept runs ground2d and ground3d (with track2d's forces record) side by side" ||
+        fail "both stages" "$(cat "$tmp/stages/runs.tsv"; ls "$r2" "$r3")"
+    # The sweep's ground3d run is the program's own run on that case and
+    # record, with the same outputs (the surface profile widens the tables'
+    # distance range, which moves PPV by 1e-4).
+    "$BIN/ground3d" "$r3/case.yaml" --load "$r3/forces.tsv" -o "$tmp/direct3d.tsv" \
+        --surface "$tmp/direct3d.s" --history "$tmp/direct3d.h" -q 2>/dev/null &&
+        cmp -s "$tmp/direct3d.tsv" "$r3/ppv.tsv" &&
+        pass "pipeline: its ground3d run equals ground3d run by hand, byte for byte" ||
+        fail "ground3d in the sweep" "$(diff "$tmp/direct3d.tsv" "$r3/ppv.tsv" | head -5)"
+    # Plane strain overstates the 3D level at 3 m (the reason ground3d exists):
+    # on the reference layers by an order of magnitude; a factor 4 is asserted.
+    awk -F'\t' 'NR == 2 { p = $5 } NR == 3 { q = $5 } END { exit !(q > 0 && p > 4 * q) }' \
+        "$tmp/stages/runs.tsv" &&
+        pass "pipeline: plane strain gives more than 4 times the 3D PPV at 3 m" ||
+        fail "2D over 3D" "$(cat "$tmp/stages/runs.tsv")"
+    grep -q 'Plane strain (the method of Zakeri et al.) models an infinitely long line load' "$tmp/stages/assessment.md" &&
+        grep -q 'The layered half-space (ground3d)' "$tmp/stages/assessment.md" &&
+        grep -q 'ground2d (plane strain) and ground3d' "$tmp/stages/plots/ppv_vs_distance.gp" &&
+        pass "pipeline: the assessment and the plots say which ground stage made them" ||
+        fail "stage named" "$(head -3 "$tmp/stages/assessment.md")"
+    $PL --emit-jobs "$tmp/stages.yaml" -o "$tmp/stages" 2>"$tmp/err" >"$tmp/jobs.txt" &&
+        sed -n 2p "$tmp/jobs.txt" | grep -q "track2d'.*--forces '[^']*/forces.tsv'.*&& '[^']*/ground3d' '[^']*/case.yaml' --load '[^']*/forces.tsv'" &&
+        pass "pipeline --emit-jobs: a 3D run's job writes the forces record and runs ground3d on it" ||
+        fail "emit-jobs 3D" "$(cat "$tmp/jobs.txt" "$tmp/err")"
+else
+    fail "pipeline both stages runs" "$(cat "$tmp/err")"
+fi
 printf 'base: %s/cases/reference.yaml\nsweep: {track.support.k: [50 MN/m]}\nassessment: 5\n' "$(pwd)" >"$tmp/badass.yaml"
 expect "assessment: anything but a mapping is refused, with its place" 3 "badass.yaml:3:13: assessment: expected a mapping" \
     $PL "$tmp/badass.yaml" -o "$tmp/badass"

@@ -1,0 +1,64 @@
+#include "pl_stage.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "rv_ground.h"
+
+static const pl_stage stages[] = {
+    {RV_GROUND_PLANE_STRAIN, "ground2d", "load.tsv", "-o", NULL,
+     "ground2d (plane strain, the method of Zakeri et al.)",
+     "Plane strain (the method of Zakeri et al.) models an infinitely long line load: "
+     "its waves do not spread, so its PPV overstates the field's at distance by up to "
+     "an order of magnitude; read its levels relative to each other (see the README).",
+     1},
+    {RV_GROUND_LAYERED_3D, "ground3d", "forces.tsv", "--forces",
+     "layered half-space (3D)",
+     "ground3d (layered half-space, the whole passage in 3D)",
+     "The layered half-space (ground3d) takes every sleeper's force of the whole "
+     "passage: its PPV falls with distance as beside real lines.",
+     0},
+};
+#define N_STAGES (sizeof stages / sizeof stages[0])
+
+const pl_stage *pl_stage_of_model(int model)
+{
+    size_t i;
+    for (i = 0; i < N_STAGES; i++)
+        if (stages[i].model == model)
+            return &stages[i];
+    return NULL;
+}
+
+const pl_stage *pl_stage_of_method(const char *method)
+{
+    size_t i;
+    /* ground2d's tables name their algorithm (time stepping, convolution):
+       the stage without a method prefix is the one no other claims. */
+    for (i = 0; i < N_STAGES; i++)
+        if (stages[i].method && strncmp(method, stages[i].method, strlen(stages[i].method)) == 0)
+            return &stages[i];
+    for (i = 0; i < N_STAGES; i++)
+        if (!stages[i].method)
+            return &stages[i];
+    return NULL;
+}
+
+int pl_stage_of_run(const pl_sweep *s, size_t r, const pl_stage **stage, rv_err *e)
+{
+    char *text = NULL;
+    rv_tree *t = NULL;
+    rv_ground g;
+    int rc;
+    memset(&g, 0, sizeof g);
+    *stage = NULL;
+    if ((rc = pl_sweep_case(s, r, &text, e)) == RV_OK &&
+        (rc = rv_tree_load_string(text, "case.yaml", &t, e)) == RV_OK &&
+        (rc = rv_ground_load(t, &g, e)) == RV_OK &&
+        !(*stage = pl_stage_of_model(g.model)))
+        rc = rv_fail(e, RV_EINPUT, "run %zu: ground.model %d has no stage", r + 1, g.model);
+    rv_ground_free(&g);
+    rv_tree_free(&t);
+    free(text);
+    return rc;
+}

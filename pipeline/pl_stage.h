@@ -1,0 +1,34 @@
+/*
+ * pl_stage — the ground stages a sweep can run, in one table: which
+ * program, which track2d record it reads (and the option that makes it),
+ * what its PPV table's `# method:` line says, how tables and plots name
+ * it, and what its absolute levels mean.  A run's stage is its case's
+ * ground.model; a sweep over ground.model runs both, side by side.  The
+ * pipeline knows the stages only through this table.
+ */
+#ifndef PL_STAGE_H
+#define PL_STAGE_H
+
+#include "pl_sweep.h"
+
+typedef struct pl_stage {
+    int model;                 /* RV_GROUND_PLANE_STRAIN or RV_GROUND_LAYERED_3D */
+    const char *program;       /* in the program folder */
+    const char *record;        /* the record it reads from the run's folder */
+    const char *track_option;  /* track2d's option that writes it */
+    const char *method;        /* how its PPV table's "# method:" starts */
+    const char *label;         /* for titles and tables */
+    const char *caveat;        /* what its absolute levels are, for reports */
+    int reuses;                /* one unit response per ground (pl_ground.h) */
+} pl_stage;
+
+/* The stage of a ground.model value (NULL if none). */
+const pl_stage *pl_stage_of_model(int model);
+
+/* The stage whose PPV table has method line `method` (NULL if none). */
+const pl_stage *pl_stage_of_method(const char *method);
+
+/* The stage of run r (its case's ground.model). */
+int pl_stage_of_run(const pl_sweep *s, size_t r, const pl_stage **stage, rv_err *e);
+
+#endif
