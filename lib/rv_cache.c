@@ -79,8 +79,8 @@ int rv_cache_data(FILE *f, const char *name, const char *made_by, size_t n_doubl
         if (at >= 0 && n_doubles <= ((size_t)-1) / sizeof(double) &&
             (unsigned long long)st.st_size - (unsigned long long)at !=
                 (unsigned long long)n_doubles * sizeof(double))
-            return rv_fail(e, RV_EINPUT, "%s: its header promises %zu numbers, but the "
-                           "file holds %.0f: truncated or damaged; make it again (%s)",
+            return rv_fail(e, RV_EINPUT, "%s: truncated or damaged: its header promises %zu "
+                           "numbers, but the file holds %.0f; make it again (%s)",
                            name, n_doubles,
                            ((double)st.st_size - (double)at) / (double)sizeof(double),
                            made_by);

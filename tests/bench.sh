@@ -5,6 +5,8 @@
 #     time of REPS runs, DOFs, steps, DOF·steps/s (--stats), peak memory
 #     (GNU time, median);
 #   - ground2d's unit response and one run by convolution;
+#   - ground3d's reference passage, its unit response, a run reusing it,
+#     and its cost against receivers, sleepers and f_max;
 #   - the direct solvers on both stages' matrices, the cost of a step
 #     against one back-substitution, and scaling with the DOFs
 #     (bench_solvers, CPU time);
@@ -54,6 +56,24 @@ echo "ground2d reference unit response: $(timed g2u 3 "$BIN/ground2d" $ref --uni
 echo "ground2d reference run by convolution: $(timed g2c "$REPS" "$BIN/ground2d" $ref --load "$tmp/load.tsv" --response "$tmp/soil.rvr" --surface "$tmp/s.tsv" -o "$tmp/pc.tsv")"
 echo "ground2d reference run, explicit scheme: $(timed g2e 1 "$BIN/ground2d" $ref --set ground.scheme=explicit --load "$tmp/load.tsv" --stats -o "$tmp/pe.tsv")"
 echo "  $(sed 's/^ground2d: //' "$tmp/g2e.err1")"
+echo
+# ground3d: the reference passage at 5 receivers to 50 m, 0-80 Hz, one core;
+# then how the cost grows with receivers, sleepers (ground.passage.extension)
+# and f_max.
+"$BIN/track2d" $ref --forces "$tmp/ref.forces" -o "$tmp/load3.tsv" -q
+R5='ground.receivers=[3 m, 6 m, 10 m, 20 m, 50 m]' F80='ground.spectrum.max_frequency=80 Hz'
+echo "ground3d reference passage (5 receivers to 50 m, 0-80 Hz): $(timed g3 "$REPS" "$BIN/ground3d" $ref --load "$tmp/ref.forces" --set "$R5" --set "$F80" --stats -o "$tmp/p3.tsv")"
+echo "  $(sed 's/^ground3d: //' "$tmp/g3.err$REPS" | tr '\n' ' ')"
+echo "ground3d unit response of that run: $(timed g3u 1 "$BIN/ground3d" $ref --set "$R5" --set "$F80" --unit-response "$tmp/g.g3r" "$tmp/ref.forces")"
+echo "ground3d run with its Green's functions reused: $(timed g3r "$REPS" "$BIN/ground3d" $ref --load "$tmp/ref.forces" --set "$R5" --set "$F80" --response "$tmp/g.g3r" --stats -o "$tmp/p3r.tsv")"
+echo "  $(sed 's/^ground3d: //' "$tmp/g3r.err$REPS" | tail -1)"
+for v in "ground.receivers=[3 m, 6 m, 10 m, 15 m, 20 m, 30 m, 40 m, 50 m, 60 m, 80 m]|10 receivers" \
+         "ground.passage.extension=400 m|passage extension 400 m" \
+         "ground.spectrum.max_frequency=40 Hz|f_max 40 Hz" "ground.spectrum.max_frequency=160 Hz|f_max 160 Hz"; do
+    set_=${v%%|*} label=${v#*|}
+    echo "ground3d, $label: $(timed g3s 1 "$BIN/ground3d" $ref --load "$tmp/ref.forces" --set "$R5" --set "$F80" --set "$set_" --stats -o "$tmp/p3s.tsv")"
+    echo "  $(sed 's/^ground3d: //' "$tmp/g3s.err1" | tr '\n' ' ')"
+done
 echo
 "$BUILD/bench/bench_solvers" $ref "$tmp/load.tsv"
 echo

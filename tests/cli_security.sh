@@ -71,7 +71,7 @@ mkdir "$tmp/md"
 tiny '"x | <img src=x onerror=alert(1)> *bold* [l](http://e) `c`"' >"$tmp/md/s.yaml"
 if $PL "$tmp/md/s.yaml" -o "$tmp/md/out" >/dev/null 2>"$tmp/err"; then
     ! grep -q '[^\\]<img' "$tmp/md/out/regression.md" "$tmp/md/out/assessment.md" &&
-        [ "$(head -1 "$tmp/md/out/regression.md")" = '# PPV regressions: x \| \<img src=x onerror=alert(1)\> \*bold\* \[l\](http://e) \`c\`' ] &&
+        [ "$(head -1 "$tmp/md/out/regression.md")" = '# PPV regressions: x \| \<img src=x onerror=alert(1)\> \*bold\* \[l\](http://e) \`c\` - ground2d (plane strain, the method of Zakeri et al.)' ] &&
         pass "Markdown: HTML, emphasis, links, code and | in a case name are escaped" ||
         fail "Markdown escapes" "$(head -1 "$tmp/md/out/regression.md")"
 else
