@@ -17,16 +17,21 @@ void g3_result_free(g3_result *r)
     memset(r, 0, sizeof *r);
 }
 
-/* Six-point Lagrange interpolation of h on the grid r0 + j·dr (n ≥ 6
-   points) at r; the stencil is moved inside the grid at its ends.  Error
-   ~ (2π/points per wavelength)⁶/720: 3e-5 at 12 points. */
-static double complex interp(const double complex *h, size_t n, double r0, double dr,
-                             double r)
+/* Six-point Lagrange interpolation on a grid r0 + j·dr (n ≥ 6 points): the
+   stencil's first point and weights at r, moved inside the grid at its
+   ends.  Error ~ (2π/points per wavelength)⁶/720: 3e-5 at 12 points.  The
+   weights depend only on the grid and r, so a band of frequencies (one
+   grid) computes them once per source–receiver pair. */
+typedef struct stencil {
+    size_t j;
+    double w[6];
+} stencil;
+
+static void stencil_at(size_t n, double r0, double dr, double r, stencil *st)
 {
-    double u = (r - r0) / dr, t, w[6];
+    double u = (r - r0) / dr, t;
     long j = (long)floor(u) - 2;
     int a, b;
-    double complex sum = 0.0;
     if (j < 0)
         j = 0;
     if (j > (long)n - 6)
@@ -39,11 +44,16 @@ static double complex interp(const double complex *h, size_t n, double r0, doubl
                 num *= t - (double)b;
                 den *= (double)(a - b);
             }
-        w[a] = num / den;
+        st->w[a] = num / den;
     }
-    for (a = 0; a < 6; a++)
-        sum += w[a] * h[j + a];
-    return sum;
+    st->j = (size_t)j;
+}
+
+static double complex interp(const double complex *h, const stencil *st)
+{
+    const double complex *p = h + st->j;
+    return st->w[0] * p[0] + st->w[1] * p[1] + st->w[2] * p[2] + st->w[3] * p[3] +
+           st->w[4] * p[4] + st->w[5] * p[5];
 }
 
 /* The physical decay per metre of the slowest-decaying shear wave at real
@@ -423,6 +433,9 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
     double T, wI, r0, *re = NULL, *im = NULL, t_start = rv_time_wall();
     double complex *F = NULL, *V = NULL, *Fs = NULL, *step = NULL, *phase = NULL;
     placed *pl = NULL;
+    stencil *sten = NULL;
+    double grid_dr = 0.0;
+    size_t grid_n = 0;
     g3_bank own_bank;
     const g3_bank *bk = p->bank;
     g3_window w;
@@ -470,12 +483,13 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
     re = malloc(Ns * os * sizeof *re);
     im = malloc(Ns * os * sizeof *im);
     F = malloc(p->n_loads * (n_f + 1) * sizeof *F);
+    sten = malloc(p->n_rec * p->n_src * sizeof *sten);
     V = calloc(n_blocks * 3 * p->n_rec * Ns, sizeof *V);
     res->vz = calloc(p->n_rec * Nout * os, sizeof *res->vz);
     res->vx = calloc(p->n_rec * Nout * os, sizeof *res->vx);
     res->vy = calloc(p->n_rec * Nout * os, sizeof *res->vy);
-    if (!pl || !Fs || !step || !phase || !re || !im || !F || !V || !res->vz || !res->vx ||
-        !res->vy) {
+    if (!pl || !Fs || !step || !phase || !re || !im || !F || !sten || !V || !res->vz ||
+        !res->vx || !res->vy) {
         rc = rv_fail(e, RV_EIO, "out of memory");
         goto done;
     }
@@ -544,15 +558,24 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
             const g3_source *src = &p->src[pl[k].src];
             Fs[k] = vfac * src->weight * F[src->load * (n_f + 1) + f] * phase[k];
         }
+        /* A new grid (a new band): the pairs' stencils on it. */
+        if (dr != grid_dr || n_r != grid_n) {
+            size_t q;
+            for (q = 0; q < p->n_rec * p->n_src; q++)
+                stencil_at(n_r, r0, dr, L.dist[q], &sten[q]);
+            grid_dr = dr;
+            grid_n = n_r;
+        }
         for (j = 0; j < p->n_rec; j++) {
             for (k = 0; k < n_pl; k++) {
                 const g3_source *src = &p->src[pl[k].src];
-                double r = L.dist[j * p->n_src + pl[k].src];
+                size_t q = j * p->n_src + pl[k].src;
+                double r = L.dist[q];
                 double complex gz, gr, *Vb;
                 if (r > r_hi)
                     continue;
-                gz = interp(hz, n_r, r0, dr, r) / r;
-                gr = interp(hr, n_r, r0, dr, r) / r;
+                gz = interp(hz, &sten[q]) / r;
+                gr = interp(hr, &sten[q]) / r;
                 Vb = V + pl[k].block * 3 * p->n_rec * Ns;
                 Vb[(0 * p->n_rec + j) * Ns + f] += Fs[k] * gz;
                 Vb[(1 * p->n_rec + j) * Ns + f] += Fs[k] * gr * (p->rec[j].x - src->x) / r;
@@ -604,5 +627,6 @@ done:
     free(step);
     free(phase);
     free(pl);
+    free(sten);
     return rc;
 }

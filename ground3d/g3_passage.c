@@ -60,57 +60,80 @@ static double ground_step(const rv_ground *g, double dt_rec, double f_max, size_
 }
 
 /*
- * Band-limited decimation: x (n samples at dt) to every factor-th sample,
- * with every component above f_max removed first (spectrally, on a
- * zero-padded copy, so the start and the end do not mix).  out: n_out
- * samples.
+ * Band-limited decimation: histories of n samples at dt to every
+ * factor-th sample, with every component above f_max removed first
+ * (spectrally, on a zero-padded copy, so the start and the end do not
+ * mix); n_out samples out.  Two real histories go through one complex FFT
+ * as x1 + i·x2: the band limit keeps a real history real, so the inverse
+ * of the limited spectrum is y1 + i·y2.  The buffers are made once for all
+ * the histories of a passage.
  */
-static int decimate(const double *x, size_t n, double dt, size_t factor, double f_max,
-                    double *out, size_t n_out, rv_err *e)
+typedef struct decimator {
+    size_t n, M1, M2, keep, n_out;
+    double *re, *im, *r2, *i2;
+} decimator;
+
+static void decimator_free(decimator *d)
 {
-    size_t M1 = rv_fft_size(2 * n + 2 * factor), M2, i, keep;
-    double *re, *im;
-    while (M1 / factor < n_out)
-        M1 *= 2;
-    M2 = M1 / factor;
-    re = calloc(M1, sizeof *re);
-    im = calloc(M1, sizeof *im);
-    if (!re || !im) {
-        free(re);
-        free(im);
+    free(d->re);
+    free(d->im);
+    free(d->r2);
+    free(d->i2);
+    memset(d, 0, sizeof *d);
+}
+
+static int decimator_init(decimator *d, size_t n, double dt, size_t factor, double f_max,
+                          size_t n_out, rv_err *e)
+{
+    memset(d, 0, sizeof *d);
+    d->n = n;
+    d->n_out = n_out;
+    d->M1 = rv_fft_size(2 * n + 2 * factor);
+    while (d->M1 / factor < n_out)
+        d->M1 *= 2;
+    d->M2 = d->M1 / factor;
+    d->keep = (size_t)floor(f_max * (double)d->M1 * dt);
+    if (d->keep >= d->M2 / 2)
+        d->keep = d->M2 / 2 - 1;
+    d->re = malloc(d->M1 * sizeof *d->re);
+    d->im = malloc(d->M1 * sizeof *d->im);
+    d->r2 = malloc(d->M2 * sizeof *d->r2);
+    d->i2 = malloc(d->M2 * sizeof *d->i2);
+    if (!d->re || !d->im || !d->r2 || !d->i2) {
+        decimator_free(d);
         return rv_fail(e, RV_EIO, "out of memory");
     }
-    memcpy(re, x, n * sizeof *re);
-    rv_fft(re, im, M1, 0);
-    keep = (size_t)floor(f_max * (double)M1 * dt);
-    if (keep >= M2 / 2)
-        keep = M2 / 2 - 1;
-    /* The band [0, f_max] folded into M2 bins: bins above it are zero. */
-    {
-        double *r2 = calloc(M2, sizeof *r2), *i2 = calloc(M2, sizeof *i2);
-        if (!r2 || !i2) {
-            free(r2);
-            free(i2);
-            free(re);
-            free(im);
-            return rv_fail(e, RV_EIO, "out of memory");
-        }
-        r2[0] = re[0];
-        for (i = 1; i <= keep; i++) {
-            r2[i] = re[i];
-            i2[i] = im[i];
-            r2[M2 - i] = re[M1 - i];
-            i2[M2 - i] = im[M1 - i];
-        }
-        rv_fft(r2, i2, M2, 1);
-        for (i = 0; i < n_out; i++)
-            out[i] = r2[i] / (double)M1;
-        free(r2);
-        free(i2);
-    }
-    free(re);
-    free(im);
     return RV_OK;
+}
+
+/* x1 into out1 and x2 (NULL: none) into out2. */
+static void decimate2(decimator *d, const double *x1, const double *x2, double *out1,
+                      double *out2)
+{
+    size_t i;
+    memset(d->re, 0, d->M1 * sizeof *d->re);
+    memset(d->im, 0, d->M1 * sizeof *d->im);
+    memset(d->r2, 0, d->M2 * sizeof *d->r2);
+    memset(d->i2, 0, d->M2 * sizeof *d->i2);
+    memcpy(d->re, x1, d->n * sizeof *d->re);
+    if (x2)
+        memcpy(d->im, x2, d->n * sizeof *d->im);
+    rv_fft(d->re, d->im, d->M1, 0);
+    /* The band [0, f_max] folded into M2 bins: bins above it are zero. */
+    d->r2[0] = d->re[0];
+    d->i2[0] = d->im[0];
+    for (i = 1; i <= d->keep; i++) {
+        d->r2[i] = d->re[i];
+        d->i2[i] = d->im[i];
+        d->r2[d->M2 - i] = d->re[d->M1 - i];
+        d->i2[d->M2 - i] = d->im[d->M1 - i];
+    }
+    rv_fft(d->r2, d->i2, d->M2, 1);
+    for (i = 0; i < d->n_out; i++) {
+        out1[i] = d->r2[i] / (double)d->M1;
+        if (out2)
+            out2[i] = d->i2[i] / (double)d->M1;
+    }
 }
 
 /* Linear interpolation of samples x (n, at dt from 0) at time t; 0 outside. */
@@ -225,7 +248,9 @@ int g3_passage_forces(const rv_ground *g, const rv_forces *rec, double end_margi
     long j_ref = -1, margin = (long)ceil(end_margin / s - 1e-9), j_lo, j_hi, jj;
     long *cand = NULL, *corr = NULL;
     size_t n_cand = 0, n_corr = 0;
+    decimator dec;
     int rc;
+    memset(&dec, 0, sizeof dec);
     memset(out, 0, sizeof *out);
     if ((rc = record_step(rec->t, n, name, &dt, e)))
         return rc;
@@ -343,7 +368,7 @@ int g3_passage_forces(const rv_ground *g, const rv_forces *rec, double end_margi
     n_loads += n_corr;
     n_t = (nr + factor - 1) / factor + 1;
     out->loads = calloc(n_loads * n_t, sizeof *out->loads);
-    work = malloc(nr * sizeof *work);
+    work = malloc(2 * nr * sizeof *work);
     if (!out->loads || !work) {
         rc = rv_fail(e, RV_EIO, "out of memory");
         goto done;
@@ -351,25 +376,33 @@ int g3_passage_forces(const rv_ground *g, const rv_forces *rec, double end_margi
     out->n_loads = n_loads;
     out->n_t = n_t;
     out->dt = dt_g;
-    ld = 0;
-    if (pattern && (rc = decimate(pattern, nr, dt, factor, out->f_max, out->loads, n_t, e)))
+    if ((rc = decimator_init(&dec, nr, dt, factor, out->f_max, n_t, e)))
         goto done;
-    if (pattern)
-        ld = 1;
-    for (i = 0; i < n_corr; i++) {
-        long jc = corr[i];
-        size_t k;
-        for (k = 0; k < nr; k++) {
-            double pv = 0.0;
-            if (pattern) {
-                int inside;
-                pv = at_time(pattern, nr, dt, (double)k * dt - (double)(jc - j_ref) * s / v,
-                             &inside);
+    /* The pattern first, then the corrections, two at a time. */
+    ld = pattern ? 1 : 0;
+    for (i = 0; i < n_corr + ld; i += 2) {
+        double *w[2] = {work, work + nr};
+        size_t q;
+        for (q = 0; q < 2 && i + q < n_corr + ld; q++) {
+            size_t k, c = i + q;
+            long jc;
+            if (c < ld) {
+                memcpy(w[q], pattern, nr * sizeof *pattern);
+                continue;
             }
-            work[k] = rate[(size_t)jc * nr + k] - pv;
+            jc = corr[c - ld];
+            for (k = 0; k < nr; k++) {
+                double pv = 0.0;
+                if (pattern) {
+                    int inside;
+                    pv = at_time(pattern, nr, dt,
+                                 (double)k * dt - (double)(jc - j_ref) * s / v, &inside);
+                }
+                w[q][k] = rate[(size_t)jc * nr + k] - pv;
+            }
         }
-        if ((rc = decimate(work, nr, dt, factor, out->f_max, out->loads + (ld + i) * n_t, n_t, e)))
-            goto done;
+        decimate2(&dec, w[0], q == 2 ? w[1] : NULL, out->loads + i * n_t,
+                  q == 2 ? out->loads + (i + 1) * n_t : NULL);
     }
     /* The sleepers loaded: the modelled ones and, with a pattern, virtual
        ones from L_ext before the receivers to L_ext after. */
@@ -422,6 +455,7 @@ done:
         g3_passage_free(out);
     free(rate);
     free(pattern);
+    decimator_free(&dec);
     free(work);
     free(cand);
     free(corr);
@@ -457,8 +491,13 @@ int g3_passage_load(const rv_ground *g, const rv_load *rec, double cs_min, const
     out->n_loads = 1;
     out->n_t = n_t;
     out->dt = dt_g;
-    if ((rc = decimate(rate, nr, dt, factor, out->f_max, out->loads, n_t, e)))
-        goto done;
+    {
+        decimator dec;
+        if ((rc = decimator_init(&dec, nr, dt, factor, out->f_max, n_t, e)))
+            goto done;
+        decimate2(&dec, rate, NULL, out->loads, NULL);
+        decimator_free(&dec);
+    }
     if ((rc = add_sleeper(out, &cap, g, (double)rec->h.sleeper * rec->h.spacing_m, 0, 0.0, 1.0,
                           e)))
         goto done;
