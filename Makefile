@@ -44,7 +44,7 @@ $(BUILD)/libground3d.a: $(G3_OBJ)
 $(BUILD)/libpipeline.a: $(PL_OBJ)
 	$(AR) rcs $@ $^
 
-$(BIN)/pipeline: $(BUILD)/pipeline/main.o $(BUILD)/libpipeline.a $(BUILD)/libtrack2d.a $(BUILD)/libground2d.a $(BUILD)/librailvib.a
+$(BIN)/pipeline: $(BUILD)/pipeline/main.o $(BUILD)/libpipeline.a $(BUILD)/libtrack2d.a $(BUILD)/libground2d.a $(BUILD)/libground3d.a $(BUILD)/librailvib.a
 	@mkdir -p $(BIN)
 	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
 

@@ -401,11 +401,11 @@ int g3_field_window(const g3_problem *p, g3_window *w, rv_err *e)
 static int bank_fits(const g3_bank *b, const g3_window *own, rv_err *e)
 {
     const g3_window *w = &b->w;
-    if (fabs(own->dt - w->dt) > 1e-9 * w->dt || fabs(own->f_max - w->f_max) > 1e-9 * w->f_max ||
+    if (fabs(own->dt - w->dt) > 1e-9 * w->dt || own->f_max > w->f_max * (1.0 + 1e-9) ||
         fabs(own->sigma - w->sigma) > 1e-12 * fmax(1.0, w->sigma))
         return rv_fail(e, RV_EINPUT, "the unit response was made for a step of %.6g s, "
                        "frequencies to %.6g Hz and a decay of %.6g; this run needs %.6g s, "
-                       "%.6g Hz and %.6g", w->dt, w->f_max, w->sigma, own->dt, own->f_max,
+                       "%.6g Hz (at most the response's) and %.6g", w->dt, w->f_max, w->sigma, own->dt, own->f_max,
                        own->sigma);
     if (own->n > w->n)
         return rv_fail(e, RV_EINPUT, "the unit response's window (%.6g s) is shorter than "
@@ -458,7 +458,9 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
         free(L.dist);
         if ((rc = lay_out(p, bk->w.n, &L, e)))
             return rc;
+        /* Its frequencies, up to this run's own band limit. */
         w = bk->w;
+        w.f_max = p->f_max;
     }
     Ns = L.Ns;
     NB = L.NB;

@@ -86,9 +86,10 @@ typedef struct g3_problem {
  * of n·dt, holding the longest block of sources and the Green's
  * functions' own duration), the frequencies to f_max, the decay σ, and the
  * range of source–receiver distances the tables must cover.  A bank made
- * for a window serves every problem on the same ground whose dt, f_max
- * and σ are the window's, whose own n is not larger and whose distances
- * lie in its range.
+ * for a window serves every problem on the same ground whose dt and σ
+ * are the window's, whose f_max and own n are not larger and whose
+ * distances lie in its range (the problem then uses the bank's n and its
+ * frequencies up to its own f_max).
  */
 typedef struct g3_window {
     double dt;

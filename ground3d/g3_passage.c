@@ -28,8 +28,13 @@ static int record_step(const double *t, size_t n, const char *name, double *dt, 
     return RV_OK;
 }
 
-/* The highest frequency: where the rate's spectrum holds `share` of its
-   energy, at most `cap`; or the user's. */
+/* The highest frequency: a quarter above where the rate's spectrum holds
+   `share` of its energy, at most `cap`; or the user's.  The field rolls
+   its spectra off over the top fifth of the band (g3_field.h), so the
+   roll-off begins where the kept energy ends: with the cut itself as
+   f_max, the sleeper-passing line of the reference track (46 Hz at
+   100 km/h, the cut 54 Hz) was halved, and PPV at 3 m fell 9 % short of
+   its converged value (1.2 % with the quarter, 0.5 % at 80 Hz). */
 static int band_limit(const rv_ground *g, const double *rate, size_t n, double dt,
                       double *f_max, rv_err *e)
 {
@@ -41,7 +46,7 @@ static int band_limit(const rv_ground *g, const double *rate, size_t n, double d
     }
     if ((rc = rv_spectrum_stats(rate, n, dt, g->spec_energy_share, &f_dom, &f_cut, e)))
         return rc;
-    *f_max = fmin(f_cut, g->spec_frequency_cap);
+    *f_max = fmin(f_cut / 0.8, g->spec_frequency_cap);
     if (*f_max < 1.0)
         *f_max = 1.0;
     return RV_OK;

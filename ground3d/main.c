@@ -381,15 +381,17 @@ static void fill_problem(const session *x, g3_problem *p)
 /*
  * --unit-response FILE RECORD...: the Green's functions of the window that
  * holds every record's run on CASE's ground.  Two passes: the records' own
- * band limits give the common f_max (the highest), which fixes each run's
- * step and window; then the windows are merged (one step, the longest FFT,
- * the widest range of distances) and the bank computed once.
+ * band limits give the response's f_max (the highest), which fixes the
+ * common step; then each run's window on that step (at its own band limit,
+ * which it keeps when it uses the response, and at the highest) is merged
+ * (one step, the longest FFT, the widest range of distances) and the bank
+ * computed once.
  */
 static int make_response(rv_cli *cli, const opts *o, rv_err *e)
 {
     size_t n_rec = cli->n_positional - 1, i;
-    double f_common = 0.0, t0 = rv_time_wall();
-    char *key = NULL;
+    double f_common = 0.0, t0 = rv_time_wall(), *f_own = NULL;
+    session *xs = NULL;
     g3_window w;
     g3_response resp;
     g3_problem p;
@@ -413,27 +415,49 @@ static int make_response(rv_cli *cli, const opts *o, rv_err *e)
         if ((rc = rv_out_check_names(names, 2, e)))
             return rc;
     }
+    /* The records are read once and kept for both passes. */
+    f_own = calloc(n_rec, sizeof *f_own);
+    xs = calloc(n_rec, sizeof *xs);
+    if (!f_own || !xs) {
+        free(f_own);
+        free(xs);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
     for (pass = 0; pass < 2 && rc == RV_OK; pass++)
         for (i = 0; i < n_rec && rc == RV_OK; i++) {
             const char *name = cli->positional[1 + i];
-            session x;
-            memset(&x, 0, sizeof x);
-            if ((rc = open_session(cli, name, 0, &x, e)) == RV_OK && !key && !(key = strdup(x.key)))
-                rc = rv_fail(e, RV_EIO, "out of memory");
-            if (rc == RV_OK && strcmp(key, x.key) != 0)
-                rc = rv_fail(e, RV_EINPUT, "%s: this record's run stands on another ground "
-                             "than %s's (its support stiffness sets the subgrade modulus): "
-                             "one unit response per ground", name, cli->positional[1]);
-            if (rc == RV_OK && pass == 1)
-                x.g.spec_max_frequency = f_common;
+            session *x = &xs[i];
+            if (pass == 0) {
+                if ((rc = open_session(cli, name, 0, x, e)) == RV_OK && i > 0 &&
+                    strcmp(xs[0].key, x->key) != 0)
+                    rc = rv_fail(e, RV_EINPUT, "%s: this record's run stands on another "
+                                 "ground than %s's (its support stiffness sets the subgrade "
+                                 "modulus): one unit response per ground", name,
+                                 cli->positional[1]);
+            } else {
+                /* Again at the common band limit. */
+                g3_passage_free(&x->pass);
+                free(x->pts);
+                x->pts = NULL;
+                x->g.spec_max_frequency = f_common;
+            }
             if (rc == RV_OK)
-                rc = set_up(cli, name, 1, &x, e);
-            if (rc == RV_OK && pass == 0)
-                f_common = fmax(f_common, x.pass.f_max);
+                rc = set_up(cli, name, 1, x, e);
+            if (rc == RV_OK && pass == 0) {
+                f_own[i] = x->pass.f_max;
+                f_common = fmax(f_common, x->pass.f_max);
+            }
             if (rc == RV_OK && pass == 1) {
-                g3_window own;
-                fill_problem(&x, &p);
-                if ((rc = g3_field_window(&p, &own, e)) == RV_OK && i == 0) {
+                g3_window own, at_own;
+                fill_problem(x, &p);
+                rc = g3_field_window(&p, &own, e);
+                /* The run itself will use its own band limit on this step:
+                   its window's margin for the band-limit filter is longer. */
+                p.f_max = f_own[i];
+                if (rc == RV_OK && (rc = g3_field_window(&p, &at_own, e)) == RV_OK &&
+                    at_own.n > own.n)
+                    own.n = at_own.n;
+                if (rc == RV_OK && i == 0) {
                     w = own;
                 } else if (rc == RV_OK) {
                     if (fabs(own.dt - w.dt) > 1e-9 * w.dt)
@@ -446,14 +470,17 @@ static int make_response(rv_cli *cli, const opts *o, rv_err *e)
                     w.r_max = fmax(w.r_max, own.r_max);
                 }
             }
-            if (rc == RV_OK && pass == 1 && i == n_rec - 1) {
-                /* The ground and its settings, from the last record's run. */
-                fill_problem(&x, &p);
-                if ((rc = g3_bank_compute(&p, &w, &resp.bank, e)) == RV_OK)
-                    resp.key = key, key = NULL;
-            }
-            session_free(&x);
         }
+    if (rc == RV_OK) {
+        /* The ground and its settings, from the first record's run. */
+        fill_problem(&xs[0], &p);
+        if ((rc = g3_bank_compute(&p, &w, &resp.bank, e)) == RV_OK &&
+            !(resp.key = strdup(xs[0].key)))
+            rc = rv_fail(e, RV_EIO, "out of memory");
+    }
+    for (i = 0; i < n_rec; i++)
+        session_free(&xs[i]);
+    free(xs);
     if (rc == RV_OK)
         rc = rv_cli_open_output(cli, &out, o->unit_response, e);
     if (rc == RV_OK && (rc = g3_response_write(&resp, out.f, e)) == RV_OK &&
@@ -467,13 +494,13 @@ static int make_response(rv_cli *cli, const opts *o, rv_err *e)
                 "%.3f s\n", n_rec, resp.bank.n_freq, w.f_max, resp.bank.n_bands,
                 (double)w.n * w.dt, w.r_min, w.r_max, resp.bank.n_total,
                 rv_time_wall() - t0);
-    free(key);
+    free(f_own);
     g3_response_free(&resp);
     return rc;
 }
 
 /* --response FILE into x, checked against x's ground; the run then takes
-   the response's band limit and step. */
+   the response's step and window. */
 static int use_response(const char *path, session *x, rv_err *e)
 {
     FILE *f = fopen(path, "rb");
@@ -489,7 +516,9 @@ static int use_response(const char *path, session *x, rv_err *e)
         return rv_fail(e, RV_EINPUT, "%s: made for another ground or other ground.spectrum "
                        "settings than this run's (make it from this case: ground3d CASE "
                        "--unit-response FILE RECORD...)", path);
-    x->g.spec_max_frequency = x->resp.bank.w.f_max;
+    /* The run keeps its own band limit (at most the response's: the
+       response is made at the highest of its records'), on the response's
+       step. */
     x->g.spec_dt = x->resp.bank.w.dt;
     return RV_OK;
 }

@@ -157,9 +157,10 @@ static const rv_key keys[] = {
         "sleeper", "standard gauge 1435 mm plus a rail head (rail centres)"),
     NUM("ground.spectrum.max_frequency", spec_max_frequency, RV_D_FREQUENCY, 0, 1e4,
         POS | RV_KEY_AUTO, "auto", "Hz", "ground3d: highest frequency computed (auto: "
-        "where the spectrum of the loads' rate of change holds "
+        "1.25 times where the spectrum of the loads' rate of change holds "
         "ground.spectrum.energy_share of its energy, at most "
-        "ground.spectrum.frequency_cap)", "—"),
+        "ground.spectrum.frequency_cap; the top fifth is a roll-off)",
+        "reference track, no void, 100 km/h: PPV at 3 m within 1.2 % of 160 Hz's"),
     NUM("ground.spectrum.frequency_cap", spec_frequency_cap, RV_D_FREQUENCY, 1, 1e4, 0,
         "80 Hz", "Hz", "ground3d: upper bound of the automatic max_frequency",
         "the 1–80 Hz of ground-borne vibration assessment (ISO 14837-1)"),

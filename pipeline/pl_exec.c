@@ -127,11 +127,11 @@ static void remove_temporaries(int dfd, int (*ours)(const char *))
     closedir(d);
 }
 
-/* ground-NNN.rvr.tmp.XXXXXX in DIR/responses. */
+/* ground-NNN.<suffix>.tmp.XXXXXX in DIR/responses. */
 static int is_response_temporary(const char *name)
 {
-    const char *t = strstr(name, ".rvr.tmp.");
-    return strncmp(name, "ground-", 7) == 0 && t && strlen(t + 9) == 6;
+    const char *t = strstr(name, ".tmp.");
+    return strncmp(name, "ground-", 7) == 0 && t && strlen(t + 5) == 6;
 }
 
 /*
@@ -499,46 +499,23 @@ static int header_value(pl_folder *f, size_t r, const char *table, const char *n
     return found;
 }
 
-/* Whether run r holds a complete ground stage made as asked: by time
-   stepping (hash NULL), or by convolution on the ground of hash. */
-static int ground_current(pl_folder *f, size_t r, const pl_stage *g,
-                          const unsigned long long *hash)
+/* Whether run r holds a complete ground stage g made as asked: by the run
+   itself (fingerprint NULL), or with the response of that fingerprint. */
+static int ground_current(pl_folder *f, size_t r, const pl_stage *g, const char *fingerprint)
 {
     char method[256], fp[64];
+    const char *line = fingerprint ? g->reuse->table_line : g->own_line;
+    const char *want = fingerprint ? fingerprint : g->own_value;
     if (missing_output(f, r, g) ||
         !header_value(f, r, "ppv.tsv", "method", method, sizeof method) ||
-        pl_stage_of_method(method) != g)
+        pl_stage_of_method(method) != g || !*want)
         return 0;
-    if (g->method)
-        return header_value(f, r, "ppv.tsv", "green_functions", fp, sizeof fp) &&
-               strcmp(fp, "computed") == 0;
-    if (!hash)
-        return strcmp(method, "time stepping") == 0;
-    return header_value(f, r, "ppv.tsv", "ground", fp, sizeof fp) &&
-           strtoull(fp, NULL, 16) == *hash;
+    return header_value(f, r, "ppv.tsv", line, fp, sizeof fp) && strcmp(fp, want) == 0;
 }
 
-static void response_name(size_t g, char *buf, size_t size)
+static void response_name(size_t gi, const pl_ground *g, char *buf, size_t size)
 {
-    snprintf(buf, size, "ground-%03zu.rvr", g + 1);
-}
-
-/* Whether the response file of ground g is the one it needs. */
-static int response_current(int resp_fd, size_t gi, const pl_ground *g)
-{
-    char name[64];
-    g2_response r;
-    rv_err e;
-    FILE *in;
-    int ok;
-    response_name(gi, name, sizeof name);
-    if (!(in = pl_fopen_regular(resp_fd, name)))
-        return 0;
-    ok = g2_response_read(in, name, &r, &e) == RV_OK;
-    fclose(in);
-    ok = ok && strcmp(r.key, g->key) == 0 && r.duration >= g->duration;
-    g2_response_free(&r);
-    return ok;
+    snprintf(buf, size, "ground-%03zu%s", gi + 1, g->stage->reuse->suffix);
 }
 
 /* A stage of run r, in its folder: the program on the run's case. */
@@ -585,11 +562,41 @@ static void ground_job(pl_job *j, const char *bindir, size_t r, const pl_stage *
     job_word(j, "--no-progress");
 }
 
-/* Plan and run the unit responses of the grounds with runs to do; a
-   failed one fails its runs (those that need it: need[r]). */
+/*
+ * Which grounds' responses serve them (current[g]: the file is there and
+ * fits; remade: a record of one of its runs was made anew now), and each
+ * ground's fingerprint, the value its runs' tables hold when current.
+ */
+static int check_responses(pl_folder *f, pl_grounds *gr, const int *tracked, int *current,
+                           rv_err *e)
+{
+    size_t g, k;
+    int rc, resp_fd = -1;
+    if ((rc = responses_folder(f, 1, &resp_fd, e)))
+        return rc;
+    remove_temporaries(resp_fd, is_response_temporary);
+    for (g = 0; g < gr->n; g++) {
+        pl_ground *G = &gr->g[g];
+        char name[64];
+        int remade = 0;
+        for (k = 0; k < G->n_runs; k++)
+            remade |= tracked[G->runs[k]];
+        response_name(g, G, name, sizeof name);
+        current[g] = G->stage->reuse->current(resp_fd, name, G, remade);
+        if (!G->stage->reuse->fingerprint(resp_fd, name, G, current[g], G->fingerprint,
+                                          sizeof G->fingerprint))
+            G->fingerprint[0] = '\0';
+    }
+    close(resp_fd);
+    return RV_OK;
+}
+
+/* Plan and run the unit responses of the grounds with runs to do on them
+   (need[r] and shares[r]) whose file does not serve them; a failed one
+   fails its runs.  Then the fingerprints of the new files. */
 static int run_responses(pl_folder *f, const char *bindir, int jobs, int progress,
-                         const pl_grounds *gr, const int *need, pl_run_status *st,
-                         rv_err *e)
+                         pl_grounds *gr, const int *need, const int *shares,
+                         const int *current, pl_run_status *st, rv_err *e)
 {
     pl_job *js = calloc(gr->n + 1, sizeof *js);
     size_t g, k, n = 0;
@@ -600,45 +607,49 @@ static int run_responses(pl_folder *f, const char *bindir, int jobs, int progres
         free(js);
         return rc;
     }
-    remove_temporaries(resp_fd, is_response_temporary);
     for (g = 0; g < gr->n; g++) {
         const pl_ground *G = &gr->g[g];
         char name[64];
         int wanted = 0;
         for (k = 0; k < G->n_runs; k++)
-            wanted |= need[G->runs[k]];
-        if (!wanted || response_current(resp_fd, g, G))
+            wanted |= need[G->runs[k]] && shares[G->runs[k]];
+        if (!wanted || current[g])
             continue;
         js[n].run = g;
         js[n].in_responses = 1;
         snprintf(js[n].log, sizeof js[n].log, "ground-%03zu.log", g + 1);
         unlinkat(resp_fd, js[n].log, 0);
-        response_name(g, name, sizeof name);
-        job_word(&js[n], "%s/ground2d", bindir);
+        response_name(g, G, name, sizeof name);
+        job_word(&js[n], "%s/%s", bindir, G->stage->program);
         job_word(&js[n], "../runs/%04zu/case.yaml", G->runs[0] + 1);
         job_word(&js[n], "--unit-response");
         job_word(&js[n], "%s", name);
         for (k = 0; k < G->n_runs; k++)
-            job_word(&js[n], "../runs/%04zu/load.tsv", G->runs[k] + 1);
+            job_word(&js[n], "../runs/%04zu/%s", G->runs[k] + 1, G->stage->record);
         job_word(&js[n], "--no-follow");
         job_word(&js[n], "--no-progress");
         n++;
     }
     rc = run_jobs(f, js, n, jobs, progress, "ground responses", e);
     for (k = 0; k < n; k++) {
-        char msg[512] = "";
+        char msg[512] = "", name[64];
         size_t i;
         FILE *in;
-        if (js[k].code == 0)
+        pl_ground *G = &gr->g[js[k].run];
+        response_name(js[k].run, G, name, sizeof name);
+        if (js[k].code == 0) {
+            if (!G->stage->reuse->fingerprint(resp_fd, name, G, 1, G->fingerprint,
+                                              sizeof G->fingerprint))
+                G->fingerprint[0] = '\0';
             continue;
-        g = js[k].run;
+        }
         if ((in = pl_fopen_regular(resp_fd, js[k].log))) {
             last_line(in, msg, sizeof msg);
             fclose(in);
         }
-        for (i = 0; i < gr->g[g].n_runs; i++) {
-            size_t r = gr->g[g].runs[i];
-            if (!need[r])
+        for (i = 0; i < G->n_runs; i++) {
+            size_t r = G->runs[i];
+            if (!need[r] || !shares[r])
                 continue;
             st[r].state = PL_RUN_FAILED;
             st[r].exit_code = js[k].code;
@@ -657,8 +668,10 @@ static int run_grounds(const pl_sweep *s, pl_folder *f, const char *bindir, int 
                        int reuse, int progress, const int *tracked, pl_run_status *st,
                        rv_err *e)
 {
-    int *has_load = calloc(s->n_runs + 1, sizeof *has_load);
+    int *has_record = calloc(s->n_runs + 1, sizeof *has_record);
     int *need = calloc(s->n_runs + 1, sizeof *need);
+    int *shares = calloc(s->n_runs + 1, sizeof *shares);
+    int *current = calloc(s->n_runs + 1, sizeof *current);
     const pl_stage **stage = calloc(s->n_runs + 1, sizeof *stage);
     char (*why)[512] = calloc(s->n_runs + 1, sizeof *why);
     pl_job *js = calloc(s->n_runs + 1, sizeof *js);
@@ -666,48 +679,47 @@ static int run_grounds(const pl_sweep *s, pl_folder *f, const char *bindir, int 
     size_t r, n = 0;
     int rc = RV_OK;
     memset(&gr, 0, sizeof gr);
-    if (!has_load || !need || !why || !js || !stage) {
+    if (!has_record || !need || !shares || !current || !why || !js || !stage) {
         rc = rv_fail(e, RV_EIO, "out of memory");
         goto done;
     }
     /* Only the stages that reuse a unit response are grouped by ground. */
     for (r = 0; r < s->n_runs && rc == RV_OK; r++)
         if ((rc = pl_stage_of_run(s, r, &stage[r], e)) == RV_OK)
-            has_load[r] = st[r].state != PL_RUN_FAILED && stage[r]->reuses;
+            has_record[r] = st[r].state != PL_RUN_FAILED && stage[r]->reuse;
     if (rc)
         goto done;
-    if (reuse) {
-        if ((rc = pl_grounds_find(s, f, has_load, why, &gr, e)))
-            goto done;
-    }
+    if (reuse && ((rc = pl_grounds_find(s, f, stage, has_record, why, &gr, e)) ||
+                  (rc = check_responses(f, &gr, tracked, current, e))))
+        goto done;
     for (r = 0; r < s->n_runs; r++) {
+        const pl_ground *G;
         if (st[r].state == PL_RUN_FAILED)
             continue;
-        if (!stage[r]->reuses) {
-            need[r] = tracked[r] || !ground_current(f, r, stage[r], NULL);
-            continue;
-        }
-        if (reuse && gr.of_run[r] == (size_t)-1) {
+        if (reuse && has_record[r] && gr.of_run[r] == (size_t)-1) {
             st[r].state = PL_RUN_FAILED;
             st[r].exit_code = RV_EINPUT;
             snprintf(st[r].message, sizeof st[r].message, "%s", why[r]);
             continue;
         }
-        need[r] = tracked[r] ||
-                  !ground_current(f, r, stage[r], reuse ? &gr.g[gr.of_run[r]].hash : NULL);
+        /* A ground of fewer runs than its stage's response pays for
+           computes its own. */
+        G = reuse && has_record[r] ? &gr.g[gr.of_run[r]] : NULL;
+        shares[r] = G && G->n_runs >= G->stage->reuse->min_runs;
+        need[r] = tracked[r] || !ground_current(f, r, stage[r], shares[r] ? G->fingerprint : NULL);
     }
-    if (reuse && (rc = run_responses(f, bindir, jobs, progress, &gr, need, st, e)))
+    if (reuse && (rc = run_responses(f, bindir, jobs, progress, &gr, need, shares, current,
+                                     st, e)))
         goto done;
     for (r = 0; r < s->n_runs; r++) {
         char resp[64];
-        int convolve = reuse && stage[r]->reuses;
         if (!need[r] || st[r].state == PL_RUN_FAILED)
             continue;
-        if (convolve)
-            response_name(gr.of_run[r], resp, sizeof resp);
-        ground_job(&js[n++], bindir, r, stage[r], convolve ? resp : NULL);
+        if (shares[r])
+            response_name(gr.of_run[r], &gr.g[gr.of_run[r]], resp, sizeof resp);
+        ground_job(&js[n++], bindir, r, stage[r], shares[r] ? resp : NULL);
     }
-    rc = run_jobs(f, js, n, jobs, progress, reuse ? "ground stages (ground2d by convolution)"
+    rc = run_jobs(f, js, n, jobs, progress, reuse ? "ground stages (with unit responses)"
                                                   : "ground stages", e);
     note_failures(f, js, n, st);
     for (r = 0; r < s->n_runs; r++)
@@ -718,8 +730,10 @@ done:
         jobs_free(js, s->n_runs + 1);
     pl_grounds_free(&gr);
     free(stage);
-    free(has_load);
+    free(has_record);
     free(need);
+    free(shares);
+    free(current);
     free(why);
     return rc;
 }

@@ -3,21 +3,22 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "pl_ground.h"
 #include "rv_ground.h"
 
 static const pl_stage stages[] = {
-    {RV_GROUND_PLANE_STRAIN, "ground2d", "load.tsv", "-o", NULL,
+    {RV_GROUND_PLANE_STRAIN, "ground2d", "load.tsv", "-o", NULL, "method", "time stepping",
      "ground2d (plane strain, the method of Zakeri et al.)",
      "Plane strain (the method of Zakeri et al.) models an infinitely long line load: "
      "its waves do not spread, so its PPV overstates the field's at distance by up to "
      "an order of magnitude; read its levels relative to each other (see the README).",
-     1},
+     &pl_reuse_plane_strain},
     {RV_GROUND_LAYERED_3D, "ground3d", "forces.tsv", "--forces",
-     "layered half-space (3D)",
+     "layered half-space (3D)", "green_functions", "computed",
      "ground3d (layered half-space, the whole passage in 3D)",
      "The layered half-space (ground3d) takes every sleeper's force of the whole "
      "passage: its PPV falls with distance as beside real lines.",
-     0},
+     &pl_reuse_layered_3d},
 };
 #define N_STAGES (sizeof stages / sizeof stages[0])
 

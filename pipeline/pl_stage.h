@@ -11,15 +11,20 @@
 
 #include "pl_sweep.h"
 
+typedef struct pl_reuse pl_reuse;   /* pl_ground.h */
+
 typedef struct pl_stage {
     int model;                 /* RV_GROUND_PLANE_STRAIN or RV_GROUND_LAYERED_3D */
     const char *program;       /* in the program folder */
     const char *record;        /* the record it reads from the run's folder */
     const char *track_option;  /* track2d's option that writes it */
     const char *method;        /* how its PPV table's "# method:" starts */
+    const char *own_line, *own_value;  /* the header line and value of a table
+                                          the stage made without a response */
     const char *label;         /* for titles and tables */
     const char *caveat;        /* what its absolute levels are, for reports */
-    int reuses;                /* one unit response per ground (pl_ground.h) */
+    const pl_reuse *reuse;     /* one unit response per ground (pl_ground.h);
+                                  NULL: every run computes its own */
 } pl_stage;
 
 /* The stage of a ground.model value (NULL if none). */

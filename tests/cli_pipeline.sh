@@ -311,6 +311,42 @@ if $PL "$tmp/stages.yaml" -o "$tmp/stages" -j 2 2>"$tmp/err"; then
 else
     fail "pipeline both stages runs" "$(cat "$tmp/err")"
 fi
+
+# --- ground3d's Green's functions shared by the runs on one ground
+cat >"$tmp/g3.yaml" <<YAML
+base: $(pwd)/cases/reference.yaml
+name: g3 reuse
+sweep:
+  vehicle.speed: [60 km/h, 150 km/h]
+solver: {approach: 2 m, run_out: 1 m}
+ground:
+  model: layered_3d
+  receivers: [3 m, 6 m]
+YAML
+if $PL "$tmp/g3.yaml" -o "$tmp/g3r" -j 2 2>"$tmp/err" &&
+    $PL "$tmp/g3.yaml" -o "$tmp/g3n" -j 2 --no-reuse 2>>"$tmp/err"; then
+    worst=$(paste "$tmp/g3r/runs.tsv" "$tmp/g3n/runs.tsv" | awk -F'\t' 'NR > 1 {
+        n = NF / 2; for (i = n - 1; i <= n; i++) { d = ($i - $(i + n)) / $(i + n); if (d < 0) d = -d; if (d > m) m = d } }
+        END { printf "%.3g", m }')
+    fmax=$(grep -h '^# max_frequency_Hz' "$tmp"/g3n/runs/*/ppv.tsv | sort -u | wc -l)
+    fps=$(grep -h '^# green_functions' "$tmp"/g3r/runs/*/ppv.tsv | sort -u)
+    [ "$(ls "$tmp/g3r/responses" | grep -c '\.g3r$')" -eq 1 ] &&
+        [ "$(echo "$fps" | wc -l)" -eq 1 ] && ! echo "$fps" | grep -q computed &&
+        awk -v w="$worst" 'BEGIN {exit !(w < 0.005)}' &&
+        pass "pipeline: ground3d runs sharing one set of Green's functions (one window for two speeds) equal direct runs within 0.5 % (worst $worst; $fmax band limits)" ||
+        fail "ground3d reuse vs direct" "worst $worst, $fmax band limits, $fps; $(cat "$tmp/g3r/runs.tsv" "$tmp/g3n/runs.tsv")"
+    [ "$(grep -c '^# green_functions: computed' "$tmp"/g3n/runs/*/ppv.tsv | grep -c ':1$')" -eq 2 ] &&
+        pass "pipeline --no-reuse: every ground3d run computes its Green's functions" ||
+        fail "ground3d --no-reuse" "$(grep -h green_functions "$tmp"/g3n/runs/*/ppv.tsv)"
+    before=$(cat "$tmp"/g3r/runs/*/ppv.tsv | cksum)
+    $PL "$tmp/g3.yaml" -o "$tmp/g3r" -j 2 2>"$tmp/err2" &&
+        [ "$(cat "$tmp"/g3r/runs/*/ppv.tsv | cksum)" = "$before" ] &&
+        ! grep -q "ground responses" "$tmp/err2" &&
+        pass "pipeline: a second run keeps ground3d's Green's functions and every finished run" ||
+        fail "ground3d resume" "$(cat "$tmp/err2")"
+else
+    fail "pipeline ground3d reuse runs" "$(cat "$tmp/err")"
+fi
 printf 'base: %s/cases/reference.yaml\nsweep: {track.support.k: [50 MN/m]}\nassessment: 5\n' "$(pwd)" >"$tmp/badass.yaml"
 expect "assessment: anything but a mapping is refused, with its place" 3 "badass.yaml:3:13: assessment: expected a mapping" \
     $PL "$tmp/badass.yaml" -o "$tmp/badass"
