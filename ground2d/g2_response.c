@@ -253,10 +253,9 @@ int g2_response_read(FILE *f, const char *name, g2_response *r, rv_err *e)
         goto done;
     }
     if ((rc = rv_cache_data(f, name, G2_MADE_BY, r->n_nodes + 2 * cells, &line, e)) ||
-        (rc = response_alloc(r, e)) ||
-        (rc = rv_cache_read(f, name, r->x, r->n_nodes, e)) ||
-        (rc = rv_cache_read(f, name, r->hx, cells, e)) ||
-        (rc = rv_cache_read(f, name, r->hz, cells, e)) || (rc = rv_cache_end(f, name, e)))
+        (rc = rv_cache_read_alloc(f, name, r->n_nodes, &r->x, e)) ||
+        (rc = rv_cache_read_alloc(f, name, cells, &r->hx, e)) ||
+        (rc = rv_cache_read_alloc(f, name, cells, &r->hz, e)) || (rc = rv_cache_end(f, name, e)))
         goto done;
 done:
     free(fmt);

@@ -116,19 +116,16 @@ int g3_response_read(FILE *f, const char *name, g3_response *r, rv_err *e)
     if ((rc = read_header(f, name, r, &line, e)) ||
         (rc = rv_cache_data(f, name, G3_MADE_BY, 3 * b->n_freq + 4 * b->n_total, &line, e)))
         goto done;
-    b->dr = malloc(b->n_freq * sizeof *b->dr);
-    b->r_hi = malloc(b->n_freq * sizeof *b->r_hi);
-    b->n_r = malloc(b->n_freq * sizeof *b->n_r);
-    b->off = malloc(b->n_freq * sizeof *b->off);
-    b->hz = malloc((b->n_total ? b->n_total : 1) * sizeof *b->hz);
-    b->hr = malloc((b->n_total ? b->n_total : 1) * sizeof *b->hr);
-    row = malloc(3 * b->n_freq * sizeof *row);
-    if (!b->dr || !b->r_hi || !b->n_r || !b->off || !b->hz || !b->hr || !row) {
+    if ((rc = rv_cache_read_alloc(f, name, 3 * b->n_freq, &row, e)))
+        goto done;
+    b->dr = malloc((b->n_freq + 1) * sizeof *b->dr);
+    b->r_hi = malloc((b->n_freq + 1) * sizeof *b->r_hi);
+    b->n_r = malloc((b->n_freq + 1) * sizeof *b->n_r);
+    b->off = malloc((b->n_freq + 1) * sizeof *b->off);
+    if (!b->dr || !b->r_hi || !b->n_r || !b->off) {
         rc = rv_fail(e, RV_EIO, "out of memory");
         goto done;
     }
-    if ((rc = rv_cache_read(f, name, row, 3 * b->n_freq, e)))
-        goto done;
     for (i = 0; i < b->n_freq; i++) {
         double dr = row[3 * i], r_hi = row[3 * i + 1], n = row[3 * i + 2];
         /* What interpolation relies on: 6 points or none, a positive step. */
@@ -150,10 +147,17 @@ int g3_response_read(FILE *f, const char *name, g3_response *r, rv_err *e)
                      name, total, b->n_total);
         goto done;
     }
-    if ((rc = rv_cache_read(f, name, (double *)b->hz, 2 * b->n_total, e)) ||
-        (rc = rv_cache_read(f, name, (double *)b->hr, 2 * b->n_total, e)) ||
-        (rc = rv_cache_end(f, name, e)))
-        goto done;
+    {
+        /* A complex double is two doubles, real part first (C11 6.2.5). */
+        double *hz = NULL, *hr = NULL;
+        rc = rv_cache_read_alloc(f, name, 2 * b->n_total, &hz, e);
+        b->hz = (double complex *)hz;
+        if (rc == RV_OK)
+            rc = rv_cache_read_alloc(f, name, 2 * b->n_total, &hr, e);
+        b->hr = (double complex *)hr;
+        if (rc || (rc = rv_cache_end(f, name, e)))
+            goto done;
+    }
     for (i = 0; i < b->n_total; i++)
         if (!isfinite(creal(b->hz[i])) || !isfinite(cimag(b->hz[i])) ||
             !isfinite(creal(b->hr[i])) || !isfinite(cimag(b->hr[i]))) {

@@ -103,6 +103,43 @@ int rv_cache_read(FILE *f, const char *name, double *x, size_t n, rv_err *e)
     return RV_OK;
 }
 
+int rv_cache_read_alloc(FILE *f, const char *name, size_t n, double **x, rv_err *e)
+{
+    size_t have = 0, cap = 0;
+    double *buf = NULL;
+    *x = NULL;
+    if (n > ((size_t)-1) / sizeof(double))
+        return rv_fail(e, RV_EINPUT, "%s: its header promises more numbers than memory "
+                       "can hold", name);
+    while (have < n) {
+        size_t want, got;
+        if (have == cap) {
+            size_t grown = cap ? 2 * cap : 65536;
+            double *nb;
+            if (grown > n)
+                grown = n;
+            if (!(nb = realloc(buf, grown * sizeof *nb))) {
+                free(buf);
+                return rv_fail(e, RV_EIO, "%s: out of memory for %zu numbers", name, n);
+            }
+            buf = nb;
+            cap = grown;
+        }
+        want = cap - have;
+        got = fread(buf + have, sizeof *buf, want, f);
+        have += got;
+        if (got < want) {
+            free(buf);
+            return rv_fail(e, RV_EINPUT, "%s: truncated: fewer numbers than its header "
+                           "promises", name);
+        }
+    }
+    *x = buf ? buf : malloc(sizeof *buf);
+    if (!*x)
+        return rv_fail(e, RV_EIO, "out of memory");
+    return RV_OK;
+}
+
 int rv_cache_end(FILE *f, const char *name, rv_err *e)
 {
     if (fgetc(f) != EOF)

@@ -42,6 +42,11 @@ void rv_cache_data_write(FILE *f);
 /* Read n doubles; a short read is a truncated file. */
 int rv_cache_read(FILE *f, const char *name, double *x, size_t n, rv_err *e);
 
+/* Read n doubles into *x (malloc'd; NULL on failure), the buffer grown as
+   they arrive: a stream that promises more than it holds (a pipe, whose
+   length cannot be checked first) costs no more memory than it holds. */
+int rv_cache_read_alloc(FILE *f, const char *name, size_t n, double **x, rv_err *e);
+
 /* Nothing may follow the promised data. */
 int rv_cache_end(FILE *f, const char *name, rv_err *e);
 

@@ -534,3 +534,55 @@ expect "F17 a job while a pipeline holds the folder" 4 \
 printf '../../../etc/passwd\n' >>"$tmp/tiny/.railvib-sweep"
 expect "P14 an edited manifest" 3 "^pipeline: $tmp/tiny/.railvib-sweep:[0-9]*: not a file the pipeline writes" \
     $PL merge "$tmp/tiny"
+
+# --- ground3d (G): a short passage (the QUICK track) on the reference layers
+G3="$BIN/ground3d"
+G3S="--set ground.receivers=[3] --set ground.spectrum.max_frequency=20"
+# shellcheck disable=SC2086
+$T2 "$ref" $QUICK --forces "$tmp/g3a.tsv" -o /dev/null -q
+# shellcheck disable=SC2086
+$T2 "$ref" $QUICK --set 'track.support.k=200 MN/m' --forces "$tmp/g3k.tsv" -o /dev/null -q
+printf 'hello\n' >"$tmp/g3bad.tsv"
+expect "G1 not a record" 3 "^ground3d: $tmp/g3bad.tsv:1: not a forces record" \
+    $G3 "$ref" --load "$tmp/g3bad.tsv" -o "$tmp/g3.out"
+no_output "G1" "$tmp/g3.out"
+# shellcheck disable=SC2086
+expect "G2 the record's support stiffness is not the case's" 3 \
+    "track.support.k: 2e+08 N/m, but the record $tmp/g3a.tsv was made with 5e+07 N/m" \
+    $G3 "$ref" $G3S --set 'track.support.k=200 MN/m' --load "$tmp/g3a.tsv" -o "$tmp/g3.out"
+no_output "G2" "$tmp/g3.out"
+expect "G3 a receiver on a rail seat" 3 "^ground3d: a receiver at (0.75, [0-9.]*) m is on a source" \
+    $G3 "$ref" --set 'ground.receivers=[0.75 m]' --set ground.spectrum.max_frequency=20 \
+    --load "$tmp/g3a.tsv" -o "$tmp/g3.out"
+# shellcheck disable=SC2086
+$G3 "$ref" $G3S --unit-response "$tmp/g3.g3r" "$tmp/g3a.tsv" 2>"$tmp/err" ||
+    fail "G4-G6 setup: a unit response" "$(cat "$tmp/err")"
+# shellcheck disable=SC2086
+expect "G4 Green's functions of another ground" 3 \
+    "^ground3d: $tmp/g3.g3r: made for another ground or other ground.spectrum settings" \
+    $G3 "$ref" $G3S --set ground.spectrum.decay=3 --load "$tmp/g3a.tsv" \
+    --response "$tmp/g3.g3r" -o "$tmp/g3.out"
+no_output "G4" "$tmp/g3.out"
+# shellcheck disable=SC2086
+$T2 "$ref" $QUICK --set solver.approach=25 --set track.sleepers=101 --forces "$tmp/g3long.tsv" -o /dev/null -q
+# shellcheck disable=SC2086
+expect "G5 Green's functions that do not hold the run (a longer record)" 3 \
+    "^ground3d: $tmp/g3.g3r: the unit response" \
+    $G3 "$ref" $G3S --load "$tmp/g3long.tsv" --response "$tmp/g3.g3r" -o "$tmp/g3.out"
+no_output "G5" "$tmp/g3.out"
+head -c 2000 "$tmp/g3.g3r" >"$tmp/g3cut.g3r"
+# shellcheck disable=SC2086
+expect "G6 a damaged response file (cut short)" 3 "^ground3d: $tmp/g3cut.g3r: truncated or damaged" \
+    $G3 "$ref" $G3S --load "$tmp/g3a.tsv" --response "$tmp/g3cut.g3r" -o "$tmp/g3.out"
+# shellcheck disable=SC2086
+expect "G7 --unit-response without records" 2 "needs the records of the runs it is for" \
+    $G3 "$ref" $G3S --unit-response "$tmp/g3b.g3r"
+# shellcheck disable=SC2086
+expect "G7 --unit-response with -o" 2 "writes only its FILE" \
+    $G3 "$ref" $G3S --unit-response "$tmp/g3b.g3r" "$tmp/g3a.tsv" -o "$tmp/g3.out"
+no_output "G7" "$tmp/g3b.g3r" "$tmp/g3.out"
+# shellcheck disable=SC2086
+expect "G8 records of different grounds in one unit response" 3 \
+    "^ground3d: $tmp/g3k.tsv: this record's run stands on another ground than $tmp/g3a.tsv's" \
+    $G3 "$ref" $G3S --unit-response "$tmp/g3b.g3r" "$tmp/g3a.tsv" "$tmp/g3k.tsv"
+no_output "G8" "$tmp/g3b.g3r"
