@@ -319,6 +319,8 @@ void g3_workspace_free(g3_workspace *w)
     free(w->B1);
     free(w->C0);
     free(w->C1);
+    free(w->Wz);
+    free(w->Wr);
     memset(w, 0, sizeof *w);
 }
 
@@ -564,8 +566,8 @@ int g3_green_band(const g3_layer *layers, size_t n_layers, const double complex 
 {
     double nu, kz, kr;
     size_t n_k = g3_sampling_count(smp), i, j, q;
-    double *wz = malloc(2 * n_w * n_k * sizeof *wz), *wr = malloc(2 * n_w * n_k * sizeof *wr);
-    double *kk = malloc(n_k * sizeof *kk);
+    g3_workspace own;
+    double *wz = NULL, *wr = NULL, *kk = malloc(n_k * sizeof *kk);
     double complex *szz = malloc(n_k * sizeof *szz), *srz = malloc(n_k * sizeof *srz);
     double complex *cz = malloc(n_w * sizeof *cz), *cr = malloc(n_w * sizeof *cr);
     double *alpha = malloc(n_w * sizeof *alpha);
@@ -573,6 +575,16 @@ int g3_green_band(const g3_layer *layers, size_t n_layers, const double complex 
     int rc;
     memset(&ms, 0, sizeof ms);
     memset(&m, 0, sizeof m);
+    memset(&own, 0, sizeof own);
+    /* The weighted kernels in the workspace: a band's are megabytes, and
+       fresh ones every band would fault their pages in again. */
+    if (!ws)
+        ws = &own;
+    if (grow(&ws->Wz, &ws->n_Wz, 2 * n_w * n_k) == 0 &&
+        grow(&ws->Wr, &ws->n_Wr, 2 * n_w * n_k) == 0) {
+        wz = ws->Wz;
+        wr = ws->Wr;
+    }
     if (!wz || !wr || !kk || !szz || !srz || !cz || !cr || !alpha) {
         rc = rv_fail(e, RV_EIO, "out of memory");
         goto done;
@@ -638,8 +650,7 @@ int g3_green_band(const g3_layer *layers, size_t n_layers, const double complex 
 done:
     g3_medium_free(&ms);
     g3_medium_free(&m);
-    free(wz);
-    free(wr);
+    g3_workspace_free(&own);
     free(kk);
     free(szz);
     free(srz);

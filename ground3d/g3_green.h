@@ -166,6 +166,8 @@ int g3_green_grid(const g3_medium *m, const g3_bessel *b, const g3_static *st,
 typedef struct g3_workspace {
     double *B0, *B1, *C0, *C1;   /* Bessel matrices and products, grown as needed */
     size_t n_B0, n_B1, n_C0, n_C1;
+    double *Wz, *Wr;             /* a band's weighted kernels */
+    size_t n_Wz, n_Wr;
 } g3_workspace;
 
 void g3_workspace_free(g3_workspace *w);

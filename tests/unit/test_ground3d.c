@@ -540,13 +540,41 @@ static void test_moving_load(void)
     free(rate);
 }
 
+/* The small layered test problem of reciprocity and the unit response:
+   three layers (0.5 m at 200 m/s, 1.5 m at 115 m/s on 142 m/s), a Ricker
+   of 8 Hz at dt = 1/256 s, 40 Hz, the default sampling. */
+static const g3_layer small_layers[3] = {{0.5, 200, 380, 1800, 0.05},
+                                         {1.5, 115, 240, 1900, 0.05},
+                                         {0.0, 142, 266, 1800, 0.05}};
+#define SMALL_DT (1.0 / 256.0)
+#define SMALL_N 256
+
+static void small_problem(g3_problem *p, const double *f, const g3_source *src, size_t n_src,
+                          const g3_point *rec, size_t n_rec)
+{
+    memset(p, 0, sizeof *p);
+    p->layers = small_layers;
+    p->n_layers = 3;
+    p->src = src;
+    p->n_src = n_src;
+    p->loads = f;
+    p->n_loads = 1;
+    p->n_t = SMALL_N;
+    p->dt = SMALL_DT;
+    p->duration = 1.0;
+    p->rec = rec;
+    p->n_rec = n_rec;
+    p->f_max = 40.0;
+    p->sigma = 2.0;
+    p->k_factor = 10.0;
+    p->points_per_wavelength = 12.0;
+}
+
 /* Reciprocity and linearity of the superposition. */
 static void test_reciprocity(void)
 {
-    const g3_layer L[3] = {{0.5, 200, 380, 1800, 0.05}, {1.5, 115, 240, 1900, 0.05},
-                           {0.0, 142, 266, 1800, 0.05}};
-    const double dt = 1.0 / 256.0;
-    const size_t n = 256;
+    const double dt = SMALL_DT;
+    const size_t n = SMALL_N;
     double *f = ricker(8.0, 0.2, 1e3, dt, n), *f2 = malloc(n * sizeof *f2), worst = 0.0;
     g3_source a = {1.0, 2.0, 0, 1.0, 0.0}, b = {7.0, -3.0, 0, 1.0, 0.0}, two[2];
     g3_point pa = {7.0, -3.0}, pb = {1.0, 2.0};
@@ -554,23 +582,8 @@ static void test_reciprocity(void)
     g3_result r1, r2, r3, r4;
     rv_err e;
     size_t i;
-    memset(&p, 0, sizeof p);
-    p.layers = L;
-    p.n_layers = 3;
-    p.n_src = 1;
-    p.loads = f;
-    p.n_loads = 1;
-    p.n_t = n;
-    p.dt = dt;
-    p.duration = 1.0;
-    p.n_rec = 1;
-    p.f_max = 40.0;
-    p.sigma = 2.0;
-    p.k_factor = 10.0;
-    p.points_per_wavelength = 12.0;
+    small_problem(&p, f, &a, 1, &pa, 1);
     rv_err_clear(&e);
-    p.src = &a;
-    p.rec = &pa;
     g3_field_solve(&p, &r1, &e);
     p.src = &b;
     p.rec = &pb;
@@ -710,11 +723,7 @@ static void test_convention(void)
  */
 static void test_response(void)
 {
-    const g3_layer L[3] = {{0.5, 200, 380, 1800, 0.05}, {1.5, 115, 240, 1900, 0.05},
-                           {0.0, 142, 266, 1800, 0.05}};
-    const double dt = 1.0 / 256.0;
-    const size_t n = 256;
-    double *f = ricker(8.0, 0.2, 1e3, dt, n);
+    double *f = ricker(8.0, 0.2, 1e3, SMALL_DT, SMALL_N);
     g3_source src[2] = {{0.75, 0.0, 0, 1.0, 0.0}, {-0.75, 0.6, 0, 1.0, 0.1}};
     g3_point rec[2] = {{4.0, 0.0}, {12.0, 0.0}}, wide_rec[3] = {{2.0, 0.0}, {4.0, 0.0},
                                                                  {30.0, 0.0}};
@@ -725,23 +734,8 @@ static void test_response(void)
     rv_err e;
     FILE *tmp = tmpfile();
     int rc_read, rc_far;
-    memset(&p, 0, sizeof p);
     memset(&resp, 0, sizeof resp);
-    p.layers = L;
-    p.n_layers = 3;
-    p.src = src;
-    p.n_src = 2;
-    p.loads = f;
-    p.n_loads = 1;
-    p.n_t = n;
-    p.dt = dt;
-    p.duration = 1.0;
-    p.rec = rec;
-    p.n_rec = 2;
-    p.f_max = 40.0;
-    p.sigma = 2.0;
-    p.k_factor = 10.0;
-    p.points_per_wavelength = 12.0;
+    small_problem(&p, f, src, 2, rec, 2);
     rv_err_clear(&e);
     g3_field_solve(&p, &r0, &e);
     /* the run's own window, through a file */
