@@ -434,7 +434,7 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
     double complex *F = NULL, *V = NULL, *Fs = NULL, *step = NULL, *phase = NULL;
     placed *pl = NULL;
     stencil *sten = NULL;
-    double grid_dr = 0.0;
+    double grid_dr = 0.0, *gain = NULL;
     size_t grid_n = 0;
     g3_bank own_bank;
     const g3_bank *bk = p->bank;
@@ -589,31 +589,51 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
     t_start = rv_time_wall();
     /* Back to time, block by block: Hermitian spectra, inverse FFT of
        Ns·os points (1/(Ns·dt) of the window's transform), e^{+ω_I τ}, and
-       the block added at its start. */
+       the block added at its start.  Two channels go through one complex
+       transform, X1 + i·X2, whose inverse is x1 + i·x2 (both real). */
+    /* e^{+ω_I τ}/T at the window's samples, the same for every block. */
+    if (!(gain = malloc(Ns * os * sizeof *gain))) {
+        rc = rv_fail(e, RV_EIO, "out of memory");
+        goto done;
+    }
+    for (j = 0; j < Ns * os; j++)
+        gain[j] = exp(wI * (double)j * res->dt) / T;
     for (c = 0; c < n_blocks; c++)
-        for (i = 0; i < 3 * p->n_rec; i++) {
+        for (i = 0; i < 3 * p->n_rec; i += 2) {
             /* The block's window starts `lead` samples before its place;
                what falls before the record's start is dropped. */
             long start = (long)(c * NB) - (long)lead;
-            size_t skip = start < 0 ? (size_t)(-start) * os : 0;
-            double *out = (i < p->n_rec ? res->vz : i < 2 * p->n_rec ? res->vx : res->vy) +
-                          (i % p->n_rec) * Nout * os + (start > 0 ? (size_t)start * os : 0);
-            const double complex *X = V + (c * 3 * p->n_rec + i) * Ns;
+            size_t skip = start < 0 ? (size_t)(-start) * os : 0, N = Ns * os, q;
             size_t n_copy = Nout * os - (start > 0 ? (size_t)start * os : 0);
-            if (n_copy > Ns * os - skip)
-                n_copy = Ns * os - skip;
-            for (j = 0; j < Ns * os; j++)
-                re[j] = im[j] = 0.0;
-            re[0] = creal(X[0]);
-            for (f = 1; f <= n_f; f++) {
-                re[f] = creal(X[f]);
-                im[f] = cimag(X[f]);
-                re[Ns * os - f] = creal(X[f]);
-                im[Ns * os - f] = -cimag(X[f]);
+            size_t pair = i + 1 < 3 * p->n_rec ? 2 : 1;
+            double *out[2];
+            const double complex *X[2];
+            for (q = 0; q < pair; q++) {
+                size_t ch = i + q;
+                out[q] = (ch < p->n_rec ? res->vz : ch < 2 * p->n_rec ? res->vx : res->vy) +
+                         (ch % p->n_rec) * Nout * os + (start > 0 ? (size_t)start * os : 0);
+                X[q] = V + (c * 3 * p->n_rec + ch) * Ns;
             }
-            rv_fft(re, im, Ns * os, 1);
-            for (j = 0; j < n_copy; j++)
-                out[j] += re[j + skip] / T * exp(wI * (double)(j + skip) * res->dt);
+            if (n_copy > N - skip)
+                n_copy = N - skip;
+            for (j = 0; j < N; j++)
+                re[j] = im[j] = 0.0;
+            re[0] = creal(X[0][0]);
+            im[0] = pair == 2 ? creal(X[1][0]) : 0.0;
+            for (f = 1; f <= n_f; f++) {
+                double a1 = creal(X[0][f]), b1 = cimag(X[0][f]);
+                double a2 = pair == 2 ? creal(X[1][f]) : 0.0, b2 = pair == 2 ? cimag(X[1][f]) : 0.0;
+                re[f] = a1 - b2;
+                im[f] = b1 + a2;
+                re[N - f] = a1 + b2;
+                im[N - f] = a2 - b1;
+            }
+            rv_fft(re, im, N, 1);
+            for (j = 0; j < n_copy; j++) {
+                out[0][j] += re[j + skip] * gain[j + skip];
+                if (pair == 2)
+                    out[1][j] += im[j + skip] * gain[j + skip];
+            }
         }
     res->t_back = rv_time_wall() - t_start;
 done:
@@ -630,5 +650,6 @@ done:
     free(phase);
     free(pl);
     free(sten);
+    free(gain);
     return rc;
 }
