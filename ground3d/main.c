@@ -129,39 +129,42 @@ static void session_free(session *x)
 static int read_record(const char *path, session *x, rv_err *e)
 {
     const char *name = path && strcmp(path, "-") != 0 ? path : "stdin";
-    FILE *f = stdin, *m;
-    char *buf = NULL;
+    FILE *f = stdin, *m = NULL;
+    char *buf = NULL, first[128];
     size_t len = 0;
-    int rc;
+    int rc = RV_OK;
     if (path && strcmp(path, "-") != 0 && !(f = fopen(path, "rb")))
         return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
     if (f == stdin && isatty(STDIN_FILENO))
         return rv_fail(e, RV_EUSAGE, "no record: pipe one in (track2d CASE --forces - | "
                        "ground3d CASE) or give --load FILE");
-    rc = slurp(f, name, &buf, &len, e);
-    if (f != stdin)
-        fclose(f);
-    if (rc)
-        return rc;
-    {
-        char first[128];
+    /* Its first line says which record it is.  A file is read where it
+       lies, once the line is seen; a pipe is read into memory first (its
+       first line cannot be given back). */
+    if (fseek(f, 0, SEEK_CUR) == 0) {
+        if (!fgets(first, sizeof first, f))
+            first[0] = '\0';
+        first[strcspn(first, "\n")] = '\0';
+        if (fseek(f, 0, SEEK_SET) != 0)
+            rc = rv_fail(e, RV_EIO, "%s: cannot read it again from its start", name);
+        m = f;
+    } else if ((rc = slurp(f, name, &buf, &len, e)) == RV_OK) {
         size_t n = strcspn(buf, "\n");
         snprintf(first, sizeof first, "%.*s", (int)(n < len ? n : len), buf);
-        x->kind = rv_record_kind(first);
+        if (!(m = fmemopen(buf, len ? len : 1, "rb")))
+            rc = rv_fail(e, RV_EIO, "out of memory");
     }
-    if (x->kind == RV_RECORD_UNKNOWN) {
-        free(buf);
-        return rv_fail(e, RV_EINPUT, "%s:1: not a forces record (\"# format: %s %d\", from "
-                       "track2d --forces) nor a load record (\"# format: %s %d\")", name,
-                       RV_FORCES_FORMAT, RV_FORCES_VERSION, RV_LOAD_FORMAT, RV_LOAD_VERSION);
-    }
-    if (!(m = fmemopen(buf, len ? len : 1, "rb"))) {
-        free(buf);
-        return rv_fail(e, RV_EIO, "out of memory");
-    }
-    rc = x->kind == RV_RECORD_FORCES ? rv_forces_read(m, name, &x->forces, e)
-                                     : rv_load_read(m, name, &x->load, e);
-    fclose(m);
+    if (rc == RV_OK && (x->kind = rv_record_kind(first)) == RV_RECORD_UNKNOWN)
+        rc = rv_fail(e, RV_EINPUT, "%s:1: not a forces record (\"# format: %s %d\", from "
+                     "track2d --forces) nor a load record (\"# format: %s %d\")", name,
+                     RV_FORCES_FORMAT, RV_FORCES_VERSION, RV_LOAD_FORMAT, RV_LOAD_VERSION);
+    if (rc == RV_OK)
+        rc = x->kind == RV_RECORD_FORCES ? rv_forces_read(m, name, &x->forces, e)
+                                         : rv_load_read(m, name, &x->load, e);
+    if (m && m != f)
+        fclose(m);
+    if (f != stdin)
+        fclose(f);
     free(buf);
     return rc;
 }

@@ -267,6 +267,12 @@ int main(int argc, char **argv)
                                 {NULL, 0, NULL, NULL}};
     char **args = malloc(((size_t)argc + 1) * sizeof *args);
     int k, n = 0;
+    /* The stages it spawns start OpenBLAS with one thread: each stage's own
+       openblas_set_num_threads comes after the library has made its thread
+       pool, whose threads spin in sched_yield for a while (measured: 8 % of
+       a ground3d run's CPU, on the core another job of -j 2 needs).  A
+       user's own setting is kept. */
+    setenv("OPENBLAS_NUM_THREADS", "1", 0);
     rv_err_clear(&e);
     if (!args)
         return RV_EIO;

@@ -65,6 +65,16 @@ YAML
 checkp "pipeline sweep with tables, plots and assessment" 0 "$tmp/sw.yaml" -o "$tmp/sw" -j 2
 checkp "pipeline merge" 0 merge "$tmp/sw"
 checkp "pipeline --emit-jobs" 0 --emit-jobs "$tmp/sw.yaml" -o "$tmp/sw2"
+# both ground stages, ground3d's runs sharing Green's functions
+cat >"$tmp/sw3.yaml" <<YAML
+base: $(pwd)/cases/reference.yaml
+sweep: {ground.model: [plane_strain, layered_3d], track.unsupported.count: [0, 1]}
+solver: {approach: 1 m, run_out: 0 m}
+ground: {receivers: [3 m, 6 m], width: 12 m, depth: 12 m, mesh: {max_frequency: 10 Hz},
+         spectrum: {max_frequency: 10 Hz}}
+YAML
+checkp "pipeline sweep over both ground stages" 0 "$tmp/sw3.yaml" -o "$tmp/sw3" -j 2
+checkp "pipeline resumes both ground stages" 0 "$tmp/sw3.yaml" -o "$tmp/sw3" -j 2
 # the refusals of the output folder (docs/security.md)
 mkdir "$tmp/own" && echo mine >"$tmp/own/notes.txt"
 checkp "pipeline into a folder that is not a sweep folder" 2 "$tmp/sw.yaml" -o "$tmp/own"
@@ -98,3 +108,12 @@ check3 "ground3d forces record without a whole passage" 0 cases/reference.yaml \
     --load "$tmp/forces_short.tsv" $g3small
 check3 "ground3d load record" 0 cases/reference.yaml --load "$tmp/load41.tsv" $g3small
 check3 "ground3d bad record" 3 cases/reference.yaml --load "$tmp/g.tsv"
+# Green's functions kept: made for two records, used by one, refused cut
+check3 "ground3d --unit-response" 0 cases/reference.yaml $g3small --unit-response "$tmp/g.g3r" \
+    "$tmp/forces.tsv" "$tmp/forces_short.tsv"
+check3 "ground3d --response" 0 cases/reference.yaml --load "$tmp/forces.tsv" $g3small \
+    --response "$tmp/g.g3r" --surface "$tmp/g3s2.tsv" --set ground.surface.extent=4 \
+    --set ground.surface.spacing=2
+head -c 1500 "$tmp/g.g3r" >"$tmp/gcut.g3r"
+check3 "ground3d a cut response" 3 cases/reference.yaml --load "$tmp/forces.tsv" $g3small \
+    --response "$tmp/gcut.g3r"
