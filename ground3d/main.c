@@ -492,9 +492,9 @@ static int make_response(rv_cli *cli, const opts *o, rv_err *e)
     if (rc != RV_OK)
         rv_out_abort(&out);
     if (rc == RV_OK && o->stats)
-        fprintf(stderr, "ground3d: unit response for %zu records: %zu frequencies to %.4g Hz "
+        fprintf(stderr, "ground3d: unit response for %zu record%s: %zu frequencies to %.4g Hz "
                 "in %zu bands, window %.4g s, distances %.4g to %.4g m, %zu points; wall "
-                "%.3f s\n", n_rec, resp.bank.n_freq, w.f_max, resp.bank.n_bands,
+                "%.3f s\n", n_rec, n_rec == 1 ? "" : "s", resp.bank.n_freq, w.f_max, resp.bank.n_bands,
                 (double)w.n * w.dt, w.r_min, w.r_max, resp.bank.n_total,
                 rv_time_wall() - t0);
     free(f_own);
@@ -517,8 +517,10 @@ static int use_response(const char *path, session *x, rv_err *e)
     x->have_resp = 1;
     if (strcmp(x->resp.key, x->key) != 0)
         return rv_fail(e, RV_EINPUT, "%s: made for another ground or other ground.spectrum "
-                       "settings than this run's (make it from this case: ground3d CASE "
-                       "--unit-response FILE RECORD...)", path);
+                       "settings than this run's: its layers, or the subgrade modulus that "
+                       "follows the support stiffness over ground.depth (auto: the farthest "
+                       "receiver + 15 m, so other receivers change it too); make it from "
+                       "this case: ground3d CASE --unit-response FILE RECORD...", path);
     /* The run keeps its own band limit (at most the response's: the
        response is made at the highest of its records'), on the response's
        step. */
