@@ -63,7 +63,7 @@ static int read_axis(const rv_node *list, const char *path, pl_axis *ax, rv_err 
     snprintf(ax->path, sizeof ax->path, "%s", path);
     if (!k)
         return rv_fail(e, RV_EINPUT, "%s: sweep: \"%s\" is not a case key of "
-                       "track2d or ground2d", rv_node_where(list, where, sizeof where),
+                       "track2d or the ground stages", rv_node_where(list, where, sizeof where),
                        path);
     if (list->kind != RV_NODE_SEQ || list->n == 0)
         return rv_fail(e, RV_EINPUT, "%s: sweep.%s: expected a list of values, e.g. "
