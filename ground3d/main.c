@@ -403,12 +403,12 @@ static int make_response(rv_cli *cli, const opts *o, rv_err *e)
     memset(&w, 0, sizeof w);
     memset(&resp, 0, sizeof resp);
     memset(&out, 0, sizeof out);
-    if (n_rec == 0)
-        return rv_fail(e, RV_EUSAGE, "--unit-response FILE needs the records of the runs "
-                       "it is for: ground3d CASE --unit-response FILE RECORD...");
     if (o->load || o->response || o->history || o->surface || cli->output)
         return rv_fail(e, RV_EUSAGE, "--unit-response writes only its FILE: leave out "
                        "--load, --response, -o, --history and --surface");
+    if (n_rec == 0)
+        return rv_fail(e, RV_EUSAGE, "--unit-response FILE needs the records of the runs "
+                       "it is for: ground3d CASE --unit-response FILE RECORD...");
     for (i = 0; i < n_rec; i++) {
         const rv_file_use names[] = {{cli->positional[1 + i], "a record", 0},
                                      {o->unit_response, "--unit-response", 1}};
