@@ -228,6 +228,20 @@ static const char *x_unit(const pl_sweep *s)
     return rv_dim_equal(s->axes[s->x_axis].dim, RV_DIM_STIFFNESS) ? "MN/m" : "SI";
 }
 
+/* The x axis's label: the support stiffness in MN/m, or the swept path
+   with its dimension (SI), or alone for a count. */
+static void x_label(const pl_sweep *s, char *buf, size_t size)
+{
+    const pl_axis *ax = &s->axes[s->x_axis];
+    char dim[128];
+    if (rv_dim_equal(ax->dim, RV_DIM_STIFFNESS))
+        snprintf(buf, size, "support stiffness k [MN/m]");
+    else if (rv_dim_equal(ax->dim, RV_DIM_NONE))
+        snprintf(buf, size, "%s", ax->path);
+    else
+        snprintf(buf, size, "%s: %s", ax->path, rv_dim_describe(ax->dim, dim, sizeof dim));
+}
+
 /* Group of run r among the group_by axes: a number in mixed radix. */
 static size_t group_of(const pl_sweep *s, size_t r)
 {
@@ -617,7 +631,7 @@ static int plot_ppv_vs_k(const pl_sweep *s, const pl_results *res,
     int rc = RV_OK;
     for (j = 0; j < res->n_rec && rc == RV_OK; j++) {
         for (panel = 0; panel < n_panels && rc == RV_OK; panel++) {
-            char base[1200], line2[1200], pname[1024], flab[1024], xl[64], data[1300];
+            char base[1200], line2[1200], pname[1024], flab[1024], xl[400], data[1300];
             FILE *d, *f;
             panel_name(s, panel, n_panels, pname, sizeof pname);
             char dist[64];
@@ -636,7 +650,7 @@ static int plot_ppv_vs_k(const pl_sweep *s, const pl_results *res,
             snprintf(line2, sizeof line2, "PPV at %g m%s%s", res->rec[j], *pname ? ", " : "",
                      pname);
             pl_gp_title(f, title, line2);
-            snprintf(xl, sizeof xl, "support stiffness k [%s]", x_unit(s));
+            x_label(s, xl, sizeof xl);
             pl_gp_set(f, "xlabel", xl);
             pl_gp_set(f, "ylabel", "PPV [mm/s]");
             fputs("set key outside right\nset grid\n", f);
@@ -736,7 +750,7 @@ static int plot_force(const pl_sweep *s, const pl_results *res, pl_batch *b,
     int k, rc = RV_OK;
     for (k = 0; k < 2 && rc == RV_OK; k++) {
         for (panel = 0; panel < n_panels && rc == RV_OK; panel++) {
-            char base[1200], data[1300], pname[1024], flab[1024], line2[1200], xl[64];
+            char base[1200], data[1300], pname[1024], flab[1024], line2[1200], xl[400];
             FILE *d, *f;
             panel_name(s, panel, n_panels, pname, sizeof pname);
             file_label(pname, flab, sizeof flab);
@@ -753,7 +767,7 @@ static int plot_force(const pl_sweep *s, const pl_results *res, pl_batch *b,
             }
             snprintf(line2, sizeof line2, "%s%s%s", q[k].what, *pname ? ", " : "", pname);
             pl_gp_title(f, title, line2);
-            snprintf(xl, sizeof xl, "support stiffness k [%s]", x_unit(s));
+            x_label(s, xl, sizeof xl);
             pl_gp_set(f, "xlabel", xl);
             pl_gp_set(f, "ylabel", q[k].ylabel);
             fputs("set key outside right\nset grid\n", f);
