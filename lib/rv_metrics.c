@@ -1,0 +1,236 @@
+#include "rv_metrics.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rv_fft.h"
+
+/* The parameters of the BS 6841 / ISO 2631-1 weightings: band limits f1,
+   f2; a-v transition f3, f4, Q4; upward step f5, Q5, f6, Q6 (f5 = 0: none). */
+typedef struct wparams {
+    double f1, f2, f3, f4, q4, f5, q5, f6, q6;
+} wparams;
+
+static const wparams wb = {0.4, 100.0, 16.0, 16.0, 0.55, 2.5, 0.9, 4.0, 0.95};
+static const wparams wd = {0.4, 100.0, 2.0, 2.0, 0.63, 0.0, 0.0, 0.0, 0.0};
+static const wparams wk = {0.4, 100.0, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91};
+
+static double complex iso_weight(const wparams *p, double f)
+{
+    double complex s = I * 2.0 * M_PI * f;
+    double w1 = 2.0 * M_PI * p->f1, w2 = 2.0 * M_PI * p->f2, w3 = 2.0 * M_PI * p->f3,
+           w4 = 2.0 * M_PI * p->f4, q1 = 1.0 / sqrt(2.0);
+    double complex hh = s * s / (s * s + s * w1 / q1 + w1 * w1);
+    double complex hl = w2 * w2 / (s * s + s * w2 / q1 + w2 * w2);
+    double complex ht = (1.0 + s / w3) / (1.0 + s / (p->q4 * w4) + s * s / (w4 * w4));
+    double complex h = hh * hl * ht;
+    if (p->f5 > 0.0) {
+        double w5 = 2.0 * M_PI * p->f5, w6 = 2.0 * M_PI * p->f6;
+        h *= (1.0 + s / (p->q5 * w5) + s * s / (w5 * w5)) /
+             (1.0 + s / (p->q6 * w6) + s * s / (w6 * w6)) * (w5 * w5) / (w6 * w6);
+    }
+    return h;
+}
+
+double complex rv_weighting_response(rv_weighting w, double f)
+{
+    switch (w) {
+    case RV_WEIGHT_KB: {
+        /* First-order high-pass, f0 = 5.6 Hz. */
+        double complex jr = I * f / 5.6;
+        return jr / (1.0 + jr);
+    }
+    case RV_WEIGHT_WB:
+        return iso_weight(&wb, f);
+    case RV_WEIGHT_WD:
+        return iso_weight(&wd, f);
+    case RV_WEIGHT_WK:
+        return iso_weight(&wk, f);
+    case RV_WEIGHT_NONE:
+    default:
+        return 1.0;
+    }
+}
+
+/* x (n) into re/im padded to M (a power of two ≥ 2n), transformed. */
+static int spectrum(const double *x, size_t n, double **re, double **im, size_t *M, rv_err *e)
+{
+    *M = rv_fft_size(2 * n + 2);
+    *re = calloc(*M, sizeof **re);
+    *im = calloc(*M, sizeof **im);
+    if (!*re || !*im) {
+        free(*re);
+        free(*im);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    memcpy(*re, x, n * sizeof **re);
+    rv_fft(*re, *im, *M, 0);
+    return RV_OK;
+}
+
+/* x through the weighting, over its whole padded length: *y (malloc'd)
+   holds M samples, the record's n and then what the filter makes of its
+   end (a causal filter's ringing after the record, which a dose counts). */
+static int weighted(const double *x, size_t n, double dt, rv_weighting w, int deriv,
+                    double **y, size_t *M_out, rv_err *e)
+{
+    double *re, *im;
+    size_t M, k;
+    int rc;
+    if ((rc = spectrum(x, n, &re, &im, &M, e)))
+        return rc;
+    for (k = 0; k < M; k++) {
+        /* Bin k is f = k/(M dt) up to M/2, then negative. */
+        double f = (k <= M / 2 ? (double)k : (double)k - (double)M) / ((double)M * dt);
+        double complex h = rv_weighting_response(w, fabs(f)), z = re[k] + I * im[k];
+        if (f < 0.0)
+            h = conj(h);
+        if (deriv)
+            h *= I * 2.0 * M_PI * f;
+        if (k == M / 2)
+            h = creal(h);   /* Nyquist: a real factor keeps the output real */
+        z *= h;
+        re[k] = creal(z);
+        im[k] = cimag(z);
+    }
+    rv_fft(re, im, M, 1);
+    for (k = 0; k < M; k++)
+        re[k] /= (double)M;
+    free(im);
+    *y = re;
+    *M_out = M;
+    return RV_OK;
+}
+
+int rv_weight(const double *x, size_t n, double dt, rv_weighting w, int deriv, double *y,
+              rv_err *e)
+{
+    double *full;
+    size_t M;
+    int rc;
+    if (n == 0)
+        return RV_OK;
+    if ((rc = weighted(x, n, dt, w, deriv, &full, &M, e)))
+        return rc;
+    memcpy(y, full, n * sizeof *y);
+    free(full);
+    return RV_OK;
+}
+
+double rv_running_rms_max(const double *x, size_t n, double dt, double window)
+{
+    size_t L = (size_t)floor(window / dt + 0.5), k;
+    double sum = 0.0, best;
+    if (n == 0)
+        return 0.0;
+    if (L < 1)
+        L = 1;
+    if (L > n)
+        L = n;
+    for (k = 0; k < L; k++)
+        sum += x[k] * x[k];
+    best = sum;
+    for (k = L; k < n; k++) {
+        sum += x[k] * x[k] - x[k - L] * x[k - L];
+        if (sum > best)
+            best = sum;
+    }
+    /* The running sum drifts by round-off over long records: re-summing is
+       not needed at the accuracy of a level (1e-12 relative). */
+    return sqrt(fmax(best, 0.0) / (double)L);
+}
+
+double rv_exp_rms_max(const double *x, size_t n, double dt, double tau)
+{
+    /* Exact for a piecewise-constant v² over each step. */
+    double a = exp(-dt / tau), y = 0.0, best = 0.0;
+    size_t k;
+    for (k = 0; k < n; k++) {
+        y = a * y + (1.0 - a) * x[k] * x[k];
+        if (y > best)
+            best = y;
+    }
+    return sqrt(best);
+}
+
+int rv_vdv(const double *v, size_t n, double dt, rv_weighting w, double *vdv, rv_err *e)
+{
+    double *a = NULL, sum = 0.0;
+    size_t k, M = 0;
+    int rc;
+    *vdv = 0.0;
+    if (n == 0)
+        return RV_OK;
+    /* Over the record and the weighting's ringing after it. */
+    if ((rc = weighted(v, n, dt, w, 1, &a, &M, e)) == RV_OK) {
+        for (k = 0; k < M; k++)
+            sum += a[k] * a[k] * a[k] * a[k];
+        *vdv = pow(sum * dt, 0.25);
+    }
+    free(a);
+    return rc;
+}
+
+size_t rv_third_octaves(double f_lo, double f_hi, double *centres, size_t max)
+{
+    long b = (long)floor(10.0 * log10(f_lo) + 0.5), hi = (long)floor(10.0 * log10(f_hi) + 0.5);
+    size_t n = 0;
+    for (; b <= hi && n < max; b++)
+        centres[n++] = pow(10.0, (double)b / 10.0);
+    return n;
+}
+
+int rv_band_rms(const double *v, size_t n, double dt, const double *fc, size_t n_bands,
+                double window, double *rms, rv_err *e)
+{
+    double *re, *im, *br = NULL, *bi = NULL, *y = NULL;
+    size_t M, k, b;
+    int rc;
+    if (n == 0) {
+        for (b = 0; b < n_bands; b++)
+            rms[b] = 0.0;
+        return RV_OK;
+    }
+    if ((rc = spectrum(v, n, &re, &im, &M, e)))
+        return rc;
+    br = malloc(M * sizeof *br);
+    bi = malloc(M * sizeof *bi);
+    y = malloc(M * sizeof *y);
+    if (!br || !bi || !y) {
+        rc = rv_fail(e, RV_EIO, "out of memory");
+        goto done;
+    }
+    for (b = 0; b < n_bands; b++) {
+        double lo = fc[b] * pow(10.0, -0.05), hi = fc[b] * pow(10.0, 0.05);
+        for (k = 0; k < M; k++) {
+            double f = fabs((k <= M / 2 ? (double)k : (double)k - (double)M) /
+                            ((double)M * dt));
+            /* [lo, hi): a frequency on an edge belongs to the band above */
+            int in = f >= lo && f < hi;
+            br[k] = in ? re[k] : 0.0;
+            bi[k] = in ? im[k] : 0.0;
+        }
+        rv_fft(br, bi, M, 1);
+        /* The band's signal over the whole padded length: an ideal band
+           rings on both sides of what it holds, and energy that left the
+           record's span is still the band's. */
+        for (k = 0; k < M; k++)
+            y[k] = br[k] / (double)M;
+        if (window >= (double)n * dt) {
+            double sum = 0.0;
+            for (k = 0; k < M; k++)
+                sum += y[k] * y[k];
+            rms[b] = sqrt(sum / (double)n);
+        } else {
+            rms[b] = rv_running_rms_max(y, M, dt, window);
+        }
+    }
+done:
+    free(re);
+    free(im);
+    free(br);
+    free(bi);
+    free(y);
+    return rc;
+}

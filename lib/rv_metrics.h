@@ -1,0 +1,77 @@
+/*
+ * rv_metrics — the vibration metrics consultants report, from a velocity
+ * history (m/s at a fixed step), for any stage that writes one.
+ *
+ * Frequency weightings are applied in the frequency domain: the history,
+ * zero-padded to twice its length or more (so that a filter's response
+ * does not wrap around), is transformed (rv_fft), multiplied by the
+ * weighting's complex transfer function H(f) (H(−f) = conj H(f): real
+ * filters) and transformed back.  That is the analogue filter of the
+ * standard exactly, with no bilinear warping; its cost is two FFTs.
+ *  - KB (DIN 4150-2, DIN 45669-1): a first-order high-pass on velocity,
+ *    |H| = 1/√(1 + (f0/f)²), f0 = 5.6 Hz.
+ *  - W_b (BS 6841, BS 6472-1 vertical), W_d (horizontal; also ISO 2631-1),
+ *    W_k (ISO 2631-1 vertical): band limiting (second-order Butterworth
+ *    high-pass f1 and low-pass f2, Q = 1/√2), the acceleration–velocity
+ *    transition (f3, f4, Q4) and the upward step (f5, Q5, f6, Q6), on
+ *    acceleration; the metrics that use them differentiate the velocity
+ *    (iω) first.
+ * Running RMS: "slow"-style rectangular (the FTA's 1 s) over every window
+ * position inside the record (the whole record if shorter), and
+ * exponential ("fast", τ = 0.125 s) y' = (v² − y)/τ from y = 0, both as
+ * their maximum.  One-third-octave bands: ISO 266 base-10 centres
+ * 10^(n/10) Hz, edges at centre·10^(±1/20); each band is an ideal
+ * (brick-wall) band-pass in the frequency domain, the limit that IEC 61260
+ * class 0 filters approach, so that energy is neither lost nor counted
+ * twice between bands (their squares add up to the whole spectrum's).
+ */
+#ifndef RV_METRICS_H
+#define RV_METRICS_H
+
+#include <complex.h>
+#include <stddef.h>
+
+#include "rv_err.h"
+
+typedef enum {
+    RV_WEIGHT_NONE,
+    RV_WEIGHT_KB,   /* DIN 4150-2, on velocity */
+    RV_WEIGHT_WB,   /* BS 6841, on acceleration (vertical, BS 6472-1) */
+    RV_WEIGHT_WD,   /* BS 6841 / ISO 2631-1, on acceleration (horizontal) */
+    RV_WEIGHT_WK    /* ISO 2631-1, on acceleration (vertical) */
+} rv_weighting;
+
+/* The weighting's transfer function at frequency f ≥ 0 (Hz). */
+double complex rv_weighting_response(rv_weighting w, double f);
+
+/*
+ * y = the history x (n samples at dt) through weighting w, times (iω)^deriv
+ * (deriv 0: as it is, 1: its derivative — acceleration from velocity).
+ * y may be x.
+ */
+int rv_weight(const double *x, size_t n, double dt, rv_weighting w, int deriv, double *y,
+              rv_err *e);
+
+/* The largest RMS over a rectangular window of `window` seconds. */
+double rv_running_rms_max(const double *x, size_t n, double dt, double window);
+
+/* The largest exponentially averaged RMS, time constant tau (s). */
+double rv_exp_rms_max(const double *x, size_t n, double dt, double tau);
+
+/* Vibration dose value (∫ a_w⁴ dt)^{1/4}, m/s^1.75, of velocity v through
+   W_b (vertical) or W_d (horizontal), the weighting's ringing after the
+   record included. */
+int rv_vdv(const double *v, size_t n, double dt, rv_weighting w, double *vdv, rv_err *e);
+
+/* The ISO 266 one-third-octave centres from the band holding f_lo to the
+   one holding f_hi, at most max of them; returns how many. */
+size_t rv_third_octaves(double f_lo, double f_hi, double *centres, size_t max);
+
+/* Each band's largest running RMS over `window` s of velocity v (ideal
+   bands of centres fc); a window as long as the record or longer gives
+   the band's RMS over the record (its energy over the record's length,
+   ringing included: the bands' energies then add up to the record's). */
+int rv_band_rms(const double *v, size_t n, double dt, const double *fc, size_t n_bands,
+                double window, double *rms, rv_err *e);
+
+#endif
