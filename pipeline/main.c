@@ -4,6 +4,7 @@
  */
 #include <errno.h>
 #include <limits.h>
+#include <math.h>
 #include <unistd.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,6 +12,7 @@
 
 #include "pl_assess.h"
 #include "pl_collect.h"
+#include "pl_metrics.h"
 #include "pl_table.h"
 #include "pl_proc.h"
 #include "rv_cli.h"
@@ -22,6 +24,7 @@ static const char usage[] =
     "       pipeline --emit-jobs SWEEP -o DIR\n"
     "       pipeline merge DIR\n"
     "       pipeline fit FILE [-o OUT]\n"
+    "       pipeline metrics HISTORY [--ref V] [--bands FILE] [-o OUT]\n"
     "\n"
     "pipeline SWEEP runs track2d and the ground stage of ground.model\n"
     "(ground2d: plane strain; ground3d: the layered half-space in 3D) for\n"
@@ -255,16 +258,69 @@ static int fit_file(const rv_cli *cli, const char *path, rv_err *e)
     return rc;
 }
 
+/* pipeline metrics FILE [--ref R] [--bands B] [-o OUT] (pl_metrics.h). */
+static int metrics_file(const rv_cli *cli, const char *path, const char *ref_s,
+                        const char *bands_s, rv_err *e)
+{
+    pl_history h;
+    rv_out out, bands;
+    double ref = 1e-9;
+    FILE *f = stdin;
+    int rc;
+    memset(&bands, 0, sizeof bands);
+    {
+        const rv_file_use names[] = {{path, "FILE", 0}, {cli->output, "-o", 1},
+                                     {bands_s, "--bands", 1}};
+        if ((rc = rv_out_check_names(names, 3, e)))
+            return rc;
+    }
+    if (bands_s && strcmp(bands_s, "-") == 0)
+        return rv_fail(e, RV_EUSAGE, "only the metrics table goes to stdout: give --bands a "
+                       "file");
+    if (ref_s) {
+        char why[256];
+        if (rv_quantity_parse(ref_s, (rv_dim)RV_D_SPEED, &ref, why, sizeof why, NULL) != 0)
+            return rv_fail(e, RV_EUSAGE, "--ref %s: %s (a velocity, e.g. 5e-8 m/s)", ref_s,
+                           why);
+        if (!(ref > 0.0) || !isfinite(ref))
+            return rv_fail(e, RV_EUSAGE, "--ref %s: the reference must be a positive "
+                           "velocity, e.g. 1e-9 m/s", ref_s);
+    }
+    if (strcmp(path, "-") != 0 && !(f = fopen(path, "rb")))
+        return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
+    rc = pl_history_read(f, strcmp(path, "-") ? path : "stdin", &h, e);
+    if (f != stdin)
+        fclose(f);
+    if (rc)
+        return rc;
+    if ((rc = rv_out_open(&out, cli->output, e)) == RV_OK && bands_s &&
+        (rc = rv_out_open(&bands, bands_s, e)) != RV_OK)
+        rv_out_abort(&out);
+    if (rc == RV_OK)
+        rc = pl_metrics_write(&h, ref, out.f, bands_s ? bands.f : NULL, e);
+    if (rc == RV_OK && bands_s)
+        rc = rv_out_commit(&bands, e);
+    if (rc == RV_OK)
+        rc = rv_out_commit(&out, e);
+    if (rc != RV_OK) {
+        rv_out_abort(&out);
+        rv_out_abort(&bands);
+    }
+    pl_history_free(&h);
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     rv_cli cli;
     rv_err e;
-    const char *jobs_s = NULL;
+    const char *jobs_s = NULL, *ref_s = NULL, *bands_s = NULL;
     long jobs = 1;
     int rc;
     int emit = 0, no_reuse = 0;
     const rv_cli_opt extra[] = {{"jobs", 1, &jobs_s, NULL}, {"emit-jobs", 0, NULL, &emit},
                                 {"no-reuse", 0, NULL, &no_reuse},
+                                {"ref", 1, &ref_s, NULL}, {"bands", 1, &bands_s, NULL},
                                 {NULL, 0, NULL, NULL}};
     char **args = malloc(((size_t)argc + 1) * sizeof *args);
     int k, n = 0;
@@ -293,6 +349,11 @@ int main(int argc, char **argv)
         fputs(usage, stdout);
     } else if (rc == RV_OK && cli.version) {
         printf("pipeline (railvib) %s\n", RV_VERSION);
+    } else if (rc == RV_OK && cli.n_positional == 2 &&
+               strcmp(cli.positional[0], "metrics") == 0) {
+        rc = metrics_file(&cli, cli.positional[1], ref_s, bands_s, &e);
+    } else if (rc == RV_OK && (ref_s || bands_s)) {
+        rc = rv_fail(&e, RV_EUSAGE, "--ref and --bands are options of pipeline metrics FILE");
     } else if (rc == RV_OK && cli.n_positional == 2 &&
                strcmp(cli.positional[0], "fit") == 0) {
         rc = fit_file(&cli, cli.positional[1], &e);

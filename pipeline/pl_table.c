@@ -70,7 +70,7 @@ int pl_groups_add(pl_groups *gs, const char *group, double x, double y, rv_err *
 
 /* Split a line at tabs in place into *fields (grown as needed); returns the
    field count, or -1 when out of memory. */
-static long split_tabs(char *line, char ***fields, size_t *cap)
+long pl_split_tabs(char *line, char ***fields, size_t *cap)
 {
     size_t n = 1;
     char *p;
@@ -122,7 +122,7 @@ int pl_groups_read(FILE *f, const char *name, pl_groups *out, rv_err *e)
             line[--len] = '\0';
         if (line[0] == '#' || len == 0)
             continue;
-        if ((nf = split_tabs(line, &fields, &fcap)) < 0) {
+        if ((nf = pl_split_tabs(line, &fields, &fcap)) < 0) {
             rc = rv_fail(e, RV_EIO, "out of memory");
             break;
         }

@@ -33,6 +33,10 @@ void pl_groups_free(pl_groups *g);
    longer than 127 bytes is RV_EINPUT. */
 int pl_groups_add(pl_groups *gs, const char *group, double x, double y, rv_err *e);
 
+/* Split line in place at its tabs into *fields (grown as needed, *cap its
+   size); returns the number of fields, -1 when out of memory. */
+long pl_split_tabs(char *line, char ***fields, size_t *cap);
+
 /* The header line and one row per model of a group. */
 void pl_table_header(FILE *f);
 void pl_table_rows(FILE *f, const char *group, const pl_fit *fits);

@@ -347,6 +347,44 @@ if $PL "$tmp/g3.yaml" -o "$tmp/g3r" -j 2 2>"$tmp/err" &&
 else
     fail "pipeline ground3d reuse runs" "$(cat "$tmp/err")"
 fi
+
+# --- pipeline metrics: a 10 Hz vibration of 1 mm/s for 10 s (2 s ramps),
+# vertical and across: PPV, 1 s level (re 1e-9 m/s: 20 log10(1e-3/sqrt2/1e-9)
+# = 116.99 dB), VdB (re 1 µin/s: 88.94), the loudest band
+awk 'BEGIN { print "# a test history"; print "t_s\tvz_3\tvx_3"; dt = 0.001
+    for (k = 0; k <= 10000; k++) { t = k * dt; g = 1
+        if (t < 2) g = 0.5 * (1 - cos(3.141592653589793 * t / 2))
+        if (t > 8) g = 0.5 * (1 - cos(3.141592653589793 * (10 - t) / 2))
+        v = 1e-3 * g * sin(2 * 3.141592653589793 * 10 * t)
+        printf "%.6f\t%.17g\t%.17g\n", t, v, 0.5 * v } }' >"$tmp/hist.tsv"
+if $PL metrics "$tmp/hist.tsv" --bands "$tmp/bands.tsv" -o "$tmp/metrics.tsv" 2>"$tmp/err"; then
+    head -1 "$tmp/metrics.tsv" | grep -q "^channel	ppv_mm_s	lv_max_1s_dB	lv_max_fast_dB	vdb_max_1s	kbf_max	vdv_m_s175	band_max_Hz$" &&
+        awk -F'\t' '$1 == "vz_3" { ok = ($2 > 0.999 && $2 < 1.0001) && ($3 > 116.9 && $3 < 117.1) &&
+            ($5 > 88.85 && $5 < 89.05) && $8 == 10 } END { exit !ok }' "$tmp/metrics.tsv" &&
+        awk -F'\t' 'FNR == 1 { f++ } f == 1 && $1 == "vz_3" { a = $3 } f == 1 && $1 == "vx_3" { b = $3 }
+            END { d = a - b - 20 * log(2) / log(10); exit !(d < 1e-6 && d > -1e-6) }' "$tmp/metrics.tsv" &&
+        pass "pipeline metrics: PPV, the 1 s level re 1e-9 m/s, VdB and the loudest band of a 10 Hz vibration" ||
+        fail "pipeline metrics" "$(cat "$tmp/metrics.tsv")"
+    head -1 "$tmp/bands.tsv" | grep -q "^f_c_Hz	vz_3	vx_3$" && grep -q "^10	" "$tmp/bands.tsv" &&
+        pass "pipeline metrics --bands: f_c_Hz, then a column of band levels per channel" ||
+        fail "metrics --bands" "$(head -3 "$tmp/bands.tsv")"
+    $PL metrics "$tmp/hist.tsv" --ref '5e-8 m/s' >"$tmp/m2.tsv" 2>/dev/null &&
+        paste "$tmp/metrics.tsv" "$tmp/m2.tsv" | awk -F'\t' '$1 == "vz_3" { d = $3 - $11 - 20 * log(50) / log(10); exit !(d < 1e-9 && d > -1e-9) }' &&
+        pass "pipeline metrics --ref 5e-8 m/s: levels 20 log10(50) dB lower" ||
+        fail "metrics --ref" "$(cat "$tmp/m2.tsv")"
+else
+    fail "pipeline metrics runs" "$(cat "$tmp/err")"
+fi
+printf 'time\tv\n0\t1\n1\t2\n' >"$tmp/badhist.tsv"
+expect "pipeline metrics: a history must start with t_s" 3 "badhist.tsv:1: the header must be t_s" \
+    $PL metrics "$tmp/badhist.tsv"
+printf 't_s\tvz_3\n0\t1\n0.001\t2\n0.003\t2\n' >"$tmp/steps.tsv"
+expect "pipeline metrics: a history with an uneven step" 3 "the metrics need a constant step" \
+    $PL metrics "$tmp/steps.tsv"
+expect "pipeline metrics: --ref must be a velocity" 2 "a velocity" \
+    $PL metrics "$tmp/hist.tsv" --ref '5 mm'
+expect "pipeline: --ref belongs to metrics" 2 "options of pipeline metrics" \
+    $PL fit "$tmp/hist.tsv" --ref 1e-9
 printf 'base: %s/cases/reference.yaml\nsweep: {track.support.k: [50 MN/m]}\nassessment: 5\n' "$(pwd)" >"$tmp/badass.yaml"
 expect "assessment: anything but a mapping is refused, with its place" 3 "badass.yaml:3:13: assessment: expected a mapping" \
     $PL "$tmp/badass.yaml" -o "$tmp/badass"

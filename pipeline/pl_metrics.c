@@ -1,0 +1,212 @@
+#define _POSIX_C_SOURCE 200809L   /* getline */
+#include "pl_metrics.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "pl_table.h"
+#include "rv_fmt.h"
+#include "rv_metrics.h"
+#include "rv_units.h"
+
+void pl_history_free(pl_history *h)
+{
+    size_t i;
+    if (!h)
+        return;
+    for (i = 0; i < h->n_ch && h->name; i++)
+        free(h->name[i]);
+    free(h->name);
+    free(h->v);
+    memset(h, 0, sizeof *h);
+}
+
+int pl_history_read(FILE *f, const char *name, pl_history *h, rv_err *e)
+{
+    char *line = NULL, **fields = NULL;
+    size_t cap = 0, fcap = 0, rows_cap = 0, k;
+    double *t = NULL, *rows = NULL;
+    long lineno = 0;
+    ssize_t got;
+    int rc = RV_OK;
+    memset(h, 0, sizeof *h);
+    while (rc == RV_OK && (got = getline(&line, &cap, f)) >= 0) {
+        size_t len = (size_t)got;
+        long nf, j;
+        lineno++;
+        if (memchr(line, '\0', len)) {
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: a NUL byte: not a text table", name, lineno);
+            break;
+        }
+        if (len && line[len - 1] == '\n')
+            line[--len] = '\0';
+        if (len && line[len - 1] == '\r')
+            line[--len] = '\0';
+        if (line[0] == '#' || len == 0)
+            continue;
+        if ((nf = pl_split_tabs(line, &fields, &fcap)) < 0) {
+            rc = rv_fail(e, RV_EIO, "out of memory");
+            break;
+        }
+        if (!h->name) {
+            if (strcmp(fields[0], "t_s") != 0 || nf < 2) {
+                rc = rv_fail(e, RV_EINPUT, "%s:%ld: the header must be t_s and then the "
+                             "velocity columns (m/s), tab-separated, as --history writes",
+                             name, lineno);
+                break;
+            }
+            h->n_ch = (size_t)nf - 1;
+            if (!(h->name = calloc(h->n_ch, sizeof *h->name))) {
+                rc = rv_fail(e, RV_EIO, "out of memory");
+                break;
+            }
+            for (j = 1; j < nf && rc == RV_OK; j++)
+                if (!(h->name[j - 1] = strdup(fields[j])))
+                    rc = rv_fail(e, RV_EIO, "out of memory");
+            continue;
+        }
+        if ((size_t)nf != h->n_ch + 1) {
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: %ld fields, the header has %zu", name, lineno,
+                         nf, h->n_ch + 1);
+            break;
+        }
+        if (h->n_t == rows_cap) {
+            size_t nc = rows_cap ? 2 * rows_cap : 1024;
+            double *nt = realloc(t, nc * sizeof *nt), *nr;
+            if (!nt) {
+                rc = rv_fail(e, RV_EIO, "out of memory");
+                break;
+            }
+            t = nt;
+            if (!(nr = realloc(rows, nc * h->n_ch * sizeof *nr))) {
+                rc = rv_fail(e, RV_EIO, "out of memory");
+                break;
+            }
+            rows = nr;
+            rows_cap = nc;
+        }
+        for (j = 0; j < nf; j++) {
+            double x;
+            if (rv_parse_number(fields[j], &x) != 0) {
+                rc = rv_fail(e, RV_EINPUT, "%s:%ld: field %ld (\"%.40s\") is not a finite "
+                             "number", name, lineno, j + 1, fields[j]);
+                break;
+            }
+            if (j == 0)
+                t[h->n_t] = x;
+            else
+                rows[h->n_t * h->n_ch + (size_t)(j - 1)] = x;
+        }
+        if (rc == RV_OK)
+            h->n_t++;
+    }
+    if (rc == RV_OK && ferror(f))
+        rc = rv_fail(e, RV_EIO, "%s: read error", name);
+    if (rc == RV_OK && (!h->name || h->n_t < 2))
+        rc = rv_fail(e, RV_EINPUT, "%s: fewer than two rows: not a velocity history", name);
+    if (rc == RV_OK) {
+        h->dt = (t[h->n_t - 1] - t[0]) / (double)(h->n_t - 1);
+        for (k = 1; k < h->n_t && rc == RV_OK; k++)
+            if (!(h->dt > 0.0) || fabs(t[k] - t[k - 1] - h->dt) > 1e-6 * h->dt)
+                rc = rv_fail(e, RV_EINPUT, "%s: row %zu: the time step is %g s where the "
+                             "history's is %g s: the metrics need a constant step", name,
+                             k + 1, t[k] - t[k - 1], h->dt);
+    }
+    if (rc == RV_OK) {
+        /* Channel-major, for the metrics. */
+        if (!(h->v = malloc(h->n_t * h->n_ch * sizeof *h->v)))
+            rc = rv_fail(e, RV_EIO, "out of memory");
+        for (k = 0; rc == RV_OK && k < h->n_t; k++) {
+            size_t c;
+            for (c = 0; c < h->n_ch; c++)
+                h->v[c * h->n_t + k] = rows[k * h->n_ch + c];
+        }
+    }
+    free(line);
+    free(fields);
+    free(t);
+    free(rows);
+    if (rc)
+        pl_history_free(h);
+    return rc;
+}
+
+#define VDB_REF 2.54e-8   /* 1 µin/s in m/s */
+#define MAX_BANDS 40
+
+static double level(double rms, double ref)
+{
+    return rms > 0.0 ? 20.0 * log10(rms / ref) : -HUGE_VAL;
+}
+
+static rv_weighting vdv_weighting(const char *ch)
+{
+    return strncmp(ch, "vx_", 3) == 0 || strncmp(ch, "vy_", 3) == 0 ? RV_WEIGHT_WD
+                                                                    : RV_WEIGHT_WB;
+}
+
+int pl_metrics_write(const pl_history *h, double ref, FILE *out, FILE *bands, rv_err *e)
+{
+    double fc[MAX_BANDS], *lev = NULL, *w = malloc(h->n_t * sizeof *w), nyq = 0.5 / h->dt;
+    size_t nb = rv_third_octaves(1.0, 250.0, fc, MAX_BANDS), c, b, j;
+    int rc = RV_OK;
+    char buf[RV_FMT_NUM];
+    /* The bands the history resolves: upper edge below Nyquist. */
+    while (nb > 0 && fc[nb - 1] * pow(10.0, 0.05) >= nyq)
+        nb--;
+    lev = malloc((nb + 1) * h->n_ch * sizeof *lev);
+    if (!w || !lev) {
+        free(w);
+        free(lev);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    fputs("channel\tppv_mm_s\tlv_max_1s_dB\tlv_max_fast_dB\tvdb_max_1s\tkbf_max\t"
+          "vdv_m_s175\tband_max_Hz\n", out);
+    for (c = 0; c < h->n_ch && rc == RV_OK; c++) {
+        const double *v = h->v + c * h->n_t;
+        double ppv = 0.0, r1, rf, kbf, vdv = 0.0, *lv = lev + c * (nb + 1), best = -HUGE_VAL;
+        double band_max = NAN, rms[MAX_BANDS];
+        for (j = 0; j < h->n_t; j++)
+            ppv = fmax(ppv, fabs(v[j]));
+        r1 = rv_running_rms_max(v, h->n_t, h->dt, 1.0);
+        rf = rv_exp_rms_max(v, h->n_t, h->dt, 0.125);
+        if ((rc = rv_weight(v, h->n_t, h->dt, RV_WEIGHT_KB, 0, w, e)) ||
+            (rc = rv_vdv(v, h->n_t, h->dt, vdv_weighting(h->name[c]), &vdv, e)) ||
+            (rc = rv_band_rms(v, h->n_t, h->dt, fc, nb, 1.0, rms, e)))
+            break;
+        kbf = rv_exp_rms_max(w, h->n_t, h->dt, 0.125);
+        for (b = 0; b < nb; b++) {
+            lv[b] = level(rms[b], ref);
+            if (rms[b] > best) {
+                best = rms[b];
+                band_max = fc[b];
+            }
+        }
+        fputs(h->name[c], out);
+        {
+            const double row[7] = {1e3 * ppv, level(r1, ref), level(rf, ref), level(r1, VDB_REF),
+                                   1e3 * kbf, vdv, band_max};
+            for (j = 0; j < 7; j++)
+                fprintf(out, "\t%s", isfinite(row[j]) ? rv_fmt_num(row[j], buf) : "NA");
+        }
+        fputc('\n', out);
+    }
+    if (rc == RV_OK && bands) {
+        fputs("f_c_Hz", bands);
+        for (c = 0; c < h->n_ch; c++)
+            fprintf(bands, "\t%s", h->name[c]);
+        fputc('\n', bands);
+        for (b = 0; b < nb; b++) {
+            fputs(rv_fmt_num(fc[b], buf), bands);
+            for (c = 0; c < h->n_ch; c++) {
+                double l = lev[c * (nb + 1) + b];
+                fprintf(bands, "\t%s", isfinite(l) ? rv_fmt_num(l, buf) : "NA");
+            }
+            fputc('\n', bands);
+        }
+    }
+    free(w);
+    free(lev);
+    return rc;
+}

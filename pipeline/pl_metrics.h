@@ -1,0 +1,39 @@
+/*
+ * pl_metrics — `pipeline metrics FILE`: the metrics of rv_metrics for
+ * every velocity column of a history (t_s first, then channels in m/s, as
+ * ground2d's and ground3d's --history write), one TSV row per channel:
+ *     channel ppv_mm_s lv_max_1s_dB lv_max_fast_dB vdb_max_1s kbf_max
+ *     vdv_m_s175 band_max_Hz
+ * Levels are 20·log10 of the largest running RMS (1 s rectangular, 0.125 s
+ * exponential) re `ref` (1e-9 m/s, ISO 1683, unless given); VdB re
+ * 1 µin/s = 2.54e-8 m/s (FTA); KB_F,max of DIN 4150-2 in mm/s; VDV of
+ * BS 6472-1 for the passage, W_b for vz_ columns (and any that is not
+ * vx_ or vy_), W_d for vx_ and vy_; the centre of the one-third-octave
+ * band whose 1 s RMS is largest, among the bands from 1 Hz to the last
+ * whose upper edge is below the history's Nyquist frequency (and at most
+ * 250 Hz).  With a bands file: f_c_Hz, then each channel's band levels
+ * (dB re ref, largest 1 s RMS).
+ */
+#ifndef PL_METRICS_H
+#define PL_METRICS_H
+
+#include <stdio.h>
+
+#include "rv_err.h"
+
+typedef struct pl_history {
+    size_t n_t, n_ch;
+    double dt;
+    double *v;       /* n_ch × n_t */
+    char **name;     /* the channels' names */
+} pl_history;
+
+/* Read a history: a header t_s NAME..., rows of finite numbers, time
+   increasing at a constant step (to 1e-6 of it).  Errors name the line. */
+int pl_history_read(FILE *f, const char *name, pl_history *h, rv_err *e);
+void pl_history_free(pl_history *h);
+
+/* The rows (and, bands != NULL, the band table). */
+int pl_metrics_write(const pl_history *h, double ref, FILE *out, FILE *bands, rv_err *e);
+
+#endif
