@@ -53,37 +53,51 @@ double complex rv_weighting_response(rv_weighting w, double f)
     }
 }
 
-/* x (n) into re/im padded to M (a power of two ≥ 2n), transformed. */
-static int spectrum(const double *x, size_t n, double **re, double **im, size_t *M, rv_err *e)
+int rv_spectrum_of(const double *x, size_t n, double dt, rv_spectrum *s, rv_err *e)
 {
-    *M = rv_fft_size(2 * n + 2);
-    *re = calloc(*M, sizeof **re);
-    *im = calloc(*M, sizeof **im);
-    if (!*re || !*im) {
-        free(*re);
-        free(*im);
+    /* Padded to a power of two ≥ 2n: a filter's response to the record's
+       end does not wrap around onto its start. */
+    memset(s, 0, sizeof *s);
+    s->n = n;
+    s->dt = dt;
+    s->M = rv_fft_size(2 * n + 2);
+    s->re = calloc(s->M, sizeof *s->re);
+    s->im = calloc(s->M, sizeof *s->im);
+    if (!s->re || !s->im) {
+        rv_spectrum_free(s);
         return rv_fail(e, RV_EIO, "out of memory");
     }
-    memcpy(*re, x, n * sizeof **re);
-    rv_fft(*re, *im, *M, 0);
+    memcpy(s->re, x, n * sizeof *s->re);
+    rv_fft(s->re, s->im, s->M, 0);
     return RV_OK;
 }
 
-/* x through the weighting, over its whole padded length: *y (malloc'd)
-   holds M samples, the record's n and then what the filter makes of its
-   end (a causal filter's ringing after the record, which a dose counts). */
-static int weighted(const double *x, size_t n, double dt, rv_weighting w, int deriv,
-                    double **y, size_t *M_out, rv_err *e)
+void rv_spectrum_free(rv_spectrum *s)
 {
-    double *re, *im;
-    size_t M, k;
-    int rc;
-    if ((rc = spectrum(x, n, &re, &im, &M, e)))
-        return rc;
+    if (!s)
+        return;
+    free(s->re);
+    free(s->im);
+    memset(s, 0, sizeof *s);
+}
+
+/* The history of spectrum s through the weighting, over its whole padded
+   length: *y (malloc'd) holds M samples, the record's n and then what the
+   filter makes of its end (a causal filter's ringing after the record,
+   which a dose counts). */
+static int weighted(const rv_spectrum *sp, rv_weighting w, int deriv, double **y, rv_err *e)
+{
+    size_t M = sp->M, k;
+    double *re = malloc(M * sizeof *re), *im = malloc(M * sizeof *im);
+    if (!re || !im) {
+        free(re);
+        free(im);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
     for (k = 0; k < M; k++) {
         /* Bin k is f = k/(M dt) up to M/2, then negative. */
-        double f = (k <= M / 2 ? (double)k : (double)k - (double)M) / ((double)M * dt);
-        double complex h = rv_weighting_response(w, fabs(f)), z = re[k] + I * im[k];
+        double f = (k <= M / 2 ? (double)k : (double)k - (double)M) / ((double)M * sp->dt);
+        double complex h = rv_weighting_response(w, fabs(f)), z = sp->re[k] + I * sp->im[k];
         if (f < 0.0)
             h = conj(h);
         if (deriv)
@@ -99,23 +113,33 @@ static int weighted(const double *x, size_t n, double dt, rv_weighting w, int de
         re[k] /= (double)M;
     free(im);
     *y = re;
-    *M_out = M;
+    return RV_OK;
+}
+
+int rv_weight_s(const rv_spectrum *sp, rv_weighting w, int deriv, double *y, rv_err *e)
+{
+    double *full;
+    int rc;
+    if (sp->n == 0)
+        return RV_OK;
+    if ((rc = weighted(sp, w, deriv, &full, e)))
+        return rc;
+    memcpy(y, full, sp->n * sizeof *y);
+    free(full);
     return RV_OK;
 }
 
 int rv_weight(const double *x, size_t n, double dt, rv_weighting w, int deriv, double *y,
               rv_err *e)
 {
-    double *full;
-    size_t M;
+    rv_spectrum sp;
     int rc;
     if (n == 0)
         return RV_OK;
-    if ((rc = weighted(x, n, dt, w, deriv, &full, &M, e)))
-        return rc;
-    memcpy(y, full, n * sizeof *y);
-    free(full);
-    return RV_OK;
+    if ((rc = rv_spectrum_of(x, n, dt, &sp, e)) == RV_OK)
+        rc = rv_weight_s(&sp, w, deriv, y, e);
+    rv_spectrum_free(&sp);
+    return rc;
 }
 
 double rv_running_rms_max(const double *x, size_t n, double dt, double window)
@@ -154,21 +178,34 @@ double rv_exp_rms_max(const double *x, size_t n, double dt, double tau)
     return sqrt(best);
 }
 
-int rv_vdv(const double *v, size_t n, double dt, rv_weighting w, double *vdv, rv_err *e)
+int rv_vdv_s(const rv_spectrum *sp, rv_weighting w, double *vdv, rv_err *e)
 {
     double *a = NULL, sum = 0.0;
-    size_t k, M = 0;
+    size_t k;
+    int rc;
+    *vdv = 0.0;
+    if (sp->n == 0)
+        return RV_OK;
+    /* Over the record and the weighting's ringing after it. */
+    if ((rc = weighted(sp, w, 1, &a, e)) == RV_OK) {
+        for (k = 0; k < sp->M; k++)
+            sum += a[k] * a[k] * a[k] * a[k];
+        *vdv = pow(sum * sp->dt, 0.25);
+    }
+    free(a);
+    return rc;
+}
+
+int rv_vdv(const double *v, size_t n, double dt, rv_weighting w, double *vdv, rv_err *e)
+{
+    rv_spectrum sp;
     int rc;
     *vdv = 0.0;
     if (n == 0)
         return RV_OK;
-    /* Over the record and the weighting's ringing after it. */
-    if ((rc = weighted(v, n, dt, w, 1, &a, &M, e)) == RV_OK) {
-        for (k = 0; k < M; k++)
-            sum += a[k] * a[k] * a[k] * a[k];
-        *vdv = pow(sum * dt, 0.25);
-    }
-    free(a);
+    if ((rc = rv_spectrum_of(v, n, dt, &sp, e)) == RV_OK)
+        rc = rv_vdv_s(&sp, w, vdv, e);
+    rv_spectrum_free(&sp);
     return rc;
 }
 
@@ -181,56 +218,80 @@ size_t rv_third_octaves(double f_lo, double f_hi, double *centres, size_t max)
     return n;
 }
 
+int rv_band_rms_s(const rv_spectrum *sp, const double *fc, size_t n_bands, double window,
+                  double *rms, rv_err *e)
+{
+    const size_t M = sp->M, n = sp->n;
+    const double dt = sp->dt;
+    double *br = NULL, *bi = NULL;
+    size_t k, b;
+    if (n == 0) {
+        for (b = 0; b < n_bands; b++)
+            rms[b] = 0.0;
+        return RV_OK;
+    }
+    br = malloc(M * sizeof *br);
+    bi = malloc(M * sizeof *bi);
+    if (!br || !bi) {
+        free(br);
+        free(bi);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    for (b = 0; b < n_bands; b++) {
+        double lo = fc[b] * pow(10.0, -0.05), hi = fc[b] * pow(10.0, 0.05), sum = 0.0;
+        /* The band's signal on a grid D times coarser, still four samples
+           a period of its upper edge: it is band-limited, so the coarse
+           samples hold its energy exactly (Parseval on the circle) and its
+           running RMS to the sampling of the window's position. */
+        size_t D = 1, Mb, kmax;
+        while (2 * D <= M / 16 && (double)(2 * D) * dt * 4.0 * hi <= 1.0)
+            D *= 2;
+        Mb = M / D;
+        kmax = Mb / 2;
+        memset(br, 0, Mb * sizeof *br);
+        memset(bi, 0, Mb * sizeof *bi);
+        for (k = 1; k < kmax; k++) {
+            double f = (double)k / ((double)M * dt);
+            /* [lo, hi): a frequency on an edge belongs to the band above */
+            if (f >= lo && f < hi) {
+                br[k] = sp->re[k];
+                bi[k] = sp->im[k];
+                br[Mb - k] = sp->re[M - k];
+                bi[Mb - k] = sp->im[M - k];
+            }
+        }
+        rv_fft(br, bi, Mb, 1);
+        /* Over the whole padded length: an ideal band rings on both sides
+           of what it holds, and energy that left the record's span is still
+           the band's. */
+        for (k = 0; k < Mb; k++)
+            br[k] /= (double)M;
+        if (window >= (double)n * dt) {
+            for (k = 0; k < Mb; k++)
+                sum += br[k] * br[k];
+            rms[b] = sqrt(sum * (double)D / (double)n);
+        } else {
+            rms[b] = rv_running_rms_max(br, Mb, dt * (double)D, window);
+        }
+    }
+    free(br);
+    free(bi);
+    return RV_OK;
+}
+
 int rv_band_rms(const double *v, size_t n, double dt, const double *fc, size_t n_bands,
                 double window, double *rms, rv_err *e)
 {
-    double *re, *im, *br = NULL, *bi = NULL, *y = NULL;
-    size_t M, k, b;
+    rv_spectrum sp;
+    size_t b;
     int rc;
     if (n == 0) {
         for (b = 0; b < n_bands; b++)
             rms[b] = 0.0;
         return RV_OK;
     }
-    if ((rc = spectrum(v, n, &re, &im, &M, e)))
-        return rc;
-    br = malloc(M * sizeof *br);
-    bi = malloc(M * sizeof *bi);
-    y = malloc(M * sizeof *y);
-    if (!br || !bi || !y) {
-        rc = rv_fail(e, RV_EIO, "out of memory");
-        goto done;
-    }
-    for (b = 0; b < n_bands; b++) {
-        double lo = fc[b] * pow(10.0, -0.05), hi = fc[b] * pow(10.0, 0.05);
-        for (k = 0; k < M; k++) {
-            double f = fabs((k <= M / 2 ? (double)k : (double)k - (double)M) /
-                            ((double)M * dt));
-            /* [lo, hi): a frequency on an edge belongs to the band above */
-            int in = f >= lo && f < hi;
-            br[k] = in ? re[k] : 0.0;
-            bi[k] = in ? im[k] : 0.0;
-        }
-        rv_fft(br, bi, M, 1);
-        /* The band's signal over the whole padded length: an ideal band
-           rings on both sides of what it holds, and energy that left the
-           record's span is still the band's. */
-        for (k = 0; k < M; k++)
-            y[k] = br[k] / (double)M;
-        if (window >= (double)n * dt) {
-            double sum = 0.0;
-            for (k = 0; k < M; k++)
-                sum += y[k] * y[k];
-            rms[b] = sqrt(sum / (double)n);
-        } else {
-            rms[b] = rv_running_rms_max(y, M, dt, window);
-        }
-    }
-done:
-    free(re);
-    free(im);
-    free(br);
-    free(bi);
-    free(y);
+    if ((rc = rv_spectrum_of(v, n, dt, &sp, e)) == RV_OK)
+        rc = rv_band_rms_s(&sp, fc, n_bands, window, rms, e);
+    rv_spectrum_free(&sp);
     return rc;
 }

@@ -63,6 +63,26 @@ double rv_exp_rms_max(const double *x, size_t n, double dt, double tau);
    record included. */
 int rv_vdv(const double *v, size_t n, double dt, rv_weighting w, double *vdv, rv_err *e);
 
+/*
+ * A history's spectrum, for several metrics of one history: the padded
+ * transform computed once (rv_weight, rv_vdv and rv_band_rms each compute
+ * their own).
+ */
+typedef struct rv_spectrum {
+    size_t n, M;        /* the record's samples; the padded length */
+    double dt;
+    double *re, *im;
+} rv_spectrum;
+
+int rv_spectrum_of(const double *x, size_t n, double dt, rv_spectrum *s, rv_err *e);
+void rv_spectrum_free(rv_spectrum *s);
+
+/* rv_weight, rv_vdv and rv_band_rms from a spectrum. */
+int rv_weight_s(const rv_spectrum *s, rv_weighting w, int deriv, double *y, rv_err *e);
+int rv_vdv_s(const rv_spectrum *s, rv_weighting w, double *vdv, rv_err *e);
+int rv_band_rms_s(const rv_spectrum *s, const double *fc, size_t n_bands, double window,
+                  double *rms, rv_err *e);
+
 /* The ISO 266 one-third-octave centres from the band holding f_lo to the
    one holding f_hi, at most max of them; returns how many. */
 size_t rv_third_octaves(double f_lo, double f_hi, double *centres, size_t max);

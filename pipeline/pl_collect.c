@@ -7,6 +7,7 @@
 
 #include "pl_assess.h"
 #include "pl_fit.h"
+#include "pl_metrics.h"
 #include "pl_stage.h"
 #include "pl_table.h"
 #include "rv_esc.h"
@@ -16,6 +17,7 @@
 
 void pl_results_free(pl_results *r)
 {
+    size_t i;
     if (!r)
         return;
     free(r->rec);
@@ -25,6 +27,14 @@ void pl_results_free(pl_results *r)
     free(r->ppv_comp);
     free(r->f_dom);
     free(r->stage);
+    if (r->hist)
+        for (i = 0; i < r->n_runs; i++)
+            pl_history_free(&r->hist[i]);
+    if (r->metrics)
+        for (i = 0; i < r->n_runs; i++)
+            free(r->metrics[i]);
+    free(r->hist);
+    free(r->metrics);
     memset(r, 0, sizeof *r);
 }
 
@@ -117,7 +127,9 @@ int pl_collect(const pl_sweep *s, pl_folder *fo, const pl_run_status *st,
     res->peak_force = malloc(s->n_runs * sizeof *res->peak_force);
     res->peak_disp = malloc(s->n_runs * sizeof *res->peak_disp);
     res->stage = calloc(s->n_runs + 1, sizeof *res->stage);
-    if (!res->peak_force || !res->peak_disp || !res->stage)
+    res->hist = calloc(s->n_runs + 1, sizeof *res->hist);
+    res->metrics = calloc(s->n_runs + 1, sizeof *res->metrics);
+    if (!res->peak_force || !res->peak_disp || !res->stage || !res->hist || !res->metrics)
         return rv_fail(e, RV_EIO, "out of memory");
     for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
         char path[4200];
@@ -175,6 +187,19 @@ int pl_collect(const pl_sweep *s, pl_folder *fo, const pl_run_status *st,
         free(ppv);
         free(comp);
         free(fd);
+        /* The metrics of its velocity history, receiver by receiver and
+           component by component; the samples are not kept. */
+        pl_folder_run_path(fo, r, "velocity.tsv", path, sizeof path);
+        if ((rc = pl_folder_read_run(fo, r, "velocity.tsv", &f, e)))
+            break;
+        rc = pl_history_read(f, path, &res->hist[r], e);
+        fclose(f);
+        if (rc == RV_OK)
+            rc = pl_metrics_compute(&res->hist[r], 1e-9, &res->metrics[r], NULL, NULL, NULL, e);
+        if (rc == RV_OK) {
+            free(res->hist[r].v);
+            res->hist[r].v = NULL;
+        }
     }
     return rc;
 }
@@ -213,6 +238,37 @@ static int write_runs(const pl_sweep *s, const pl_results *res, FILE *f)
         fputc('\n', f);
     }
     return RV_OK;
+}
+
+/* metrics.tsv: a row per run and channel of its velocity history. */
+static void write_metrics(const pl_sweep *s, const pl_results *res, FILE *f)
+{
+    size_t a, r, c, j;
+    fputs("run\t", f);
+    for (a = 0; a < s->n_axes; a++)
+        fprintf(f, "%s\t", s->axes[a].path);
+    fprintf(f, "channel\t%s\n", pl_metrics_columns);
+    for (r = 0; r < s->n_runs; r++) {
+        if (!res->metrics || !res->metrics[r])
+            continue;
+        for (c = 0; c < res->hist[r].n_ch; c++) {
+            fprintf(f, "%zu\t", r + 1);
+            for (a = 0; a < s->n_axes; a++) {
+                size_t i = pl_sweep_index(s, r, a);
+                if (s->axes[a].numeric)
+                    put_num(f, s->axes[a].si[i]);
+                else
+                    fputs(s->axes[a].label[i], f);
+                fputc('\t', f);
+            }
+            fputs(res->hist[r].name[c], f);
+            for (j = 0; j < PL_N_METRICS; j++) {
+                fputc('\t', f);
+                put_num(f, res->metrics[r][c].m[j]);
+            }
+            fputc('\n', f);
+        }
+    }
 }
 
 /* The regression's x of a run: stiffness in MN/m, else SI. */
@@ -937,6 +993,11 @@ int pl_write_outputs(const pl_sweep *s, const pl_results *res, pl_batch *b,
     rc = pl_batch_table(b, "runs.tsv", &runs, e);
     if (rc == RV_OK)
         write_runs(s, res, runs);
+    if (rc == RV_OK && res->metrics) {
+        FILE *met;
+        if ((rc = pl_batch_table(b, "metrics.tsv", &met, e)) == RV_OK)
+            write_metrics(s, res, met);
+    }
     if (rc == RV_OK && res->n_rec > 0 && s->x_axis >= 0) {
         rc = fit_groups(s, res, fits, fitted, e);
         if (rc == RV_OK && (rc = pl_batch_table(b, "regression.tsv", &tsv, e)) == RV_OK &&

@@ -16,6 +16,9 @@ typedef struct pl_results {
     double *f_dom;           /* dominant frequency, Hz */
     const struct pl_stage **stage;  /* the ground stage of each run's table
                                        (NULL: the run failed) */
+    struct pl_history *hist;        /* each run's velocity history, names only
+                                       (its channels), and their metrics */
+    struct pl_metric_row **metrics; /* per run: one row per channel (NULL: none) */
 } pl_results;
 
 /* What made the results: the one stage's label, or both programs' names

@@ -146,53 +146,107 @@ static rv_weighting vdv_weighting(const char *ch)
                                                                     : RV_WEIGHT_WB;
 }
 
-int pl_metrics_write(const pl_history *h, double ref, FILE *out, FILE *bands, rv_err *e)
+const char pl_metrics_columns[] = "ppv_mm_s\tlv_max_1s_dB\tlv_max_fast_dB\tvdb_max_1s\t"
+                                  "kbf_max\tvdv_m_s175\tband_max_Hz";
+
+int pl_metrics_compute(const pl_history *h, double ref, pl_metric_row **rows,
+                       double **band_levels, double **fc_out, size_t *n_bands, rv_err *e)
 {
     double fc[MAX_BANDS], *lev = NULL, *w = malloc(h->n_t * sizeof *w), nyq = 0.5 / h->dt;
     size_t nb = rv_third_octaves(1.0, 250.0, fc, MAX_BANDS), c, b, j;
+    pl_metric_row *out = NULL;
     int rc = RV_OK;
-    char buf[RV_FMT_NUM];
+    *rows = NULL;
+    if (band_levels)
+        *band_levels = NULL;
+    if (fc_out)
+        *fc_out = NULL;
     /* The bands the history resolves: upper edge below Nyquist. */
     while (nb > 0 && fc[nb - 1] * pow(10.0, 0.05) >= nyq)
         nb--;
     lev = malloc((nb + 1) * h->n_ch * sizeof *lev);
-    if (!w || !lev) {
-        free(w);
-        free(lev);
-        return rv_fail(e, RV_EIO, "out of memory");
+    out = malloc(h->n_ch * sizeof *out);
+    if (!w || !lev || !out) {
+        rc = rv_fail(e, RV_EIO, "out of memory");
+        goto done;
     }
-    fputs("channel\tppv_mm_s\tlv_max_1s_dB\tlv_max_fast_dB\tvdb_max_1s\tkbf_max\t"
-          "vdv_m_s175\tband_max_Hz\n", out);
     for (c = 0; c < h->n_ch && rc == RV_OK; c++) {
         const double *v = h->v + c * h->n_t;
-        double ppv = 0.0, r1, rf, kbf, vdv = 0.0, *lv = lev + c * (nb + 1), best = -HUGE_VAL;
-        double band_max = NAN, rms[MAX_BANDS];
+        double ppv = 0.0, r1, rf, kbf, vdv = 0.0, best = -HUGE_VAL, band_max = NAN;
+        double rms[MAX_BANDS];
         for (j = 0; j < h->n_t; j++)
             ppv = fmax(ppv, fabs(v[j]));
         r1 = rv_running_rms_max(v, h->n_t, h->dt, 1.0);
         rf = rv_exp_rms_max(v, h->n_t, h->dt, 0.125);
-        if ((rc = rv_weight(v, h->n_t, h->dt, RV_WEIGHT_KB, 0, w, e)) ||
-            (rc = rv_vdv(v, h->n_t, h->dt, vdv_weighting(h->name[c]), &vdv, e)) ||
-            (rc = rv_band_rms(v, h->n_t, h->dt, fc, nb, 1.0, rms, e)))
-            break;
+        {
+            /* One transform for the three. */
+            rv_spectrum sp;
+            if ((rc = rv_spectrum_of(v, h->n_t, h->dt, &sp, e)) == RV_OK &&
+                (rc = rv_weight_s(&sp, RV_WEIGHT_KB, 0, w, e)) == RV_OK &&
+                (rc = rv_vdv_s(&sp, vdv_weighting(h->name[c]), &vdv, e)) == RV_OK)
+                rc = rv_band_rms_s(&sp, fc, nb, 1.0, rms, e);
+            rv_spectrum_free(&sp);
+            if (rc)
+                break;
+        }
         kbf = rv_exp_rms_max(w, h->n_t, h->dt, 0.125);
         for (b = 0; b < nb; b++) {
-            lv[b] = level(rms[b], ref);
+            lev[c * (nb + 1) + b] = level(rms[b], ref);
             if (rms[b] > best) {
                 best = rms[b];
                 band_max = fc[b];
             }
         }
-        fputs(h->name[c], out);
-        {
-            const double row[7] = {1e3 * ppv, level(r1, ref), level(rf, ref), level(r1, VDB_REF),
-                                   1e3 * kbf, vdv, band_max};
-            for (j = 0; j < 7; j++)
-                fprintf(out, "\t%s", isfinite(row[j]) ? rv_fmt_num(row[j], buf) : "NA");
+        out[c].m[0] = 1e3 * ppv;
+        out[c].m[1] = level(r1, ref);
+        out[c].m[2] = level(rf, ref);
+        out[c].m[3] = level(r1, VDB_REF);
+        out[c].m[4] = 1e3 * kbf;
+        out[c].m[5] = vdv;
+        out[c].m[6] = band_max;
+    }
+    if (rc == RV_OK && fc_out && !(*fc_out = malloc((nb + 1) * sizeof **fc_out)))
+        rc = rv_fail(e, RV_EIO, "out of memory");
+    if (rc == RV_OK && fc_out)
+        memcpy(*fc_out, fc, nb * sizeof *fc);
+done:
+    free(w);
+    if (rc == RV_OK) {
+        *rows = out;
+        if (n_bands)
+            *n_bands = nb;
+        if (band_levels)
+            *band_levels = lev;
+        else
+            free(lev);
+    } else {
+        free(out);
+        free(lev);
+        if (fc_out) {
+            free(*fc_out);
+            *fc_out = NULL;
         }
+    }
+    return rc;
+}
+
+int pl_metrics_write(const pl_history *h, double ref, FILE *out, FILE *bands, rv_err *e)
+{
+    pl_metric_row *rows;
+    double *lev, *fc;
+    size_t nb, c, b, j;
+    char buf[RV_FMT_NUM];
+    int rc = pl_metrics_compute(h, ref, &rows, &lev, &fc, &nb, e);
+    if (rc)
+        return rc;
+    fprintf(out, "channel\t%s\n", pl_metrics_columns);
+    for (c = 0; c < h->n_ch; c++) {
+        fputs(h->name[c], out);
+        for (j = 0; j < PL_N_METRICS; j++)
+            fprintf(out, "\t%s", isfinite(rows[c].m[j]) ? rv_fmt_num(rows[c].m[j], buf) : "NA");
         fputc('\n', out);
     }
-    if (rc == RV_OK && bands) {
+    if (bands) {
         fputs("f_c_Hz", bands);
         for (c = 0; c < h->n_ch; c++)
             fprintf(bands, "\t%s", h->name[c]);
@@ -206,7 +260,8 @@ int pl_metrics_write(const pl_history *h, double ref, FILE *out, FILE *bands, rv
             fputc('\n', bands);
         }
     }
-    free(w);
+    free(rows);
     free(lev);
-    return rc;
+    free(fc);
+    return RV_OK;
 }

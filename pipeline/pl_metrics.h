@@ -33,6 +33,21 @@ typedef struct pl_history {
 int pl_history_read(FILE *f, const char *name, pl_history *h, rv_err *e);
 void pl_history_free(pl_history *h);
 
+/* The metrics of one channel, in the columns' order (NaN: none). */
+#define PL_N_METRICS 7
+typedef struct pl_metric_row {
+    double m[PL_N_METRICS];
+} pl_metric_row;
+
+/* The metrics' column names, tab-separated (without "channel"). */
+extern const char pl_metrics_columns[];
+
+/* The metrics of every channel of h (rows: h->n_ch of them, malloc'd);
+   band_levels (may be NULL): n_ch × *n_bands levels, dB re ref, of the
+   bands of centres *fc (malloc'd, *n_bands of them). */
+int pl_metrics_compute(const pl_history *h, double ref, pl_metric_row **rows,
+                       double **band_levels, double **fc, size_t *n_bands, rv_err *e);
+
 /* The rows (and, bands != NULL, the band table). */
 int pl_metrics_write(const pl_history *h, double ref, FILE *out, FILE *bands, rv_err *e);
 

@@ -304,6 +304,15 @@ if $PL "$tmp/stages.yaml" -o "$tmp/stages" -j 2 2>"$tmp/err"; then
         grep -q 'ground2d (plane strain) and ground3d' "$tmp/stages/plots/ppv_vs_distance.gp" &&
         pass "pipeline: the assessment and the plots say which ground stage made them" ||
         fail "stage named" "$(head -3 "$tmp/stages/assessment.md")"
+    # metrics.tsv: a row per run and channel; a channel's PPV is its table's
+    head -1 "$tmp/stages/metrics.tsv" | grep -q "^run	ground.model	channel	ppv_mm_s	lv_max_1s_dB	lv_max_fast_dB	vdb_max_1s	kbf_max	vdv_m_s175	band_max_Hz$" &&
+        [ "$(grep -c '^1	plane_strain	v' "$tmp/stages/metrics.tsv")" -eq 4 ] &&
+        [ "$(grep -c '^2	layered_3d	v' "$tmp/stages/metrics.tsv")" -eq 6 ] &&
+        awk -F'\t' 'FNR == 1 { f++ } f == 1 && $1 == 2 && $3 == "vz_3" { m = $4 }
+            f == 2 && $1 == 3 { t = $3 } END { d = (m - t) / t; exit !(d < 1e-9 && d > -1e-9) }' \
+            "$tmp/stages/metrics.tsv" "$r3/ppv.tsv" &&
+        pass "pipeline: metrics.tsv, every channel of every run (2D: vz, vx; 3D: vz, vx, vy), PPV as in its table" ||
+        fail "metrics.tsv" "$(head -12 "$tmp/stages/metrics.tsv")"
     $PL --emit-jobs "$tmp/stages.yaml" -o "$tmp/stages" 2>"$tmp/err" >"$tmp/jobs.txt" &&
         sed -n 2p "$tmp/jobs.txt" | grep -q "track2d'.*--forces '[^']*/forces.tsv'.*&& '[^']*/ground3d' '[^']*/case.yaml' --load '[^']*/forces.tsv'" &&
         pass "pipeline --emit-jobs: a 3D run's job writes the forces record and runs ground3d on it" ||
