@@ -117,3 +117,6 @@ check3 "ground3d --response" 0 cases/reference.yaml --load "$tmp/forces.tsv" $g3
 head -c 1500 "$tmp/g.g3r" >"$tmp/gcut.g3r"
 check3 "ground3d a cut response" 3 cases/reference.yaml --load "$tmp/forces.tsv" $g3small \
     --response "$tmp/gcut.g3r"
+# the metrics of a velocity history (ground3d's), with its bands
+checkp "pipeline metrics with bands" 0 metrics "$tmp/g3h.tsv" --bands "$tmp/g3bands.tsv" \
+    -o "$tmp/g3metrics.tsv"
