@@ -210,6 +210,20 @@ static void put_num(FILE *f, double v)
     fputs(isnan(v) ? "NA" : rv_fmt_num(v, buf), f);
 }
 
+/* Run r's swept values (SI numbers, or as written), each followed by a tab. */
+static void put_swept(FILE *f, const pl_sweep *s, size_t r)
+{
+    size_t a;
+    for (a = 0; a < s->n_axes; a++) {
+        size_t i = pl_sweep_index(s, r, a);
+        if (s->axes[a].numeric)
+            put_num(f, s->axes[a].si[i]);
+        else
+            fputs(s->axes[a].label[i], f);
+        fputc('\t', f);
+    }
+}
+
 static int write_runs(const pl_sweep *s, const pl_results *res, FILE *f)
 {
     size_t a, r, j;
@@ -220,14 +234,7 @@ static int write_runs(const pl_sweep *s, const pl_results *res, FILE *f)
         fprintf(f, "\tppv_%g_mm_s", res->rec[j]);
     fputc('\n', f);
     for (r = 0; r < s->n_runs; r++) {
-        for (a = 0; a < s->n_axes; a++) {
-            size_t i = pl_sweep_index(s, r, a);
-            if (s->axes[a].numeric)
-                put_num(f, s->axes[a].si[i]);
-            else
-                fputs(s->axes[a].label[i], f);
-            fputc('\t', f);
-        }
+        put_swept(f, s, r);
         put_num(f, res->peak_force[r]);
         fputc('\t', f);
         put_num(f, res->peak_disp[r]);
@@ -253,14 +260,7 @@ static void write_metrics(const pl_sweep *s, const pl_results *res, FILE *f)
             continue;
         for (c = 0; c < res->hist[r].n_ch; c++) {
             fprintf(f, "%zu\t", r + 1);
-            for (a = 0; a < s->n_axes; a++) {
-                size_t i = pl_sweep_index(s, r, a);
-                if (s->axes[a].numeric)
-                    put_num(f, s->axes[a].si[i]);
-                else
-                    fputs(s->axes[a].label[i], f);
-                fputc('\t', f);
-            }
+            put_swept(f, s, r);
             fputs(res->hist[r].name[c], f);
             for (j = 0; j < PL_N_METRICS; j++) {
                 fputc('\t', f);

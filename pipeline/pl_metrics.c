@@ -1,4 +1,3 @@
-#define _POSIX_C_SOURCE 200809L   /* getline */
 #include "pl_metrics.h"
 
 #include <math.h>
@@ -28,25 +27,12 @@ int pl_history_read(FILE *f, const char *name, pl_history *h, rv_err *e)
     size_t cap = 0, fcap = 0, rows_cap = 0, k;
     double *t = NULL, *rows = NULL;
     long lineno = 0;
-    ssize_t got;
     int rc = RV_OK;
     memset(h, 0, sizeof *h);
-    while (rc == RV_OK && (got = getline(&line, &cap, f)) >= 0) {
-        size_t len = (size_t)got;
-        long nf, j;
-        lineno++;
-        if (memchr(line, '\0', len)) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: a NUL byte: not a text table", name, lineno);
-            break;
-        }
-        if (len && line[len - 1] == '\n')
-            line[--len] = '\0';
-        if (len && line[len - 1] == '\r')
-            line[--len] = '\0';
-        if (line[0] == '#' || len == 0)
-            continue;
-        if ((nf = pl_split_tabs(line, &fields, &fcap)) < 0) {
-            rc = rv_fail(e, RV_EIO, "out of memory");
+    while (rc == RV_OK) {
+        long nf = pl_read_fields(f, name, &line, &cap, &fields, &fcap, &lineno, e), j;
+        if (nf <= 0) {
+            rc = nf < 0 ? (e ? e->code : RV_EINPUT) : RV_OK;
             break;
         }
         if (!h->name) {

@@ -95,35 +95,48 @@ long pl_split_tabs(char *line, char ***fields, size_t *cap)
     return (long)n;
 }
 
+long pl_read_fields(FILE *f, const char *name, char **line, size_t *cap, char ***fields,
+                    size_t *fcap, long *lineno, rv_err *e)
+{
+    ssize_t got;
+    /* getline: no length limit, and the true length, so a NUL byte (a
+       binary file) is seen rather than cutting the line short. */
+    while ((got = getline(line, cap, f)) >= 0) {
+        size_t len = (size_t)got;
+        long nf;
+        (*lineno)++;
+        if (memchr(*line, '\0', len)) {
+            rv_fail(e, RV_EINPUT, "%s:%ld: a NUL byte: not a text table", name, *lineno);
+            return -1;
+        }
+        if (len && (*line)[len - 1] == '\n')
+            (*line)[--len] = '\0';
+        if (len && (*line)[len - 1] == '\r')
+            (*line)[--len] = '\0';
+        if ((*line)[0] == '#' || len == 0)
+            continue;
+        if ((nf = pl_split_tabs(*line, fields, fcap)) < 0) {
+            rv_fail(e, RV_EIO, "out of memory");
+            return -1;
+        }
+        return nf;
+    }
+    return 0;
+}
+
 int pl_groups_read(FILE *f, const char *name, pl_groups *out, rv_err *e)
 {
     char *line = NULL, **fields = NULL;
     size_t cap = 0, fcap = 0;
-    ssize_t got;
     long lineno = 0, ncol = 0;
     long ix = -1, iy = -1, ig = -1;
     int rc = RV_OK;
     memset(out, 0, sizeof *out);
-    /* getline: no length limit, and the true length, so a NUL byte (a
-       binary file) is seen rather than cutting the line short. */
-    while (rc == RV_OK && (got = getline(&line, &cap, f)) >= 0) {
-        size_t len = (size_t)got;
-        long nf, k;
+    while (rc == RV_OK) {
+        long nf = pl_read_fields(f, name, &line, &cap, &fields, &fcap, &lineno, e), k;
         double x, y;
-        lineno++;
-        if (memchr(line, '\0', len)) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: a NUL byte: not a text table", name,
-                         lineno);
-            break;
-        }
-        if (len && line[len - 1] == '\n')
-            line[--len] = '\0';
-        if (len && line[len - 1] == '\r')
-            line[--len] = '\0';
-        if (line[0] == '#' || len == 0)
-            continue;
-        if ((nf = pl_split_tabs(line, &fields, &fcap)) < 0) {
-            rc = rv_fail(e, RV_EIO, "out of memory");
+        if (nf <= 0) {
+            rc = nf < 0 ? (e ? e->code : RV_EINPUT) : RV_OK;
             break;
         }
         if (ix < 0) {

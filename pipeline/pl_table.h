@@ -37,6 +37,16 @@ int pl_groups_add(pl_groups *gs, const char *group, double x, double y, rv_err *
    size); returns the number of fields, -1 when out of memory. */
 long pl_split_tabs(char *line, char ***fields, size_t *cap);
 
+/*
+ * The next line of a TSV table that is neither a comment (#) nor blank,
+ * split at its tabs into *fields (pl_split_tabs; *line and *fields grow as
+ * needed, *lineno counts every line).  Returns the number of fields, 0 at
+ * the end, −1 on an error (a NUL byte: RV_EINPUT naming name:line; out of
+ * memory) with e set.
+ */
+long pl_read_fields(FILE *f, const char *name, char **line, size_t *cap, char ***fields,
+                    size_t *fcap, long *lineno, rv_err *e);
+
 /* The header line and one row per model of a group. */
 void pl_table_header(FILE *f);
 void pl_table_rows(FILE *f, const char *group, const pl_fit *fits);
