@@ -259,12 +259,16 @@ int pl_assess_write(const pl_sweep *s, const pl_results *res, pl_batch *b,
     fputc('\n', tsv);
     fputs("# Vibration assessment: ", md);
     rv_esc_markdown(md, title);
-    fputs("\n\nHuman response (BS 5228-2 Table B.1 or `assessment.levels`): the highest "
-            "level PPV reaches at each receiver, and the distance from the track "
-            "centreline beyond which PPV stays below each level (\"> edge\": still above "
-            "it where the model ends). Buildings (DIN 4150-3 Table 1, short term, "
-            "foundation): the lines whose guideline value the larger velocity component "
-            "exceeds at the dominant frequency (1 commercial, 2 dwellings, 3 sensitive). "
+    fputs("\n\nHuman response, by the levels of BS 5228-2 Table B.1 (a code for "
+            "construction vibration, used here for its perception levels) or "
+            "`assessment.levels`: the highest level PPV reaches at each receiver, and the "
+            "distance from the track centreline beyond which PPV stays below each level "
+            "(\"> edge\": still above it where the model ends). Buildings, a free-field "
+            "screening against DIN 4150-3 Table 1 (short term): the lines whose guideline "
+            "value the larger velocity component of the ground surface exceeds at the "
+            "dominant frequency (1 commercial, 2 dwellings, 3 sensitive). DIN 4150-3 "
+            "applies its values to a building's foundation, which these free-field "
+            "values are not: coupling to a foundation usually lowers them. "
             "Distances can be no larger than the model (ground.width: widen it to assess "
             "farther).", md);
     {
