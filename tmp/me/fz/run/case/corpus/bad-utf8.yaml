@@ -1,4 +1,0 @@
-name: x
-track:
-  sleepers: 21
-  spacing: ÿ

@@ -1,3 +1,0 @@
-track:
-  sleepers: 21
-  sleepers: 22

@@ -1,3 +1,0 @@
-name:
-track: {support: {k: null}}
-ground: {receivers: []}

@@ -1,1 +1,0 @@
-track: {"": 1, "support.k": 2}

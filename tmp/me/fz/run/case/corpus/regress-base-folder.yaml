@@ -1,2 +1,0 @@
-base: .
-sweep: {track.support.k: [1]}

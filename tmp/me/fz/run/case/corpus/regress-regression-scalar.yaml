@@ -1,2 +1,0 @@
-sweep: {track.support.k: [1, 2]}
-regression: 5

@@ -1,2 +1,0 @@
-sweep: {track.support.k: [1]}
-rows: [{track.support.k: [2]}]

@@ -1,2 +1,0 @@
-#set a..b=1
-name: bad path

@@ -1,2 +1,0 @@
-#set track.support.k=[1, 2
-name: bad value

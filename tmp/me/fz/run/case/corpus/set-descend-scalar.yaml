@@ -1,2 +1,0 @@
-#set track.support.k.x=1
-name: descend into scalar

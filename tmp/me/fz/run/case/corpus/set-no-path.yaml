@@ -1,3 +1,0 @@
-#set =1
-#set track.support.k
-name: no path

@@ -1,3 +1,0 @@
-sweep:
-  track.unsupported.sleepers.0.gap: [1 mm]
-  vehicle.model: [ten_dof, bogus]

@@ -1,2 +1,0 @@
-track:
-	sleepers: 21

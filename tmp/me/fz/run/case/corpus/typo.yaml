@@ -1,3 +1,0 @@
-track:
-  suport:
-    k: 50 MN/m

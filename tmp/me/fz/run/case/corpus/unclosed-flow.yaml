@@ -1,1 +1,0 @@
-track: {sleepers: 21
