@@ -83,7 +83,7 @@ sanitize:
 valgrind: all
 	@BUILD=$(BUILD) BIN=$(BIN) sh tests/run.sh valgrind
 
-# The main job: the seed's sweep through both stages, with its tables and
+# The main job: the sweep of Zakeri et al. through both stages, with its tables and
 # plots in results/seed-sweep/ (and the reference case alone in
 # results/reference/).
 main: all

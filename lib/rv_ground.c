@@ -32,7 +32,7 @@ static const rv_key keys[] = {
     {"ground.layers", RV_KEY_ROWS, OFF(layers), {0, 0, 0}, 0, 0, 0, NULL,
      sizeof(rv_layer), default_layers, NULL,
      "soil layers, top down; the last one may have thickness auto (down to "
-     "the model's bottom)", "typical ballasted line on soft soil (seed 003 "
+     "the model's bottom)", "typical ballasted line on soft soil (Zakeri et al. "
      "Table 2 is not in the text)", NULL},
     {"ground.layers.*.name", RV_KEY_STRING, LOFF(name), {0, 0, 0}, 0, 0, 0, NULL,
      0, "\"\"", NULL, "layer name (for messages)", "—", NULL},
@@ -41,18 +41,18 @@ static const rv_key keys[] = {
     {"ground.layers.*.E", RV_KEY_NUMBER, LOFF(E), RV_D_PRESSURE, 0, INF,
      POS | RV_KEY_AUTO, NULL, 0, NULL, "Pa",
      "Young's modulus, or from_support: the subgrade modulus from "
-     "track.support.k (see ground.subgrade)", "seed 003", "from_support"},
+     "track.support.k (see ground.subgrade)", "Zakeri et al.", "from_support"},
     {"ground.layers.*.nu", RV_KEY_NUMBER, LOFF(nu), RV_D_NONE, 0, 0.49, 0, NULL, 0,
      NULL, "—", "Poisson's ratio (< 0.5)", "—", NULL},
     {"ground.layers.*.rho", RV_KEY_NUMBER, LOFF(rho), RV_D_DENSITY, 0, INF, POS,
      NULL, 0, NULL, "kg/m³", "density", "—", NULL},
     {"ground.layers.*.damping", RV_KEY_NUMBER, LOFF(damping), RV_D_NONE, 0, 0.5, 0,
      NULL, 0, "0.05", "—", "damping ratio (Rayleigh, fitted at ground.damping.f1/f2)",
-     "seed 003 (0.05)", NULL},
+     "Zakeri et al. (0.05)", NULL},
     {"ground.receivers", RV_KEY_NUMBER_LIST, OFF(receivers), RV_D_LENGTH, 0, 1e4,
      POS, NULL, 0, "[3 m, 6 m, 10 m, 15 m, 20 m]", "m",
      "surface distances from the track centreline (increasing)",
-     "seed 003 (3, 6, 10 m) and beyond", NULL},
+     "Zakeri et al. (3, 6, 10 m) and beyond", NULL},
     NUM("ground.duration", duration, RV_D_TIME, 0, 1e3, POS | RV_KEY_AUTO, "auto",
         "s", "analysis length (auto: the load record plus the shear-wave travel "
         "to the farthest receiver and 0.2 s)", "—"),
@@ -80,7 +80,7 @@ static const rv_key keys[] = {
         "ground.mesh.frequency_cap)", "—"),
     NUM("ground.mesh.energy_share", energy_share, RV_D_NONE, 0.5, 1, RV_KEY_MAX_EXCL,
         "0.995", "—", "share of the load rate's spectral energy the mesh and "
-        "time step resolve", "seed sweep: 0.99 missed the sleeper-passing "
+        "time step resolve", "the sweep of Zakeri et al.: 0.99 missed the sleeper-passing "
         "peak (46 Hz at 100 km/h) by 1.1 % of PPV; 0.995 is within 0.05 % of "
         "50 Hz"),
     NUM("ground.mesh.frequency_cap", frequency_cap, RV_D_FREQUENCY, 1, 1e4, 0,
@@ -93,7 +93,7 @@ static const rv_key keys[] = {
     {"ground.load.footprint", RV_KEY_ENUM, OFF(footprint), {0, 0, 0}, 0, 0, 0,
      "point|sleeper", 0, "point", NULL,
      "point: the line load at the centreline; sleeper: spread uniformly over "
-     "the sleeper's length", "seed 003 (load at the centreline)", NULL},
+     "the sleeper's length", "Zakeri et al. (load at the centreline)", NULL},
     {"ground.load.shape", RV_KEY_ENUM, OFF(load_shape), {0, 0, 0}, 0, 0, 0,
      "history|peak_scaled", 0, "history", NULL,
      "ground2d: history: the record's whole support force F(t) − F(0); "
@@ -109,9 +109,9 @@ static const rv_key keys[] = {
         "half its height (track2d)"),
     NUM("ground.sleeper.length", sleeper_length, RV_D_LENGTH, 0, 10, POS, "2.6 m",
         "m", "sleeper length (its half is the base under one rail seat)",
-        "seed 001 Table 3, type III"),
+        "the composite-sleeper paper, Table 3, type III"),
     NUM("ground.sleeper.width", sleeper_width, RV_D_LENGTH, 0, 2, POS, "0.3 m", "m",
-        "sleeper base width", "seed 001 Table 3, type III"),
+        "sleeper base width", "the composite-sleeper paper, Table 3, type III"),
     NUM("ground.subgrade.fox_factor", fox_factor, RV_D_NONE, 0, 1, POS, "1", "—",
         "Fox's depth factor IF of the settlement formula (1: foundation at the "
         "surface)", "Bowles, Foundation Analysis and Design"),
@@ -200,7 +200,7 @@ static const rv_key keys[] = {
         "(auto: twice the farthest receiver)", "—"),
     NUM("track.support.k", support_k, RV_D_STIFFNESS, 0, INF, POS, "50 MN/m", "N/m",
         "sleeper support stiffness per rail seat (subgrade modulus; a load "
-        "record's support_k_N_m takes precedence)", "seed 003"),
+        "record's support_k_N_m takes precedence)", "Zakeri et al."),
 };
 
 /* Only track.support.k of the track2d sections is read here; track2d checks

@@ -90,10 +90,10 @@ while [ "$i" -le "$SWEEP_REPS" ]; do
     i=$((i + 1))
 done
 # shellcheck disable=SC2086
-echo "seed sweep (72 runs, -j 2, response reuse: $(ls "$tmp/sweep/responses" | grep -c '\.rvr$') grounds): median $(median 1 $files) s wall of $SWEEP_REPS"
+echo "sweep of Zakeri et al. (72 runs, -j 2, response reuse: $(ls "$tmp/sweep/responses" | grep -c '\.rvr$') grounds): median $(median 1 $files) s wall of $SWEEP_REPS"
 mv "$tmp/sweep" "$tmp/reuse"
 /usr/bin/time -f "%e %M" -o "$tmp/swn" "$BIN/pipeline" cases/seed-sweep.yaml -o "$tmp/sweep" -j 2 --no-reuse 2>/dev/null
-echo "seed sweep (72 runs, -j 2, --no-reuse): $(cut -d' ' -f1 "$tmp/swn") s wall (one run)"
+echo "sweep of Zakeri et al. (72 runs, -j 2, --no-reuse): $(cut -d' ' -f1 "$tmp/swn") s wall (one run)"
 paste "$tmp/reuse/runs.tsv" "$tmp/sweep/runs.tsv" | awk -F'\t' '
     NR == 1 {n = NF / 2; next}
     {for (i = n - 2; i <= n; i++) {d = ($i - $(i + n)) / $(i + n); if (d < 0) d = -d; if (d > m) m = d}}
