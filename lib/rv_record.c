@@ -218,57 +218,61 @@ static int load_row(const char *name, long line, char *text, rv_load *l,
     return push_row(l, cap, t, f, e);
 }
 
-int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e)
+/*
+ * What a record reader does with each kind of line: the driver below reads
+ * the lines and keeps the rules every record shares (a format line first,
+ * no NUL byte, no line cut off, no header line among the rows, no empty
+ * row, a column line, two rows or more and as many as the header says).
+ */
+typedef struct record_kind {
+    const char *what;              /* "load record" */
+    const char *format;
+    int version;
+    const char *from;              /* the program that writes it */
+    int (*header)(void *r, const char *name, long line, char *buf, unsigned *seen,
+                  rv_err *e);
+    int (*columns)(void *r, const char *name, long line, char *buf, unsigned seen,
+                   rv_err *e);
+    int (*row)(void *r, const char *name, long line, char *buf, size_t *rcap, rv_err *e);
+    /* checks of the complete header before the row counts', and after */
+    int (*before_rows)(const void *r, const char *name, unsigned seen, rv_err *e);
+    int (*after_rows)(const void *r, const char *name, rv_err *e);
+    size_t (*n_rows)(const void *r);
+    long (*rows_promised)(const void *r);
+} record_kind;
+
+static int read_record(FILE *f, const char *name, const record_kind *k, void *r, rv_err *e)
 {
     char *buf = NULL;
     size_t cap = 0, rcap = 0;
     long line = 0, len;
     int complete = 1, rc = RV_OK, columns = 0;
     unsigned seen = 0;
-    memset(out, 0, sizeof *out);
     while (rc == RV_OK && (len = read_line(f, &buf, &cap, &complete)) >= 0) {
         line++;
         if (!complete) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record is cut off in the "
-                         "middle of a line (truncated?)", name, line);
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record is cut off in the middle of a "
+                         "line (truncated?)", name, line);
         } else if (!columns && buf[0] != '#' && !(seen & 1u)) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: not a load record (no "
-                         "\"# format: %s %d\" line first)", name, line,
-                         RV_LOAD_FORMAT, RV_LOAD_VERSION);
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: not a %s (no \"# format: %s %d\" line "
+                         "first)", name, line, k->what, k->format, k->version);
         } else if (memchr(buf, '\0', (size_t)len)) {
             /* The text functions below would stop at it and read a cut
                line as a whole one. */
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: a NUL byte: not a text record",
-                         name, line);
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: a NUL byte: not a text record", name, line);
         } else if (buf[0] == '#') {
             if (columns)
-                rc = rv_fail(e, RV_EINPUT, "%s:%ld: header line after the "
-                             "column names", name, line);
+                rc = rv_fail(e, RV_EINPUT, "%s:%ld: header line after the column names",
+                             name, line);
             else
-                rc = load_header_line(name, line, buf, &out->h, &seen, e);
+                rc = k->header(r, name, line, buf, &seen, e);
         } else if (!columns) {
-            if (strcmp(buf, "t_s\tforce_N") != 0) {
-                /* Shown as written, tabs as <TAB> like the expected line. */
-                char got[400];
-                size_t i, n = 0;
-                for (i = 0; buf[i] && i < 60 && n + 6 < sizeof got; i++) {
-                    if (buf[i] == '\t') {
-                        memcpy(got + n, "<TAB>", 5);
-                        n += 5;
-                    } else {
-                        got[n++] = buf[i];
-                    }
-                }
-                got[n] = '\0';
-                rc = rv_fail(e, RV_EINPUT, "%s:%ld: expected the columns "
-                             "\"t_s<TAB>force_N\", got \"%s\"", name, line, got);
-            }
+            rc = k->columns(r, name, line, buf, seen, e);
             columns = 1;
         } else if (len == 0) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: empty line in the rows", name,
-                         line);
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: empty line in the rows", name, line);
         } else {
-            rc = load_row(name, line, buf, out, &rcap, e);
+            rc = k->row(r, name, line, buf, &rcap, e);
         }
     }
     if (len == -2)
@@ -278,20 +282,87 @@ int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e)
         rc = rv_fail(e, RV_EIO, "%s: read error%s%s", name, errno ? ": " : "",
                      errno ? strerror(errno) : "");
     if (rc == RV_OK && line == 0)
-        rc = rv_fail(e, RV_EINPUT, "%s: empty input (expected a load record "
-                     "from track2d)", name);
+        rc = rv_fail(e, RV_EINPUT, "%s: empty input (expected a %s from %s)", name, k->what,
+                     k->from);
     if (rc == RV_OK && !columns)
-        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record ends before its column "
-                     "names (truncated?)", name, line);
-    if (rc == RV_OK && !(seen & 2u))
-        rc = rv_fail(e, RV_EINPUT, "%s: the header lacks spacing_m", name);
-    if (rc == RV_OK && out->n < 2)
-        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; at least "
-                     "two are needed (truncated?)", name, line, out->n);
-    if (rc == RV_OK && out->h.rows > 0 && (size_t)out->h.rows != out->n)
-        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; its header "
-                     "says %ld (truncated?)", name, line, out->n, out->h.rows);
-    if (rc != RV_OK)
+        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record ends before its column names "
+                     "(truncated?)", name, line);
+    if (rc == RV_OK && k->before_rows)
+        rc = k->before_rows(r, name, seen, e);
+    if (rc == RV_OK && k->n_rows(r) < 2)
+        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; at least two are "
+                     "needed (truncated?)", name, line, k->n_rows(r));
+    if (rc == RV_OK && k->rows_promised(r) > 0 && (size_t)k->rows_promised(r) != k->n_rows(r))
+        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; its header says %ld "
+                     "(truncated?)", name, line, k->n_rows(r), k->rows_promised(r));
+    if (rc == RV_OK && k->after_rows)
+        rc = k->after_rows(r, name, e);
+    return rc;
+}
+
+/* ---- load records ---- */
+
+static int load_header_cb(void *r, const char *name, long line, char *buf, unsigned *seen,
+                          rv_err *e)
+{
+    return load_header_line(name, line, buf, &((rv_load *)r)->h, seen, e);
+}
+
+static int load_columns_cb(void *r, const char *name, long line, char *buf, unsigned seen,
+                           rv_err *e)
+{
+    (void)r;
+    (void)seen;
+    if (strcmp(buf, "t_s\tforce_N") != 0) {
+        /* Shown as written, tabs as <TAB> like the expected line. */
+        char got[400];
+        size_t i, n = 0;
+        for (i = 0; buf[i] && i < 60 && n + 6 < sizeof got; i++) {
+            if (buf[i] == '\t') {
+                memcpy(got + n, "<TAB>", 5);
+                n += 5;
+            } else {
+                got[n++] = buf[i];
+            }
+        }
+        got[n] = '\0';
+        return rv_fail(e, RV_EINPUT, "%s:%ld: expected the columns \"t_s<TAB>force_N\", "
+                       "got \"%s\"", name, line, got);
+    }
+    return RV_OK;
+}
+
+static int load_row_cb(void *r, const char *name, long line, char *buf, size_t *rcap,
+                       rv_err *e)
+{
+    return load_row(name, line, buf, r, rcap, e);
+}
+
+static int load_before_rows(const void *r, const char *name, unsigned seen, rv_err *e)
+{
+    (void)r;
+    return seen & 2u ? RV_OK : rv_fail(e, RV_EINPUT, "%s: the header lacks spacing_m", name);
+}
+
+static size_t load_n_rows(const void *r)
+{
+    return ((const rv_load *)r)->n;
+}
+
+static long load_rows_promised(const void *r)
+{
+    return ((const rv_load *)r)->h.rows;
+}
+
+static const record_kind load_kind = {
+    "load record", RV_LOAD_FORMAT, RV_LOAD_VERSION, "track2d", load_header_cb,
+    load_columns_cb, load_row_cb, load_before_rows, NULL, load_n_rows, load_rows_promised};
+
+int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e)
+{
+    int rc;
+    memset(out, 0, sizeof *out);
+    if ((rc = read_record(f, name, &load_kind, out, e)) != RV_OK)
         rv_load_free(out);
     return rc;
 }
@@ -507,72 +578,62 @@ static int forces_row(const char *name, long line, char *text, rv_forces *r, siz
     return RV_OK;
 }
 
+static int forces_header_cb(void *r, const char *name, long line, char *buf, unsigned *seen,
+                            rv_err *e)
+{
+    return forces_header_line(name, line, buf, &((rv_forces *)r)->h, seen, e);
+}
+
+static int forces_columns_cb(void *r, const char *name, long line, char *buf, unsigned seen,
+                             rv_err *e)
+{
+    if ((seen & 14u) != 14u)
+        return rv_fail(e, RV_EINPUT, "%s:%ld: the header lacks %s", name, line,
+                       !(seen & 2u) ? "spacing_m" : !(seen & 4u) ? "speed_m_s" : "sleepers");
+    return forces_columns(name, line, buf, ((rv_forces *)r)->h.sleepers, e);
+}
+
+static int forces_row_cb(void *r, const char *name, long line, char *buf, size_t *rcap,
+                         rv_err *e)
+{
+    return forces_row(name, line, buf, r, rcap, e);
+}
+
+static int forces_after_rows(const void *r, const char *name, rv_err *e)
+{
+    const rv_forces_header *h = &((const rv_forces *)r)->h;
+    if (!(h->spacing_m > 0.0))
+        return rv_fail(e, RV_EINPUT, "%s: header spacing_m must be > 0", name);
+    if (!(h->speed_m_s > 0.0))
+        return rv_fail(e, RV_EINPUT, "%s: header speed_m_s must be > 0", name);
+    if (h->sleeper >= h->sleepers)
+        return rv_fail(e, RV_EINPUT, "%s: header sleeper %ld is not one of the %ld sleepers",
+                       name, h->sleeper, h->sleepers);
+    return RV_OK;
+}
+
+static size_t forces_n_rows(const void *r)
+{
+    return ((const rv_forces *)r)->n;
+}
+
+static long forces_rows_promised(const void *r)
+{
+    return ((const rv_forces *)r)->h.rows;
+}
+
+static const record_kind forces_kind = {
+    "forces record", RV_FORCES_FORMAT, RV_FORCES_VERSION, "track2d --forces",
+    forces_header_cb, forces_columns_cb, forces_row_cb, NULL, forces_after_rows,
+    forces_n_rows, forces_rows_promised};
+
 int rv_forces_read(FILE *f, const char *name, rv_forces *out, rv_err *e)
 {
-    char *buf = NULL;
-    size_t cap = 0, rcap = 0;
-    long line = 0, len;
-    int complete = 1, rc = RV_OK, columns = 0;
-    unsigned seen = 0;
+    int rc;
     memset(out, 0, sizeof *out);
     out->h.sleeper = -1;
     out->h.cars = 1;
-    while (rc == RV_OK && (len = read_line(f, &buf, &cap, &complete)) >= 0) {
-        line++;
-        if (!complete) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record is cut off in the middle of a "
-                         "line (truncated?)", name, line);
-        } else if (!columns && buf[0] != '#' && !(seen & 1u)) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: not a forces record (no \"# format: %s "
-                         "%d\" line first)", name, line, RV_FORCES_FORMAT, RV_FORCES_VERSION);
-        } else if (memchr(buf, '\0', (size_t)len)) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: a NUL byte: not a text record", name, line);
-        } else if (buf[0] == '#') {
-            if (columns)
-                rc = rv_fail(e, RV_EINPUT, "%s:%ld: header line after the column names",
-                             name, line);
-            else
-                rc = forces_header_line(name, line, buf, &out->h, &seen, e);
-        } else if (!columns) {
-            if ((seen & 14u) != 14u)
-                rc = rv_fail(e, RV_EINPUT, "%s:%ld: the header lacks %s", name, line,
-                             !(seen & 2u) ? "spacing_m" : !(seen & 4u) ? "speed_m_s"
-                                                                      : "sleepers");
-            else
-                rc = forces_columns(name, line, buf, out->h.sleepers, e);
-            columns = 1;
-        } else if (len == 0) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: empty line in the rows", name, line);
-        } else {
-            rc = forces_row(name, line, buf, out, &rcap, e);
-        }
-    }
-    if (len == -2)
-        rc = rv_fail(e, RV_EIO, "out of memory");
-    free(buf);
-    if (rc == RV_OK && ferror(f))
-        rc = rv_fail(e, RV_EIO, "%s: read error%s%s", name, errno ? ": " : "",
-                     errno ? strerror(errno) : "");
-    if (rc == RV_OK && line == 0)
-        rc = rv_fail(e, RV_EINPUT, "%s: empty input (expected a forces record from "
-                     "track2d --forces)", name);
-    if (rc == RV_OK && !columns)
-        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record ends before its column names "
-                     "(truncated?)", name, line);
-    if (rc == RV_OK && out->n < 2)
-        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; at least two are "
-                     "needed (truncated?)", name, line, out->n);
-    if (rc == RV_OK && out->h.rows > 0 && (size_t)out->h.rows != out->n)
-        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; its header says %ld "
-                     "(truncated?)", name, line, out->n, out->h.rows);
-    if (rc == RV_OK && !(out->h.spacing_m > 0.0))
-        rc = rv_fail(e, RV_EINPUT, "%s: header spacing_m must be > 0", name);
-    if (rc == RV_OK && !(out->h.speed_m_s > 0.0))
-        rc = rv_fail(e, RV_EINPUT, "%s: header speed_m_s must be > 0", name);
-    if (rc == RV_OK && out->h.sleeper >= out->h.sleepers)
-        rc = rv_fail(e, RV_EINPUT, "%s: header sleeper %ld is not one of the %ld sleepers",
-                     name, out->h.sleeper, out->h.sleepers);
-    if (rc != RV_OK)
+    if ((rc = read_record(f, name, &forces_kind, out, e)) != RV_OK)
         rv_forces_free(out);
     return rc;
 }
