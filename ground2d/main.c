@@ -385,10 +385,8 @@ int main(int argc, char **argv)
     memset(&o, 0, sizeof o);
     rv_err_clear(&e);
     rc = rv_cli_parse(&cli, "ground2d", argc, argv, extra, &e);
-    if (rc == RV_OK && cli.help) {
-        fputs(usage, stdout);
-    } else if (rc == RV_OK && cli.version) {
-        printf("ground2d (railvib) %s\n", RV_VERSION);
+    if (rc == RV_OK && rv_cli_info(&cli, "ground2d", usage)) {
+        /* printed */
     } else if (rc == RV_OK && o.list_keys) {
         rc = rv_case_write_docs(rv_ground_schema(), stdout);
         if (rc != RV_OK)
@@ -399,12 +397,6 @@ int main(int argc, char **argv)
     } else if (rc == RV_OK) {
         rc = run(&cli, &o, &e);
     }
-    if (rc != RV_OK)
-        rv_cli_report("ground2d", &e);
-    if (rc == RV_OK && (fflush(stdout) != 0 || ferror(stdout))) {
-        fprintf(stderr, "ground2d: stdout: write error: %s\n", strerror(errno));
-        rc = RV_EIO;
-    }
-    rv_cli_free(&cli);
+    rc = rv_cli_exit(&cli, "ground2d", rc, &e);
     return rc;
 }

@@ -626,10 +626,8 @@ int main(int argc, char **argv)
     memset(&o, 0, sizeof o);
     rv_err_clear(&e);
     rc = rv_cli_parse(&cli, "ground3d", argc, argv, extra, &e);
-    if (rc == RV_OK && cli.help) {
-        fputs(usage, stdout);
-    } else if (rc == RV_OK && cli.version) {
-        printf("ground3d (railvib) %s\n", RV_VERSION);
+    if (rc == RV_OK && rv_cli_info(&cli, "ground3d", usage)) {
+        /* printed */
     } else if (rc == RV_OK && o.list_keys) {
         rc = rv_case_write_docs(rv_ground_schema(), stdout);
         if (rc != RV_OK)
@@ -641,12 +639,6 @@ int main(int argc, char **argv)
     } else if (rc == RV_OK) {
         rc = run(&cli, &o, &e);
     }
-    if (rc != RV_OK)
-        rv_cli_report("ground3d", &e);
-    if (rc == RV_OK && (fflush(stdout) != 0 || ferror(stdout))) {
-        fprintf(stderr, "ground3d: stdout: write error: %s\n", strerror(errno));
-        rc = RV_EIO;
-    }
-    rv_cli_free(&cli);
+    rc = rv_cli_exit(&cli, "ground3d", rc, &e);
     return rc;
 }

@@ -218,3 +218,24 @@ void rv_cli_warn(const rv_cli *cli, const char *fmt, ...)
     rv_esc_term(msg, safe, sizeof safe);
     fprintf(stderr, "%s: warning: %s\n", cli->program, safe);
 }
+
+int rv_cli_info(const rv_cli *cli, const char *program, const char *usage)
+{
+    if (cli->help)
+        fputs(usage, stdout);
+    else if (cli->version)
+        printf("%s (railvib) %s\n", program, RV_VERSION);
+    return cli->help || cli->version;
+}
+
+int rv_cli_exit(rv_cli *cli, const char *program, int rc, const rv_err *e)
+{
+    if (rc != RV_OK)
+        rv_cli_report(program, e);
+    if (rc == RV_OK && (fflush(stdout) != 0 || ferror(stdout))) {
+        fprintf(stderr, "%s: stdout: write error: %s\n", program, strerror(errno));
+        rc = RV_EIO;
+    }
+    rv_cli_free(cli);
+    return rc;
+}

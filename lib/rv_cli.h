@@ -63,6 +63,15 @@ int rv_cli_open_output(const rv_cli *cli, rv_out *o, const char *path, rv_err *e
 /* Print "program: message" to stderr (made safe for a terminal). */
 void rv_cli_report(const char *program, const rv_err *e);
 
+/* --help (the usage text) or --version, printed: 1 when one was asked. */
+int rv_cli_info(const rv_cli *cli, const char *program, const char *usage);
+
+/*
+ * A program's end: the error reported (rc != RV_OK), stdout flushed (a
+ * write error there is RV_EIO), cli freed; returns the exit code.
+ */
+int rv_cli_exit(rv_cli *cli, const char *program, int rc, const rv_err *e);
+
 /* Print a warning unless quiet (made safe for a terminal). */
 void rv_cli_warn(const rv_cli *cli, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));

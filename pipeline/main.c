@@ -345,10 +345,8 @@ int main(int argc, char **argv)
             rc = rv_fail(&e, RV_EUSAGE, "-j needs a whole number from 1 to 256, got "
                          "\"%s\"", jobs_s);
     }
-    if (rc == RV_OK && cli.help) {
-        fputs(usage, stdout);
-    } else if (rc == RV_OK && cli.version) {
-        printf("pipeline (railvib) %s\n", RV_VERSION);
+    if (rc == RV_OK && rv_cli_info(&cli, "pipeline", usage)) {
+        /* printed */
     } else if (rc == RV_OK && cli.n_positional == 2 &&
                strcmp(cli.positional[0], "metrics") == 0) {
         rc = metrics_file(&cli, cli.positional[1], ref_s, bands_s, &e);
@@ -370,13 +368,7 @@ int main(int argc, char **argv)
         rc = rv_fail(&e, RV_EUSAGE, "expected: pipeline SWEEP -o DIR, or pipeline fit "
                      "FILE (see --help)");
     }
-    if (rc != RV_OK)
-        rv_cli_report("pipeline", &e);
-    if (rc == RV_OK && (fflush(stdout) != 0 || ferror(stdout))) {
-        fprintf(stderr, "pipeline: stdout: write error: %s\n", strerror(errno));
-        rc = RV_EIO;
-    }
-    rv_cli_free(&cli);
+    rc = rv_cli_exit(&cli, "pipeline", rc, &e);
     free(args);
     return rc;
 }

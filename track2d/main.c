@@ -309,10 +309,8 @@ int main(int argc, char **argv)
                                      {forces, "--forces", 1}};
         rc = rv_out_check_names(names, 4, &e);
     }
-    if (rc == RV_OK && cli.help) {
-        fputs(usage, stdout);
-    } else if (rc == RV_OK && cli.version) {
-        printf("track2d (railvib) %s\n", RV_VERSION);
+    if (rc == RV_OK && rv_cli_info(&cli, "track2d", usage)) {
+        /* printed */
     } else if (rc == RV_OK && list_keys) {
         rc = rv_case_write_docs(t2_case_schema(), stdout);
         if (rc != RV_OK)
@@ -322,12 +320,6 @@ int main(int argc, char **argv)
     } else if (rc == RV_OK) {
         rc = run(&cli, hist, forces, every, stats, no_record, &e);
     }
-    if (rc != RV_OK)
-        rv_cli_report("track2d", &e);
-    if (rc == RV_OK && (fflush(stdout) != 0 || ferror(stdout))) {
-        fprintf(stderr, "track2d: stdout: write error: %s\n", strerror(errno));
-        rc = RV_EIO;
-    }
-    rv_cli_free(&cli);
+    rc = rv_cli_exit(&cli, "track2d", rc, &e);
     return rc;
 }

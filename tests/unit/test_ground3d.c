@@ -126,6 +126,31 @@ static void test_static(void)
 }
 
 /* A solve of one source at the origin with history f (n samples). */
+/* A problem of one load history: n samples at dt, to f_max, with the
+   sampling the tests use unless they say otherwise (σ 2, wavenumbers to 10
+   k_s, 12 points a wavelength). */
+static void one_load(g3_problem *p, const g3_layer *L, size_t n_layers, const g3_source *src,
+                     size_t n_src, const double *f, size_t n, double dt, double duration,
+                     const g3_point *rec, size_t n_rec, double f_max)
+{
+    memset(p, 0, sizeof *p);
+    p->layers = L;
+    p->n_layers = n_layers;
+    p->src = src;
+    p->n_src = n_src;
+    p->loads = f;
+    p->n_loads = 1;
+    p->n_t = n;
+    p->dt = dt;
+    p->duration = duration;
+    p->rec = rec;
+    p->n_rec = n_rec;
+    p->f_max = f_max;
+    p->sigma = 2.0;
+    p->k_factor = 10.0;
+    p->points_per_wavelength = 12.0;
+}
+
 static int solve_one(const g3_layer *L, size_t nl, const double *f, size_t n, double dt,
                      const g3_point *rec, size_t n_rec, double f_max, double sigma,
                      double kf, double ppw, double duration, g3_result *r)
@@ -133,19 +158,8 @@ static int solve_one(const g3_layer *L, size_t nl, const double *f, size_t n, do
     g3_source src = {0.0, 0.0, 0, 1.0, 0.0};
     g3_problem p;
     rv_err e;
-    memset(&p, 0, sizeof p);
-    p.layers = L;
-    p.n_layers = nl;
-    p.src = &src;
-    p.n_src = 1;
-    p.loads = f;
-    p.n_loads = 1;
-    p.n_t = n;
-    p.dt = dt;
-    p.duration = duration;
-    p.rec = rec;
-    p.n_rec = n_rec;
-    p.f_max = f_max;
+    one_load(&p, L, nl, &src, 1, f, n, dt, duration,
+             rec, n_rec, f_max);
     p.sigma = sigma;
     p.k_factor = kf;
     p.points_per_wavelength = ppw;
@@ -229,22 +243,8 @@ static void test_line_load(void)
         src[k].weight = 1.0;
         src[k].delay = 0.0;
     }
-    memset(&p, 0, sizeof p);
-    p.layers = &hs;
-    p.n_layers = 1;
-    p.src = src;
-    p.n_src = n_src;
-    p.loads = f;
-    p.n_loads = 1;
-    p.n_t = n;
-    p.dt = dt;
-    p.duration = 1.0;
-    p.rec = rec;
-    p.n_rec = 3;
-    p.f_max = 45.0;
-    p.sigma = 2.0;
-    p.k_factor = 10.0;
-    p.points_per_wavelength = 12.0;
+    one_load(&p, &hs, 1, src, n_src, f, n, dt, 1.0,
+             rec, 3, 45.0);
     rv_err_clear(&e);
     if (g3_field_solve(&p, &r, &e) != RV_OK) {
         printf("FAIL ground3d line load: %s\n", e.msg);
@@ -357,22 +357,8 @@ static void test_line_load_layered(void)
         rec3[j].x = xs[j];
         rec3[j].y = 0.0;
     }
-    memset(&p, 0, sizeof p);
-    p.layers = L3;
-    p.n_layers = 4;
-    p.src = src;
-    p.n_src = n_src;
-    p.loads = fs;
-    p.n_loads = 1;
-    p.n_t = n / 4;
-    p.dt = 4.0 * dt;
-    p.duration = 1.0;
-    p.rec = rec3;
-    p.n_rec = 3;
-    p.f_max = 60.0;
-    p.sigma = 2.0;
-    p.k_factor = 10.0;
-    p.points_per_wavelength = 12.0;
+    one_load(&p, L3, 4, src, n_src, fs, n / 4, 4.0 * dt, 1.0,
+             rec3, 3, 60.0);
     p.oversample = 4;
     if (g3_field_solve(&p, &r, &e) != RV_OK) {
         printf("FAIL ground3d line load on layers: %s\n", e.msg);
@@ -490,22 +476,8 @@ static void test_moving_load(void)
         src[k].weight = u <= 0.5 ? 1.0 : 0.5 * (1.0 + cos(M_PI * (u - 0.5) / 0.5));
         src[k].delay = (double)k * s / v;   /* the load reaches force k − 1 then */
     }
-    memset(&p, 0, sizeof p);
-    p.layers = &hs;
-    p.n_layers = 1;
-    p.src = src;
-    p.n_src = n_src;
-    p.loads = rate;
-    p.n_loads = 1;
-    p.n_t = n_hist;
-    p.dt = dt;
-    p.duration = 2.0 * Y / v + 0.5;
-    p.rec = &rec;
-    p.n_rec = 1;
-    p.f_max = 30.0;
-    p.sigma = 2.0;
-    p.k_factor = 10.0;
-    p.points_per_wavelength = 12.0;
+    one_load(&p, &hs, 1, src, n_src, rate, n_hist, dt, 2.0 * Y / v + 0.5,
+             &rec, 1, 30.0);
     p.rates = 1;
     rv_err_clear(&e);
     if (g3_field_solve(&p, &r, &e) != RV_OK) {
@@ -552,22 +524,7 @@ static const g3_layer small_layers[3] = {{0.5, 200, 380, 1800, 0.05},
 static void small_problem(g3_problem *p, const double *f, const g3_source *src, size_t n_src,
                           const g3_point *rec, size_t n_rec)
 {
-    memset(p, 0, sizeof *p);
-    p->layers = small_layers;
-    p->n_layers = 3;
-    p->src = src;
-    p->n_src = n_src;
-    p->loads = f;
-    p->n_loads = 1;
-    p->n_t = SMALL_N;
-    p->dt = SMALL_DT;
-    p->duration = 1.0;
-    p->rec = rec;
-    p->n_rec = n_rec;
-    p->f_max = 40.0;
-    p->sigma = 2.0;
-    p->k_factor = 10.0;
-    p->points_per_wavelength = 12.0;
+    one_load(p, small_layers, 3, src, n_src, f, SMALL_N, SMALL_DT, 1.0, rec, n_rec, 40.0);
 }
 
 /* Reciprocity and linearity of the superposition. */
@@ -671,22 +628,8 @@ static void test_convention(void)
         double x = M_PI * f0 * ((double)i * dt - t0);
         fd[i] = 1e3 * M_PI * f0 * (4.0 * x * x * x - 6.0 * x) * exp(-x * x);
     }
-    memset(&p, 0, sizeof p);
-    p.layers = &hs;
-    p.n_layers = 1;
-    p.src = &src;
-    p.n_src = 1;
-    p.loads = f;
-    p.n_loads = 1;
-    p.n_t = n;
-    p.dt = dt;
-    p.duration = 1.0;
-    p.rec = &rec;
-    p.n_rec = 1;
-    p.f_max = 60.0;
-    p.sigma = 2.0;
-    p.k_factor = 10.0;
-    p.points_per_wavelength = 12.0;
+    one_load(&p, &hs, 1, &src, 1, f, n, dt, 1.0,
+             &rec, 1, 60.0);
     rv_err_clear(&e);
     if (g3_field_solve(&p, &a, &e) != RV_OK) {
         printf("FAIL ground3d convention: %s\n", e.msg);
