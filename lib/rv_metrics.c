@@ -144,7 +144,10 @@ int rv_weight(const double *x, size_t n, double dt, rv_weighting w, int deriv, d
 
 double rv_running_rms_max(const double *x, size_t n, double dt, double window)
 {
-    size_t L = (size_t)floor(window / dt + 0.5), k;
+    /* The window in samples, at most the record (a tiny step would not fit
+       a size_t). */
+    double w = floor(window / dt + 0.5);
+    size_t L = !(w < (double)n) ? n : w < 1.0 ? 1 : (size_t)w, k;
     double sum = 0.0, best;
     if (n == 0)
         return 0.0;
