@@ -24,6 +24,7 @@ static const char usage[] =
     "usage: pipeline SWEEP -o DIR [-j N] [--no-reuse] [--set PATH=VALUE ...]\n"
     "       pipeline --emit-jobs SWEEP -o DIR\n"
     "       pipeline merge DIR\n"
+    "       pipeline job plan DIR | job response DIR R | job ground DIR R\n"
     "       pipeline fit FILE [--model NAME] [-o OUT]\n"
     "       pipeline metrics HISTORY [--ref V] [--bands FILE] [-o OUT]\n"
     "\n"
@@ -46,9 +47,14 @@ static const char usage[] =
     "time stepping to round-off at the same mesh and step), ground3d's runs\n"
     "superpose its Green's functions.  --no-reuse computes every run's own.\n"
     "\n"
-    "--emit-jobs prepares DIR the same way and prints one shell command per\n"
-    "run instead of running them (for GNU Parallel or a Slurm array); when\n"
-    "they have run, `pipeline merge DIR` builds the same tables and plots.\n"
+    "--emit-jobs prepares DIR the same way and writes the sweep as jobs in\n"
+    "dependency phases, DIR/jobs/phase-1.txt ... (track stages; the plan of\n"
+    "which runs share a ground; the unit responses; the ground stages), one\n"
+    "independent shell command a line, and prints their paths in order: run\n"
+    "every line of a phase (GNU Parallel, a Slurm array with\n"
+    "--dependency=afterok on the phase before), phase after phase, then\n"
+    "`pipeline merge DIR` builds the same bytes as a local sweep.  The lines\n"
+    "of phases 2 and after are `pipeline job ...` commands.\n"
     "\n"
     "pipeline fit fits y = f(x) with the linear, quadratic, power, exponential\n"
     "and logarithmic models to a TSV whose header names columns x, y and,\n"
@@ -152,15 +158,16 @@ static int load_sweep(const rv_cli *cli, const char *path, pl_sweep *s, rv_err *
     return rc;
 }
 
-/* mode 0: run; 1: emit jobs; 2: merge (path is the output folder). */
+/* mode 0: run; 1: emit jobs; 2: merge; 3: an emitted job of step `step`
+   and run `run` (for 2 and 3 path is the output folder). */
 static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
-                     int reuse, rv_err *e)
+                     int reuse, const char *step, size_t run, rv_err *e)
 {
     pl_sweep s;
     pl_folder f;
     pl_run_status *st = NULL;
     char bindir[4096], spec[4200];
-    const char *dir = mode == 2 ? path : cli->output;
+    const char *dir = mode >= 2 ? path : cli->output;
     int rc, loaded = 0;
     memset(&f, 0, sizeof f);
     f.fd = f.lock_fd = f.runs_fd = -1;
@@ -170,8 +177,8 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
     pl_proc_init();
     if ((rc = pl_bindir(bindir, sizeof bindir, e)))
         return rc;
-    if (mode == 2) {
-        if ((rc = pl_folder_open(&f, dir, PL_FOLDER_MERGE, e)))
+    if (mode >= 2) {
+        if ((rc = pl_folder_open(&f, dir, mode == 2 ? PL_FOLDER_MERGE : PL_FOLDER_JOB, e)))
             return rc;
         FILE *in = pl_fopen_regular(f.fd, "sweep.yaml");
         snprintf(spec, sizeof spec, "%s/sweep.yaml", dir);
@@ -199,9 +206,9 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
         if (rc == RV_OK)
             rc = finish(&s, &f, st, e);
     } else if (rc == RV_OK && mode == 1) {
-        rc = pl_prepare_all(&s, &f, NULL, e);
-        if (rc == RV_OK)
-            rc = pl_emit_jobs(&s, &f, bindir, stdout, e);
+        rc = pl_emit_jobs(&s, &f, bindir, reuse, stdout, e);
+    } else if (rc == RV_OK && mode == 3) {
+        rc = pl_job_run(&s, &f, bindir, step, run, e);
     } else if (rc == RV_OK) {
         pl_scan_runs(&s, &f, st);
         rc = finish(&s, &f, st, e);
@@ -213,6 +220,32 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
     /* A signal ended the sweep: everything begun is discarded; die of it. */
     pl_proc_exit_if_stopped();
     return rc;
+}
+
+/* pipeline job STEP DIR [R]: what the lines of emitted phases run. */
+static int job_command(const rv_cli *cli, rv_err *e)
+{
+    const char *step = cli->n_positional > 1 ? cli->positional[1] : "";
+    int plan = strcmp(step, "plan") == 0;
+    size_t run = 0;
+    if (!plan && strcmp(step, "response") != 0 && strcmp(step, "ground") != 0)
+        return rv_fail(e, RV_EUSAGE, "job: \"%s\" is no step (plan, response or "
+                       "ground: the lines pipeline --emit-jobs writes)", step);
+    if (cli->n_positional != (plan ? 3u : 4u))
+        return rv_fail(e, RV_EUSAGE, "job %s needs DIR%s (as pipeline --emit-jobs "
+                       "writes it)", step, plan ? "" : " and a run number");
+    if (!plan) {
+        const char *w = cli->positional[3];
+        char *end;
+        unsigned long v;
+        errno = 0;
+        v = strtoul(w, &end, 10);
+        if (*w < '1' || *w > '9' || *end || errno || v > 100000000ul)
+            return rv_fail(e, RV_EUSAGE, "job %s: \"%s\" is not a run number "
+                           "(1, 2, ...)", step, w);
+        run = v;
+    }
+    return run_sweep(cli, cli->positional[2], 1, 3, 1, step, run, e);
 }
 
 /* --model NAME of pipeline fit: a model, or a usage error with the nearest
@@ -408,10 +441,13 @@ int main(int argc, char **argv)
         rc = rv_fail(&e, RV_EUSAGE, "pipeline merge needs one DIR (the -o of the sweep)");
     } else if (rc == RV_OK && cli.n_positional == 2 &&
                strcmp(cli.positional[0], "merge") == 0) {
-        rc = run_sweep(&cli, cli.positional[1], (int)jobs, 2, 0, &e);
+        rc = run_sweep(&cli, cli.positional[1], (int)jobs, 2, 0, NULL, 0, &e);
+    } else if (rc == RV_OK && cli.n_positional >= 1 && strcmp(cli.positional[0], "job") == 0) {
+        rc = job_command(&cli, &e);
     } else if (rc == RV_OK && cli.n_positional == 1 &&
                strcmp(cli.positional[0], "fit") != 0) {
-        rc = run_sweep(&cli, cli.positional[0], (int)jobs, emit ? 1 : 0, !no_reuse, &e);
+        rc = run_sweep(&cli, cli.positional[0], (int)jobs, emit ? 1 : 0, !no_reuse, NULL, 0,
+                       &e);
     } else if (rc == RV_OK) {
         rc = rv_fail(&e, RV_EUSAGE, "expected: pipeline SWEEP -o DIR, or pipeline fit "
                      "FILE (see --help)");

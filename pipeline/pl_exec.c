@@ -234,27 +234,12 @@ static int write_spec(const pl_sweep *s, pl_folder *f, rv_err *e)
     return rv_out_commit(&o, e);
 }
 
-int pl_prepare_all(const pl_sweep *s, pl_folder *f, int *reuse, rv_err *e)
-{
-    size_t r;
-    int rc = write_spec(s, f, e);
-    for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
-        const pl_stage *g = NULL;
-        int unchanged = 0;
-        if ((rc = pl_stage_of_run(s, r, &g, e)) == RV_OK)
-            rc = prepare(s, f, r, &unchanged, e);
-        if (reuse && rc == RV_OK)
-            reuse[r] = unchanged && !missing_output(f, r, g);
-    }
-    return rc;
-}
-
 /* One stage's command: program, case, then option/file pairs (NULL-ended),
    and its stderr appended to the log. */
 static void emit_stage(FILE *out, const char *bindir, const char *prog, const char *rd,
                        const char *lock, const char *const *words)
 {
-    char p[4200];
+    char p[8400];
     size_t k;
     snprintf(p, sizeof p, "%s/%s", bindir, prog);
     rv_esc_shell(out, p);
@@ -273,38 +258,6 @@ static void emit_stage(FILE *out, const char *bindir, const char *prog, const ch
     fputs(" 2>>", out);
     snprintf(p, sizeof p, "%s/log.txt", rd);
     rv_esc_shell(out, p);
-}
-
-int pl_emit_jobs(const pl_sweep *s, const pl_folder *f, const char *bindir, FILE *out,
-                 rv_err *e)
-{
-    char lock[4200];
-    size_t r;
-    snprintf(lock, sizeof lock, "%s/.railvib-lock", f->abs);
-    for (r = 0; r < s->n_runs; r++) {
-        const pl_stage *g;
-        char rd[4200];
-        int rc = pl_stage_of_run(s, r, &g, e);
-        if (rc)
-            return rc;
-        {
-            const char *track[5] = {"-o", "load.tsv", NULL, NULL, NULL};
-            const char *const ground[] = {"--load", g->record, "--history", "velocity.tsv",
-                                          "--surface", "surface.tsv", "-o", "ppv.tsv", NULL};
-            /* Every run has the load record (-o); a stage that reads
-               another has it written too. */
-            if (strcmp(g->track_option, "-o") != 0) {
-                track[2] = g->track_option;
-                track[3] = g->record;
-            }
-            snprintf(rd, sizeof rd, "%s/runs/%04zu", f->abs, r + 1);
-            emit_stage(out, bindir, "track2d", rd, lock, track);
-            fputs(" && ", out);
-            emit_stage(out, bindir, g->program, rd, lock, ground);
-            fputc('\n', out);
-        }
-    }
-    return RV_OK;
 }
 
 void pl_scan_runs(const pl_sweep *s, pl_folder *f, pl_run_status *st)
@@ -591,13 +544,129 @@ static int check_responses(pl_folder *f, pl_grounds *gr, const int *tracked, int
     return RV_OK;
 }
 
-/* Plan and run the unit responses of the grounds with runs to do on them
-   (need[r] and shares[r]) whose file does not serve them; a failed one
-   fails its runs.  Then the fingerprints of the new files. */
-static int run_responses(pl_folder *f, const char *bindir, int jobs, int progress,
-                         pl_grounds *gr, const int *need, const int *shares,
-                         const int *current, pl_run_status *st, rv_err *e)
+/*
+ * What the ground stages are to do, decided once their records are there:
+ * the grounds (with reuse), whether run r shares its ground's response
+ * (shares[r]) and has its ground stage to run (need[r]), and whether ground
+ * g's response is to be made (make[g]).  A local sweep carries it out at
+ * once; emitted jobs write it to DIR/jobs/plan.tsv for the next phases.
+ */
+typedef struct ground_plan {
+    pl_grounds gr;
+    const pl_stage **stage;
+    int *need, *shares, *make;
+} ground_plan;
+
+static void plan_free(ground_plan *p)
 {
+    pl_grounds_free(&p->gr);
+    free(p->stage);
+    free(p->need);
+    free(p->shares);
+    free(p->make);
+    memset(p, 0, sizeof *p);
+}
+
+/* Plan the ground stages of the runs not failed in st (tracked[r]: its
+   record was made anew); a run that cannot be grouped fails in st. */
+static int plan_grounds(const pl_sweep *s, pl_folder *f, int reuse, const int *tracked,
+                        pl_run_status *st, ground_plan *p, rv_err *e)
+{
+    int *has_record = calloc(s->n_runs + 1, sizeof *has_record);
+    int *current = calloc(s->n_runs + 1, sizeof *current);
+    char (*why)[512] = calloc(s->n_runs + 1, sizeof *why);
+    size_t r, g, k;
+    int rc = RV_OK;
+    memset(p, 0, sizeof *p);
+    p->need = calloc(s->n_runs + 1, sizeof *p->need);
+    p->shares = calloc(s->n_runs + 1, sizeof *p->shares);
+    p->make = calloc(s->n_runs + 1, sizeof *p->make);
+    p->stage = calloc(s->n_runs + 1, sizeof *p->stage);
+    if (!has_record || !current || !why || !p->need || !p->shares || !p->make || !p->stage) {
+        rc = rv_fail(e, RV_EIO, "out of memory");
+        goto done;
+    }
+    /* Only the stages that reuse a unit response are grouped by ground. */
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++)
+        if ((rc = pl_stage_of_run(s, r, &p->stage[r], e)) == RV_OK)
+            has_record[r] = st[r].state != PL_RUN_FAILED && p->stage[r]->reuse;
+    if (rc)
+        goto done;
+    if (reuse && ((rc = pl_grounds_find(s, f, p->stage, has_record, why, &p->gr, e)) ||
+                  (rc = check_responses(f, &p->gr, tracked, current, e))))
+        goto done;
+    for (r = 0; r < s->n_runs; r++) {
+        const pl_ground *G;
+        if (st[r].state == PL_RUN_FAILED)
+            continue;
+        if (reuse && has_record[r] && p->gr.of_run[r] == (size_t)-1) {
+            st[r].state = PL_RUN_FAILED;
+            st[r].exit_code = RV_EINPUT;
+            snprintf(st[r].message, sizeof st[r].message, "%s", why[r]);
+            continue;
+        }
+        /* A ground of fewer runs than its stage's response pays for
+           computes its own. */
+        G = reuse && has_record[r] ? &p->gr.g[p->gr.of_run[r]] : NULL;
+        p->shares[r] = G && G->n_runs >= G->stage->reuse->min_runs;
+        p->need[r] = tracked[r] ||
+                     !ground_current(f, r, p->stage[r], p->shares[r] ? G->fingerprint : NULL);
+    }
+    for (g = 0; g < p->gr.n; g++) {
+        const pl_ground *G = &p->gr.g[g];
+        int wanted = 0;
+        for (k = 0; k < G->n_runs; k++)
+            wanted |= p->need[G->runs[k]] && p->shares[G->runs[k]];
+        p->make[g] = wanted && !current[g];
+    }
+done:
+    if (rc)
+        plan_free(p);
+    free(has_record);
+    free(current);
+    free(why);
+    return rc;
+}
+
+/* The job making ground g's unit response, in DIR/responses: the stage on
+   its first run's case, reading every one of its runs' records. */
+static void response_job(pl_job *j, const char *bindir, size_t g, const pl_ground *G)
+{
+    char name[64];
+    size_t k;
+    j->run = g;
+    j->in_responses = 1;
+    snprintf(j->log, sizeof j->log, "ground-%03zu.log", g + 1);
+    response_name(g, G, name, sizeof name);
+    job_word(j, "%s/%s", bindir, G->stage->program);
+    job_word(j, "../runs/%04zu/case.yaml", G->runs[0] + 1);
+    job_word(j, "--unit-response");
+    job_word(j, "%s", name);
+    for (k = 0; k < G->n_runs; k++)
+        job_word(j, "../runs/%04zu/%s", G->runs[k] + 1, G->stage->record);
+    job_word(j, "--no-follow");
+    job_word(j, "--no-progress");
+}
+
+/* The last line of ground g's response log, for the runs it fails. */
+static void response_message(int resp_fd, size_t g, char *buf, size_t size)
+{
+    char log[64];
+    FILE *in;
+    buf[0] = '\0';
+    snprintf(log, sizeof log, "ground-%03zu.log", g + 1);
+    if ((in = pl_fopen_regular(resp_fd, log))) {
+        last_line(in, buf, size);
+        fclose(in);
+    }
+}
+
+/* Run the planned responses; a failed one fails the runs that share it.
+   Then the fingerprints of the new files. */
+static int run_responses(pl_folder *f, const char *bindir, int jobs, int progress,
+                         ground_plan *p, pl_run_status *st, rv_err *e)
+{
+    pl_grounds *gr = &p->gr;
     pl_job *js = calloc(gr->n + 1, sizeof *js);
     size_t g, k, n = 0;
     int rc, resp_fd = -1;
@@ -608,33 +677,16 @@ static int run_responses(pl_folder *f, const char *bindir, int jobs, int progres
         return rc;
     }
     for (g = 0; g < gr->n; g++) {
-        const pl_ground *G = &gr->g[g];
-        char name[64];
-        int wanted = 0;
-        for (k = 0; k < G->n_runs; k++)
-            wanted |= need[G->runs[k]] && shares[G->runs[k]];
-        if (!wanted || current[g])
+        if (!p->make[g])
             continue;
-        js[n].run = g;
-        js[n].in_responses = 1;
-        snprintf(js[n].log, sizeof js[n].log, "ground-%03zu.log", g + 1);
+        response_job(&js[n], bindir, g, &gr->g[g]);
         unlinkat(resp_fd, js[n].log, 0);
-        response_name(g, G, name, sizeof name);
-        job_word(&js[n], "%s/%s", bindir, G->stage->program);
-        job_word(&js[n], "../runs/%04zu/case.yaml", G->runs[0] + 1);
-        job_word(&js[n], "--unit-response");
-        job_word(&js[n], "%s", name);
-        for (k = 0; k < G->n_runs; k++)
-            job_word(&js[n], "../runs/%04zu/%s", G->runs[k] + 1, G->stage->record);
-        job_word(&js[n], "--no-follow");
-        job_word(&js[n], "--no-progress");
         n++;
     }
     rc = run_jobs(f, js, n, jobs, progress, "ground responses", e);
     for (k = 0; k < n; k++) {
-        char msg[512] = "", name[64];
+        char msg[512], name[64];
         size_t i;
-        FILE *in;
         pl_ground *G = &gr->g[js[k].run];
         response_name(js[k].run, G, name, sizeof name);
         if (js[k].code == 0) {
@@ -643,13 +695,10 @@ static int run_responses(pl_folder *f, const char *bindir, int jobs, int progres
                 G->fingerprint[0] = '\0';
             continue;
         }
-        if ((in = pl_fopen_regular(resp_fd, js[k].log))) {
-            last_line(in, msg, sizeof msg);
-            fclose(in);
-        }
+        response_message(resp_fd, js[k].run, msg, sizeof msg);
         for (i = 0; i < G->n_runs; i++) {
             size_t r = G->runs[i];
-            if (!need[r] || !shares[r])
+            if (!p->need[r] || !p->shares[r])
                 continue;
             st[r].state = PL_RUN_FAILED;
             st[r].exit_code = js[k].code;
@@ -662,79 +711,45 @@ static int run_responses(pl_folder *f, const char *bindir, int jobs, int progres
     return rc;
 }
 
+/* Run r's ground stage as planned: with its ground's response or its own. */
+static void planned_ground_job(pl_job *j, const char *bindir, const ground_plan *p, size_t r)
+{
+    char resp[64];
+    if (p->shares[r])
+        response_name(p->gr.of_run[r], &p->gr.g[p->gr.of_run[r]], resp, sizeof resp);
+    ground_job(j, bindir, r, p->stage[r], p->shares[r] ? resp : NULL);
+}
+
 /* The ground stages: with reuse, group the runs by ground, compute the
    responses the runs need, then convolve; else time-step every run. */
 static int run_grounds(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
                        int reuse, int progress, const int *tracked, pl_run_status *st,
                        rv_err *e)
 {
-    int *has_record = calloc(s->n_runs + 1, sizeof *has_record);
-    int *need = calloc(s->n_runs + 1, sizeof *need);
-    int *shares = calloc(s->n_runs + 1, sizeof *shares);
-    int *current = calloc(s->n_runs + 1, sizeof *current);
-    const pl_stage **stage = calloc(s->n_runs + 1, sizeof *stage);
-    char (*why)[512] = calloc(s->n_runs + 1, sizeof *why);
     pl_job *js = calloc(s->n_runs + 1, sizeof *js);
-    pl_grounds gr;
+    ground_plan p;
     size_t r, n = 0;
-    int rc = RV_OK;
-    memset(&gr, 0, sizeof gr);
-    if (!has_record || !need || !shares || !current || !why || !js || !stage) {
-        rc = rv_fail(e, RV_EIO, "out of memory");
-        goto done;
+    int rc;
+    if (!js)
+        return rv_fail(e, RV_EIO, "out of memory");
+    if ((rc = plan_grounds(s, f, reuse, tracked, st, &p, e))) {
+        free(js);
+        return rc;
     }
-    /* Only the stages that reuse a unit response are grouped by ground. */
-    for (r = 0; r < s->n_runs && rc == RV_OK; r++)
-        if ((rc = pl_stage_of_run(s, r, &stage[r], e)) == RV_OK)
-            has_record[r] = st[r].state != PL_RUN_FAILED && stage[r]->reuse;
-    if (rc)
+    if (reuse && (rc = run_responses(f, bindir, jobs, progress, &p, st, e)))
         goto done;
-    if (reuse && ((rc = pl_grounds_find(s, f, stage, has_record, why, &gr, e)) ||
-                  (rc = check_responses(f, &gr, tracked, current, e))))
-        goto done;
-    for (r = 0; r < s->n_runs; r++) {
-        const pl_ground *G;
-        if (st[r].state == PL_RUN_FAILED)
-            continue;
-        if (reuse && has_record[r] && gr.of_run[r] == (size_t)-1) {
-            st[r].state = PL_RUN_FAILED;
-            st[r].exit_code = RV_EINPUT;
-            snprintf(st[r].message, sizeof st[r].message, "%s", why[r]);
-            continue;
-        }
-        /* A ground of fewer runs than its stage's response pays for
-           computes its own. */
-        G = reuse && has_record[r] ? &gr.g[gr.of_run[r]] : NULL;
-        shares[r] = G && G->n_runs >= G->stage->reuse->min_runs;
-        need[r] = tracked[r] || !ground_current(f, r, stage[r], shares[r] ? G->fingerprint : NULL);
-    }
-    if (reuse && (rc = run_responses(f, bindir, jobs, progress, &gr, need, shares, current,
-                                     st, e)))
-        goto done;
-    for (r = 0; r < s->n_runs; r++) {
-        char resp[64];
-        if (!need[r] || st[r].state == PL_RUN_FAILED)
-            continue;
-        if (shares[r])
-            response_name(gr.of_run[r], &gr.g[gr.of_run[r]], resp, sizeof resp);
-        ground_job(&js[n++], bindir, r, stage[r], shares[r] ? resp : NULL);
-    }
+    for (r = 0; r < s->n_runs; r++)
+        if (p.need[r] && st[r].state != PL_RUN_FAILED)
+            planned_ground_job(&js[n++], bindir, &p, r);
     rc = run_jobs(f, js, n, jobs, progress, reuse ? "ground stages (with unit responses)"
                                                   : "ground stages", e);
     note_failures(f, js, n, st);
     for (r = 0; r < s->n_runs; r++)
-        if (st[r].state != PL_RUN_FAILED && !need[r] && !tracked[r])
+        if (st[r].state != PL_RUN_FAILED && !p.need[r] && !tracked[r])
             st[r].state = PL_RUN_REUSED;
 done:
-    if (js)
-        jobs_free(js, s->n_runs + 1);
-    pl_grounds_free(&gr);
-    free(stage);
-    free(has_record);
-    free(need);
-    free(shares);
-    free(current);
-    free(why);
+    jobs_free(js, s->n_runs + 1);
+    plan_free(&p);
     return rc;
 }
 
@@ -773,5 +788,472 @@ int pl_exec_runs(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
 done:
     jobs_free(js, s->n_runs + 1);
     free(tracked);
+    return rc;
+}
+
+/* ---- emitted jobs, in phases ---- */
+
+#define JOBS_EMITTED "emitted.tsv"
+#define JOBS_PLAN "plan.tsv"
+
+static int jobs_folder(pl_folder *f, int create, int *fd, rv_err *e)
+{
+    char shown[4200];
+    snprintf(shown, sizeof shown, "%s/jobs", f->path);
+    return pl_folder_subdir(f->fd, "jobs", shown, create, fd, e);
+}
+
+/* phase-K.txt, or a temporary of one: what a new emit replaces. */
+static int is_phase_file(const char *name)
+{
+    size_t n = strspn(name + (strncmp(name, "phase-", 6) == 0 ? 6 : 0), "0123456789");
+    return strncmp(name, "phase-", 6) == 0 && n > 0 && strncmp(name + 6 + n, ".txt", 4) == 0 &&
+           (name[10 + n] == '\0' || strncmp(name + 10 + n, ".tmp.", 5) == 0);
+}
+
+static int is_jobs_table(const char *name)
+{
+    return is_phase_file(name) || strncmp(name, JOBS_PLAN, strlen(JOBS_PLAN)) == 0 ||
+           strncmp(name, JOBS_EMITTED, strlen(JOBS_EMITTED)) == 0;
+}
+
+/* `pipeline job STEP DIR [R]`: a job of phase 2 and after, one word each. */
+static void emit_pipeline_job(FILE *out, const char *bindir, const pl_folder *f,
+                              const char *step, size_t run)
+{
+    char p[4200];
+    snprintf(p, sizeof p, "%s/pipeline", bindir);
+    rv_esc_shell(out, p);
+    fprintf(out, " job %s ", step);
+    rv_esc_shell(out, f->abs);
+    if (run)
+        fprintf(out, " %zu", run);
+    fputs(" --no-progress\n", out);
+}
+
+/* Track stage of run r as a shell command: the one a local sweep spawns,
+   with absolute names, holding the folder's lock shared. */
+static void emit_track(FILE *out, const char *bindir, const pl_folder *f, const char *lock,
+                       size_t r, const pl_stage *g)
+{
+    const char *track[5] = {"-o", "load.tsv", NULL, NULL, NULL};
+    char rd[4200];
+    /* Every run has the load record (-o); a stage that reads another has
+       it written too. */
+    if (strcmp(g->track_option, "-o") != 0) {
+        track[2] = g->track_option;
+        track[3] = g->record;
+    }
+    snprintf(rd, sizeof rd, "%s/runs/%04zu", f->abs, r + 1);
+    emit_stage(out, bindir, "track2d", rd, lock, track);
+    fputc('\n', out);
+}
+
+int pl_emit_jobs(const pl_sweep *s, pl_folder *f, const char *bindir, int reuse, FILE *out,
+                 rv_err *e)
+{
+    int *tracked = calloc(s->n_runs + 1, sizeof *tracked);
+    const pl_stage **stage = calloc(s->n_runs + 1, sizeof *stage);
+    char lock[4200];
+    size_t r, k, n_phases = 0;
+    int rc, jfd = -1;
+    rv_out o;
+    if (!tracked || !stage) {
+        rc = rv_fail(e, RV_EIO, "out of memory");
+        goto done;
+    }
+    snprintf(lock, sizeof lock, "%s/.railvib-lock", f->abs);
+    if ((rc = write_spec(s, f, e)))
+        goto done;
+    /* The track stage of every run whose case changed or lacks its load,
+       as a local sweep decides. */
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
+        int unchanged = 0;
+        if ((rc = pl_stage_of_run(s, r, &stage[r], e)) || (rc = prepare(s, f, r, &unchanged, e)))
+            break;
+        tracked[r] = !(unchanged && pl_folder_run_has(f, r, "load.tsv") &&
+                       pl_folder_run_has(f, r, stage[r]->record));
+    }
+    if (rc || (rc = jobs_folder(f, 1, &jfd, e)))
+        goto done;
+    /* An earlier emit's phases and plan go: its jobs must not run on
+       these runs. */
+    remove_temporaries(jfd, is_jobs_table);
+    if ((rc = rv_out_openat(&o, jfd, JOBS_EMITTED, e)))
+        goto done;
+    fprintf(o.f, "# railvib: pipeline --emit-jobs wrote this for the plan (pipeline job plan)\n"
+                 "reuse\t%d\n", reuse);
+    for (r = 0; r < s->n_runs; r++)
+        if (tracked[r])
+            fprintf(o.f, "tracked\t%zu\n", r + 1);
+    if ((rc = rv_out_commit(&o, e)))
+        goto done;
+    /* 1: track stages; 2: the plan; 3: the unit responses (with reuse);
+       4: the ground stages. */
+    for (k = 1; k <= 4 && rc == RV_OK; k++) {
+        char name[32];
+        if (k == 3 && !reuse)
+            continue;
+        snprintf(name, sizeof name, "phase-%zu.txt", ++n_phases);
+        if ((rc = rv_out_openat(&o, jfd, name, e)))
+            break;
+        for (r = 0; r < s->n_runs; r++) {
+            if (k == 1 && tracked[r])
+                emit_track(o.f, bindir, f, lock, r, stage[r]);
+            else if (k == 3 && stage[r]->reuse)
+                emit_pipeline_job(o.f, bindir, f, "response", r + 1);
+            else if (k == 4)
+                emit_pipeline_job(o.f, bindir, f, "ground", r + 1);
+        }
+        if (k == 2)
+            emit_pipeline_job(o.f, bindir, f, "plan", 0);
+        if ((rc = rv_out_commit(&o, e)))
+            break;
+        fprintf(out, "%s/jobs/%s\n", f->abs, name);
+    }
+done:
+    if (jfd >= 0)
+        close(jfd);
+    free(tracked);
+    free(stage);
+    return rc;
+}
+
+static int is_directory(int dfd, const char *name)
+{
+    struct stat st;
+    return fstatat(dfd, name, &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISDIR(st.st_mode);
+}
+
+/* Append a line to run r's log (a job's reason to fail, for merge). */
+static void log_append(pl_folder *f, size_t r, const char *msg)
+{
+    rv_err ignored;
+    int dfd, fd;
+    if (pl_folder_run(f, r, 0, &dfd, &ignored) != RV_OK)
+        return;
+    fd = openat(dfd, "log.txt", O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+        FILE *o = fdopen(fd, "a");
+        if (o) {
+            fprintf(o, "pipeline: %s\n", msg);
+            fclose(o);
+        } else {
+            close(fd);
+        }
+    }
+    close(dfd);
+}
+
+/* A jobs/ file's line, read: the words split at tabs (at most max). */
+static size_t split_tabs(char *line, char **w, size_t max)
+{
+    size_t n = 0;
+    line[strcspn(line, "\n")] = '\0';
+    while (n < max) {
+        w[n++] = line;
+        if (!(line = strchr(line, '\t')))
+            break;
+        *line++ = '\0';
+    }
+    return n;
+}
+
+/* A run number 1..n_runs, as the jobs files write it. */
+static int parse_run(const char *w, size_t n_runs, size_t *r)
+{
+    char *end;
+    unsigned long v;
+    if (*w < '1' || *w > '9')
+        return 0;
+    errno = 0;
+    v = strtoul(w, &end, 10);
+    if (*end || errno || v > n_runs)
+        return 0;
+    *r = v - 1;
+    return 1;
+}
+
+static int jobs_file(pl_folder *f, int jfd, const char *name, FILE **in, rv_err *e)
+{
+    if ((*in = pl_fopen_regular(jfd, name)))
+        return RV_OK;
+    return rv_fail(e, RV_EIO, "%s/jobs/%s: cannot open: %s (run the phases in order, "
+                   "from a pipeline --emit-jobs into this folder)", f->path, name,
+                   errno == ENOENT ? "missing" : strerror(errno));
+}
+
+static int jobs_bad_line(pl_folder *f, const char *name, size_t line, rv_err *e)
+{
+    return rv_fail(e, RV_EIO, "%s/jobs/%s:%zu: not a line the pipeline wrote (edited?): "
+                   "emit the jobs again", f->path, name, line);
+}
+
+/* Read jobs/emitted.tsv: reuse and the runs tracked by phase 1. */
+static int read_emitted(const pl_sweep *s, pl_folder *f, int jfd, int *reuse, int *tracked,
+                        rv_err *e)
+{
+    char line[256], *w[3];
+    size_t no = 0, r;
+    FILE *in;
+    int rc = jobs_file(f, jfd, JOBS_EMITTED, &in, e), seen = 0;
+    while (rc == RV_OK && fgets(line, sizeof line, in)) {
+        size_t n;
+        no++;
+        if (line[0] == '#')
+            continue;
+        n = split_tabs(line, w, 3);
+        if (n == 2 && strcmp(w[0], "reuse") == 0 && (!strcmp(w[1], "0") || !strcmp(w[1], "1"))) {
+            *reuse = w[1][0] == '1';
+            seen = 1;
+        } else if (n == 2 && strcmp(w[0], "tracked") == 0 && parse_run(w[1], s->n_runs, &r)) {
+            tracked[r] = 1;
+        } else {
+            rc = jobs_bad_line(f, JOBS_EMITTED, no, e);
+        }
+    }
+    if (in)
+        fclose(in);
+    if (rc == RV_OK && !seen)
+        rc = jobs_bad_line(f, JOBS_EMITTED, no, e);
+    return rc;
+}
+
+/* Phase 2: group the runs whose records phase 1 made, decide, write. */
+static int job_plan(const pl_sweep *s, pl_folder *f, int jfd, rv_err *e)
+{
+    int *tracked = calloc(s->n_runs + 1, sizeof *tracked);
+    pl_run_status *st = calloc(s->n_runs + 1, sizeof *st);
+    ground_plan p;
+    size_t r, g, k;
+    int rc, reuse = 1;
+    rv_out o;
+    memset(&p, 0, sizeof p);
+    if (!tracked || !st) {
+        free(tracked);
+        free(st);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    if ((rc = read_emitted(s, f, jfd, &reuse, tracked, e)))
+        goto done;
+    /* A track job that failed left no record (its case had changed, so
+       the old outputs went when it was emitted). */
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
+        const pl_stage *g_;
+        if ((rc = pl_stage_of_run(s, r, &g_, e)))
+            break;
+        if (!pl_folder_run_has(f, r, "load.tsv") || !pl_folder_run_has(f, r, g_->record)) {
+            st[r].state = PL_RUN_FAILED;
+            st[r].exit_code = RV_EIO;
+            last_message(f, r, st[r].message, sizeof st[r].message);
+            if (!st[r].message[0])
+                snprintf(st[r].message, sizeof st[r].message, "its track stage did not "
+                         "write its record (the job of phase 1 did not run, or failed)");
+        }
+    }
+    if (rc || (rc = plan_grounds(s, f, reuse, tracked, st, &p, e)))
+        goto done;
+    unlinkat(jfd, JOBS_PLAN, 0);
+    if ((rc = rv_out_openat(&o, jfd, JOBS_PLAN, e)))
+        goto done;
+    fprintf(o.f, "# railvib: the ground stages' plan (pipeline job plan); the jobs of the "
+                 "next phases read it\n# run R ground shares need code message; ground G "
+                 "make runs\n");
+    for (r = 0; r < s->n_runs; r++) {
+        char msg[512];
+        size_t i;
+        snprintf(msg, sizeof msg, "%s", st[r].message);
+        for (i = 0; msg[i]; i++)
+            if (msg[i] == '\t' || msg[i] == '\n' || msg[i] == '\r')
+                msg[i] = ' ';
+        fprintf(o.f, "run\t%zu\t%zu\t%d\t%d\t%d\t%s\n", r + 1,
+                reuse && p.gr.of_run && p.gr.of_run[r] != (size_t)-1 ? p.gr.of_run[r] + 1 : 0,
+                p.shares[r], p.need[r], st[r].state == PL_RUN_FAILED ? st[r].exit_code : 0,
+                msg);
+    }
+    for (g = 0; g < p.gr.n; g++) {
+        fprintf(o.f, "ground\t%zu\t%d\t", g + 1, p.make[g]);
+        for (k = 0; k < p.gr.g[g].n_runs; k++)
+            fprintf(o.f, "%s%zu", k ? " " : "", p.gr.g[g].runs[k] + 1);
+        fputc('\n', o.f);
+    }
+    rc = rv_out_commit(&o, e);
+done:
+    plan_free(&p);
+    free(tracked);
+    free(st);
+    return rc;
+}
+
+/* The plan read back (with each run's code and message of a failure the
+   plan found). */
+static int read_plan(const pl_sweep *s, pl_folder *f, int jfd, ground_plan *p, int *code,
+                     char (*msg)[512], rv_err *e)
+{
+    char line[2048], *w[8];
+    size_t no = 0, r;
+    FILE *in = NULL;
+    int rc;
+    memset(p, 0, sizeof *p);
+    p->need = calloc(s->n_runs + 1, sizeof *p->need);
+    p->shares = calloc(s->n_runs + 1, sizeof *p->shares);
+    p->make = calloc(s->n_runs + 1, sizeof *p->make);
+    p->stage = calloc(s->n_runs + 1, sizeof *p->stage);
+    p->gr.g = calloc(s->n_runs + 1, sizeof *p->gr.g);
+    p->gr.of_run = malloc((s->n_runs + 1) * sizeof *p->gr.of_run);
+    if (!p->need || !p->shares || !p->make || !p->stage || !p->gr.g || !p->gr.of_run) {
+        plan_free(p);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    for (r = 0; r < s->n_runs; r++)
+        p->gr.of_run[r] = (size_t)-1;
+    for (r = 0, rc = RV_OK; r < s->n_runs && rc == RV_OK; r++)
+        rc = pl_stage_of_run(s, r, &p->stage[r], e);
+    if (rc == RV_OK)
+        rc = jobs_file(f, jfd, JOBS_PLAN, &in, e);
+    while (rc == RV_OK && fgets(line, sizeof line, in)) {
+        size_t n, g;
+        no++;
+        if (line[0] == '#')
+            continue;
+        n = split_tabs(line, w, 8);
+        if (n == 7 && strcmp(w[0], "run") == 0 && parse_run(w[1], s->n_runs, &r)) {
+            g = strtoul(w[2], NULL, 10);
+            p->shares[r] = w[3][0] == '1';
+            p->need[r] = w[4][0] == '1';
+            code[r] = atoi(w[5]);
+            snprintf(msg[r], sizeof msg[r], "%s", w[6]);
+            if (g > s->n_runs || (p->shares[r] && !g)) {
+                rc = jobs_bad_line(f, JOBS_PLAN, no, e);
+                break;
+            }
+            p->gr.of_run[r] = g ? g - 1 : (size_t)-1;
+        } else if (n == 4 && strcmp(w[0], "ground") == 0 &&
+                   (g = strtoul(w[1], NULL, 10)) == p->gr.n + 1 && g <= s->n_runs) {
+            pl_ground *G = &p->gr.g[p->gr.n++];
+            char *word = w[3], *end;
+            p->make[g - 1] = w[2][0] == '1';
+            if (!(G->runs = calloc(s->n_runs + 1, sizeof *G->runs))) {
+                rc = rv_fail(e, RV_EIO, "out of memory");
+                break;
+            }
+            while (*word && G->n_runs < s->n_runs) {
+                size_t v = strtoul(word, &end, 10);
+                if (end == word || v < 1 || v > s->n_runs)
+                    break;
+                G->runs[G->n_runs++] = v - 1;
+                word = *end == ' ' ? end + 1 : end;
+            }
+            if (*word || !G->n_runs) {
+                rc = jobs_bad_line(f, JOBS_PLAN, no, e);
+                break;
+            }
+            G->stage = p->stage[G->runs[0]];
+        } else {
+            rc = jobs_bad_line(f, JOBS_PLAN, no, e);
+        }
+    }
+    if (in)
+        fclose(in);
+    /* Every shared ground is in the file, and of a stage that reuses. */
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++)
+        if (p->gr.of_run[r] != (size_t)-1 &&
+            (p->gr.of_run[r] >= p->gr.n || !p->stage[r]->reuse))
+            rc = jobs_bad_line(f, JOBS_PLAN, no, e);
+    if (rc)
+        plan_free(p);
+    return rc;
+}
+
+/* One job of ours, run to its end: its exit code as ours, with message. */
+static int run_one(pl_folder *f, pl_job *j, const char *what, rv_err *e)
+{
+    int rc = run_jobs(f, j, 1, 1, 0, what, e);
+    if (rc == RV_OK && j->code != 0)
+        rc = rv_fail(e, j->code >= 2 && j->code <= 5 ? j->code : RV_ENUM,
+                     "%s failed with exit code %d (see its log)", what, j->code);
+    return rc;
+}
+
+int pl_job_run(const pl_sweep *s, pl_folder *f, const char *bindir, const char *step,
+               size_t run, rv_err *e)
+{
+    int *code = NULL, rc, jfd = -1, resp_fd = -1;
+    char (*msg)[512] = NULL;
+    ground_plan p;
+    pl_job *j = NULL;
+    size_t r = run - 1, g;
+    memset(&p, 0, sizeof p);
+    if (strcmp(step, "plan") != 0 && (run < 1 || run > s->n_runs))
+        return rv_fail(e, RV_EUSAGE, "job %s: run %zu is not one of the sweep's 1 to %zu",
+                       step, run, s->n_runs);
+    if (!is_directory(f->fd, "jobs"))
+        return rv_fail(e, RV_EIO, "%s has no jobs (no jobs/ folder): emit them first, with "
+                       "pipeline --emit-jobs SWEEP -o %s", f->path, f->path);
+    if ((rc = jobs_folder(f, 0, &jfd, e)))
+        return rc;
+    if (strcmp(step, "plan") == 0) {
+        rc = job_plan(s, f, jfd, e);
+        close(jfd);
+        return rc;
+    }
+    code = calloc(s->n_runs + 1, sizeof *code);
+    msg = calloc(s->n_runs + 1, sizeof *msg);
+    j = calloc(1, sizeof *j);
+    if (!code || !msg || !j)
+        rc = rv_fail(e, RV_EIO, "out of memory");
+    if (rc || (rc = read_plan(s, f, jfd, &p, code, msg, e)))
+        goto done;
+    if (strcmp(step, "response") == 0) {
+        char what[64];
+        /* The ground whose first run this is, when its response is to be
+           made; the others' lines do nothing. */
+        for (g = 0; g < p.gr.n && p.gr.g[g].runs[0] != r; g++)
+            ;
+        if (g == p.gr.n || !p.make[g])
+            goto done;
+        if ((rc = responses_folder(f, 1, &resp_fd, e)))
+            goto done;
+        response_job(j, bindir, g, &p.gr.g[g]);
+        unlinkat(resp_fd, j->log, 0);
+        snprintf(what, sizeof what, "the unit response of ground %03zu", g + 1);
+        rc = run_one(f, j, what, e);
+    } else {
+        char what[64], name[64], why[600];
+        snprintf(what, sizeof what, "run %zu's ground stage", run);
+        if (code[r]) {
+            log_append(f, r, msg[r]);
+            rc = rv_fail(e, code[r] >= 2 && code[r] <= 5 ? code[r] : RV_ENUM, "run %zu: %s",
+                         run, msg[r]);
+            goto done;
+        }
+        if (!p.need[r])
+            goto done;
+        if (p.shares[r]) {
+            g = p.gr.of_run[r];
+            response_name(g, &p.gr.g[g], name, sizeof name);
+            if ((rc = responses_folder(f, 0, &resp_fd, e)))
+                goto done;
+            if (!is_regular(resp_fd, name)) {
+                response_message(resp_fd, g, why, sizeof why);
+                snprintf(msg[r], sizeof msg[r], "its ground's response failed: %.400s",
+                         *why ? why : "its job of the previous phase did not run");
+                log_append(f, r, msg[r]);
+                rc = rv_fail(e, RV_EIO, "run %zu: %s", run, msg[r]);
+                goto done;
+            }
+        }
+        planned_ground_job(j, bindir, &p, r);
+        rc = run_one(f, j, what, e);
+    }
+done:
+    if (resp_fd >= 0)
+        close(resp_fd);
+    close(jfd);
+    if (j)
+        jobs_free(j, 1);
+    plan_free(&p);
+    free(code);
+    free(msg);
     return rc;
 }

@@ -31,15 +31,28 @@ typedef struct pl_run_status {
    RAILVIB_BIN), absolute. */
 int pl_bindir(char *buf, size_t size, rv_err *e);
 
-/* Create DIR/runs/NNNN with case.yaml for every run and DIR/sweep.yaml;
-   reuse[r] (may be NULL) says which runs are already complete. */
-int pl_prepare_all(const pl_sweep *s, pl_folder *f, int *reuse, rv_err *e);
-
-/* One shell command per run (for GNU Parallel or a Slurm array): absolute
-   paths, each a single-quoted word (the folder's name has no control
-   character, so a command is one line). */
-int pl_emit_jobs(const pl_sweep *s, const pl_folder *f, const char *bindir, FILE *out,
+/*
+ * The sweep as jobs for GNU Parallel or a Slurm array, in dependency
+ * phases that together do what pl_exec_runs does, so that `pipeline merge`
+ * gives a local sweep's very bytes: DIR/jobs/phase-1.txt the track stages
+ * (of the runs a local sweep would track), phase-2.txt `pipeline job plan`
+ * (groups the runs by ground from their records, as a local sweep does,
+ * into DIR/jobs/plan.tsv), with reuse phase-3.txt one `pipeline job
+ * response DIR R` per run (the first run of a ground makes its unit
+ * response; the others do nothing), and last `pipeline job ground DIR R`
+ * per run (its ground stage, with the response, as planned).  One shell
+ * command a line, absolute names each a single-quoted word (the folder's
+ * name has no control character); the phase files' paths are printed to
+ * out, in order.  The commands of one phase are independent.
+ */
+int pl_emit_jobs(const pl_sweep *s, pl_folder *f, const char *bindir, int reuse, FILE *out,
                  rv_err *e);
+
+/* One emitted job of phase 2 and after: step "plan", "response" or
+   "ground", of run `run` (1-based; unused by "plan").  Its exit code is
+   that of the stage it ran. */
+int pl_job_run(const pl_sweep *s, pl_folder *f, const char *bindir, const char *step,
+               size_t run, rv_err *e);
 
 /* States of the runs of a folder from their files (for merge). */
 void pl_scan_runs(const pl_sweep *s, pl_folder *f, pl_run_status *st);

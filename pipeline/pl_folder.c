@@ -281,11 +281,34 @@ static void remove_stale_batches(int fd)
 }
 
 /* Take the folder's lock, or name the pipeline that has it. */
-static int take_lock(pl_folder *f, int *created, rv_err *e)
+static int take_lock(pl_folder *f, int shared, int *created, rv_err *e)
 {
     char pid[32];
     int n;
     *created = 0;
+    /* An emitted job holds the lock shared, beside the others of its
+       phase: it opens the folder of an --emit-jobs, so the file is there. */
+    if (shared) {
+        f->lock_fd = openat(f->fd, LOCK, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+        if (f->lock_fd < 0)
+            return rv_fail(e, RV_EIO, "%s/%s: cannot open: %s", f->path, LOCK,
+                           strerror(errno));
+        if (flock(f->lock_fd, LOCK_SH | LOCK_NB) == 0)
+            return RV_OK;
+        n = errno;
+        {
+            ssize_t got = pread(f->lock_fd, pid, sizeof pid - 1, 0);
+            pid[got > 0 ? got : 0] = '\0';
+            pid[strcspn(pid, "\n")] = '\0';
+        }
+        close(f->lock_fd);
+        f->lock_fd = -1;
+        return n == EWOULDBLOCK
+                   ? rv_fail(e, RV_EIO, "%s is in use by a pipeline (PID %s): run this job "
+                             "when it has finished", f->path, *pid ? pid : "unknown")
+                   : rv_fail(e, RV_EIO, "%s/%s: cannot lock: %s", f->path, LOCK,
+                             strerror(n));
+    }
     f->lock_fd = openat(f->fd, LOCK, O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
                         0666);
     if (f->lock_fd >= 0)
@@ -374,7 +397,7 @@ int pl_folder_open(pl_folder *f, const char *path, int mode, rv_err *e)
     /* Looked at before the lock (which would write into any folder) and
        again under it (which settles a race with another pipeline). */
     for (kind = folder_kind(f->fd, other, sizeof other), created = 0;;) {
-        if (kind < 0 || (mode == PL_FOLDER_MERGE && kind == 0)) {
+        if (kind < 0 || (mode != PL_FOLDER_WRITE && kind == 0)) {
             char safe[256];
             FILE *old = pl_fopen_regular(f->fd, "sweep.yaml");
             char head[64] = "";
@@ -387,11 +410,11 @@ int pl_folder_open(pl_folder *f, const char *path, int mode, rv_err *e)
             /* A sweep folder of a railvib from before the manifest: its
                files cannot be told from a user's. */
             if (strncmp(head, "# The sweep as pipeline resolved it", 35) == 0)
-                rc = rv_fail(e, mode == PL_FOLDER_MERGE ? RV_EIO : RV_EUSAGE,
+                rc = rv_fail(e, mode != PL_FOLDER_WRITE ? RV_EIO : RV_EUSAGE,
                              "%s was written by an earlier railvib, which did not "
                              "list the files it made (%s): run the sweep again into a "
                              "new folder, or remove this one", path, MANIFEST);
-            else if (mode == PL_FOLDER_MERGE)
+            else if (mode != PL_FOLDER_WRITE)
                 rc = rv_fail(e, RV_EIO, "%s is not a sweep folder (it has no %s): give "
                              "the -o of a pipeline --emit-jobs or pipeline SWEEP run",
                              path, MANIFEST);
@@ -406,7 +429,7 @@ int pl_folder_open(pl_folder *f, const char *path, int mode, rv_err *e)
         }
         if (f->lock_fd >= 0)
             break;
-        if ((rc = take_lock(f, &created, e)))
+        if ((rc = take_lock(f, mode == PL_FOLDER_JOB, &created, e)))
             goto fail;
         kind = folder_kind(f->fd, other, sizeof other);
     }
@@ -416,7 +439,9 @@ int pl_folder_open(pl_folder *f, const char *path, int mode, rv_err *e)
         rc = read_manifest(f, e);
     if (rc)
         goto fail;
-    remove_stale_batches(f->fd);
+    /* A batch is a merge's, which holds the lock alone. */
+    if (mode != PL_FOLDER_JOB)
+        remove_stale_batches(f->fd);
     return RV_OK;
 fail:
     pl_folder_close(f);

@@ -36,12 +36,13 @@ typedef struct pl_folder {
     size_t n_made;
 } pl_folder;
 
-enum { PL_FOLDER_WRITE, PL_FOLDER_MERGE };
+enum { PL_FOLDER_WRITE, PL_FOLDER_MERGE, PL_FOLDER_JOB };
 
 /*
  * Open DIR for a sweep (PL_FOLDER_WRITE: created if missing; new, empty or
  * a sweep folder) or for `merge` (PL_FOLDER_MERGE: must be a sweep
- * folder), and lock it.  A name with a control character is refused
+ * folder), or for an emitted job (PL_FOLDER_JOB: a sweep folder, its
+ * lock held shared with the other jobs of its phase), and lock it.  A name with a control character is refused
  * (RV_EUSAGE: an emitted job is one line), as is a folder with other
  * files in it; a folder another pipeline holds is RV_EIO naming its PID.
  */

@@ -459,8 +459,11 @@ expect "P8 merge of a folder that is not a sweep" 4 "^pipeline: $tmp/adir is not
 # P9/P13: runs emitted as jobs; one ran, one was killed (SIGKILL leaves a
 # temporary behind): merge counts only the complete one.
 sed 's/solver.max_iterations: \[50, 1\]/track.support.k: [50 MN\/m, 100 MN\/m]/' "$tmp/tiny.yaml" >"$tmp/jobs.yaml"
-$PL --emit-jobs "$tmp/jobs.yaml" -o "$tmp/jobs" >"$tmp/jobs.sh" 2>/dev/null
-sed -n 1p "$tmp/jobs.sh" | sh
+$PL --emit-jobs "$tmp/jobs.yaml" -o "$tmp/jobs" >/dev/null 2>/dev/null
+sed -n 1p "$tmp/jobs/jobs/phase-1.txt" | sh
+sh "$tmp/jobs/jobs/phase-2.txt"
+sed -n 1p "$tmp/jobs/jobs/phase-3.txt" | sh
+sed -n 1p "$tmp/jobs/jobs/phase-4.txt" | sh
 : >"$tmp/jobs/runs/0002/load.tsv.tmp.Xy12Zw"
 mkdir -p "$tmp/jobs/responses" && : >"$tmp/jobs/responses/ground-001.rvr.tmp.Ab12Cd"
 expect "P9 merge: a run that never finished" 4 "^pipeline: run 2 (track.support.k=100 MN/m) failed with exit code 4: $tmp/jobs/runs/0002/load.tsv is missing (the run's job did not run, or was killed)$" \

@@ -259,28 +259,31 @@ expect "regression.model: a name near none is refused without a guess" 3 \
     'regression.model: "cubic" is not a model (known: ' $PL "$tmp/badmodel2.yaml" -o "$tmp/badmodel2"
 [ ! -e "$tmp/badmodel/runs" ] && pass "regression.model is checked before any run" || fail "model checked first" "runs were made"
 
-# --- the same sweep as jobs for GNU Parallel, then merged
+# --- the same sweep as jobs for GNU Parallel, in phases, then merged
 out3="$tmp/out 'three'"
-if $PL --emit-jobs "$tmp/sweep.yaml" -o "$out3" >"$tmp/jobs.sh" 2>"$tmp/err"; then
-    [ "$(wc -l <"$tmp/jobs.sh")" -eq 4 ] && [ -s "$out3/runs/0004/case.yaml" ] && [ -s "$out3/sweep.yaml" ] &&
+if $PL --emit-jobs "$tmp/sweep.yaml" -o "$out3" >"$tmp/phases.txt" 2>"$tmp/err"; then
+    p1=$(head -1 "$tmp/phases.txt")
+    [ "$(wc -l <"$tmp/phases.txt")" -eq 4 ] && [ "$p1" = "$out3/jobs/phase-1.txt" ] &&
+        [ "$(wc -l <"$p1")" -eq 4 ] && [ -s "$out3/runs/0004/case.yaml" ] && [ -s "$out3/sweep.yaml" ] &&
         [ ! -e "$out3/runs/0001/load.tsv" ] &&
-        pass "pipeline --emit-jobs: one command per run, cases prepared, nothing run" ||
-        fail "emit-jobs" "$(cat "$tmp/jobs.sh")"
+        pass "pipeline --emit-jobs: four phase files (track, plan, responses, grounds), cases prepared, nothing run" ||
+        fail "emit-jobs" "$(cat "$tmp/phases.txt" "$tmp/err")"
 else
     fail "pipeline --emit-jobs" "$(cat "$tmp/err")"
 fi
 if command -v parallel >/dev/null 2>&1; then
-    parallel --will-cite -j 2 <"$tmp/jobs.sh"
+    run_phases "$tmp/phases.txt" parallel
     $PL merge "$out3" 2>"$tmp/err"
-    # The emitted jobs time-step each run's ground: the plain run to match
-    # is --no-reuse.
-    $PL "$tmp/sweep.yaml" -o "$tmp/direct" -j 2 --no-reuse 2>/dev/null
-    cmp -s "$tmp/direct/runs.tsv" "$out3/runs.tsv" && cmp -s "$tmp/direct/regression.tsv" "$out3/regression.tsv" &&
-        cmp -s "$tmp/direct/regression.md" "$out3/regression.md" &&
-        pass "GNU Parallel + pipeline merge: tables identical to a plain --no-reuse run (folder name with a quote)" ||
-        fail "parallel + merge" "$(cat "$tmp/err"; diff "$tmp/direct/runs.tsv" "$out3/runs.tsv")"
+    # The phases share one unit response per ground as a local sweep does:
+    # every table, figure and run file is the same bytes.
+    $PL "$tmp/sweep.yaml" -o "$tmp/direct" -j 2 2>/dev/null
+    differ=$(cd "$tmp/direct" && find . -type f ! -name log.txt ! -name '*.log' ! -name '.railvib-*' |
+             while IFS= read -r f; do cmp -s "$f" "$out3/$f" || echo "$f"; done)
+    [ -z "$differ" ] && [ -s "$out3/report.html" ] && [ -s "$out3/responses/ground-001.rvr" ] &&
+        pass "GNU Parallel, phase after phase, + pipeline merge: the same bytes as a local sweep (folder name with a quote)" ||
+        fail "parallel + merge" "$(cat "$tmp/err"; echo "differ: $differ")"
 else
-    fail "GNU Parallel" "not installed (setup.sh installs it)"
+    fail "GNU Parallel" "not installed (setup.sh --dev installs it)"
 fi
 expect "pipeline merge: a folder that does not exist" 4 "none: cannot open: No such file" $PL merge "$tmp/none"
 
@@ -382,9 +385,12 @@ $PL "$tmp/sweep.yaml" -o "$odd" -j 2 2>"$tmp/err" && [ -s "$odd/plots/ppv_vs_k_3
     pass "pipeline: an output folder with quotes and a backslash works, plots included" ||
     fail "odd folder" "$(cat "$tmp/err")"
 plabs="$(cd "$(dirname "$PL")" && pwd)/pipeline"
-(cd "$tmp" && "$plabs" --emit-jobs "$tmp/sweep.yaml" -o rel >"$tmp/rel.sh" 2>"$tmp/err")
-head -1 "$tmp/rel.sh" | grep -q "^'/.*/track2d' '/.*rel/runs/0001/case.yaml'" &&
-    pass "pipeline --emit-jobs: absolute paths for a relative DIR" || fail "emit absolute" "$(head -1 "$tmp/rel.sh")"
+(cd "$tmp" && "$plabs" --emit-jobs "$tmp/sweep.yaml" -o rel >"$tmp/rel.txt" 2>"$tmp/err")
+head -1 "$tmp/rel.txt" | grep -q "^/.*/rel/jobs/phase-1.txt$" &&
+    head -1 "$(head -1 "$tmp/rel.txt")" | grep -q "^'/.*/track2d' '/.*rel/runs/0001/case.yaml'" &&
+    head -1 "$(sed -n 2p "$tmp/rel.txt")" | grep -q "^'/.*/pipeline' job plan '/.*/rel' " &&
+    pass "pipeline --emit-jobs: absolute paths for a relative DIR" ||
+    fail "emit absolute" "$(cat "$tmp/rel.txt" "$tmp/err")"
 cp -r "$out2" "$tmp/stale"
 $PL "$tmp/fails.yaml" -o "$tmp/stale2" >/dev/null 2>&1
 printf 'base: %s/cases/reference.yaml\nsweep:\n  track.sleepers: [40, 41]\n' "$(pwd)" >"$tmp/allfail.yaml"
@@ -508,8 +514,9 @@ if $PL "$tmp/stages.yaml" -o "$tmp/stages" -j 2 2>"$tmp/err"; then
         pass "pipeline: metrics.tsv, every channel of every run (2D: vz, vx; 3D: vz, vx, vy), PPV as in its table" ||
         fail "metrics.tsv" "$(head -12 "$tmp/stages/metrics.tsv")"
     $PL --emit-jobs "$tmp/stages.yaml" -o "$tmp/stages" 2>"$tmp/err" >"$tmp/jobs.txt" &&
-        sed -n 2p "$tmp/jobs.txt" | grep -q "track2d'.*--forces '[^']*/forces.tsv'.*&& '[^']*/ground3d' '[^']*/case.yaml' --load '[^']*/forces.tsv'" &&
-        pass "pipeline --emit-jobs: a 3D run's job writes the forces record and runs ground3d on it" ||
+        sed -n 2p "$tmp/stages/jobs/phase-1.txt" | grep -q "track2d'.*--forces '[^']*/forces.tsv'" &&
+        sed -n 2p "$tmp/stages/jobs/phase-4.txt" | grep -q "pipeline' job ground '[^']*/stages' 2 " &&
+        pass "pipeline --emit-jobs: a 3D run's track job writes the forces record; its ground job is phase 4's" ||
         fail "emit-jobs 3D" "$(cat "$tmp/jobs.txt" "$tmp/err")"
 else
     fail "pipeline both stages runs" "$(cat "$tmp/err")"

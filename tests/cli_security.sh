@@ -122,8 +122,10 @@ expect "emit-jobs: a folder name with a newline is refused" 2 "control character
     fail "emit-jobs newline" "the folder was made"
 expect "pipeline: a folder name with a tab is refused" 2 "control character" \
     $PL "$tmp/jobs.yaml" -o "$tmp/tab	dir"
-$PL --emit-jobs "$tmp/jobs.yaml" -o "$tmp/q'uo\"te \$(x)" >"$tmp/jobs.txt" 2>"$tmp/err"
-[ "$(wc -l <"$tmp/jobs.txt")" -eq 2 ] && sh -n "$tmp/jobs.txt" &&
+$PL --emit-jobs "$tmp/jobs.yaml" -o "$tmp/q'uo\"te \$(x)" >"$tmp/phases.txt" 2>"$tmp/err"
+while IFS= read -r p; do cat "$p"; done <"$tmp/phases.txt" >"$tmp/jobs.txt"
+# 2 track jobs, the plan, 2 response jobs, 2 ground jobs
+[ "$(wc -l <"$tmp/jobs.txt")" -eq 7 ] && sh -n "$tmp/jobs.txt" &&
     [ "$(sh -c 'for w in $(cat "$1"); do :; done; echo ok' sh "$tmp/jobs.txt")" = ok ] &&
     grep -q -- "--no-follow" "$tmp/jobs.txt" &&
     pass "emit-jobs: quotes and \$( ) in a folder name stay one quoted word per path" ||
@@ -366,7 +368,8 @@ else
     fail "odd labels sweep" "$(cat "$tmp/err")"
 fi
 # emitted jobs hold the folder's lock (shared) while they run
-$PL --emit-jobs "$tmp/sig.yaml" -o "$tmp/ej" >"$tmp/ej.txt" 2>/dev/null
+$PL --emit-jobs "$tmp/sig.yaml" -o "$tmp/ej" >/dev/null 2>&1
+cp "$tmp/ej/jobs/phase-1.txt" "$tmp/ej.txt"
 sh -c "$(head -1 "$tmp/ej.txt")" &
 job=$!
 i=0
@@ -375,10 +378,12 @@ expect "emit-jobs: a second --emit-jobs waits for the running jobs" 4 "still run
     $PL --emit-jobs "$tmp/sig.yaml" -o "$tmp/ej"
 wait $job
 rc=$?
-[ $rc -eq 0 ] && [ -s "$tmp/ej/runs/0001/ppv.tsv" ] &&
+[ $rc -eq 0 ] && [ -s "$tmp/ej/runs/0001/load.tsv" ] &&
     pass "emit-jobs: the running job was left alone and finished" || fail "running job" "exit $rc"
 expect "emit-jobs: a job refuses to run while a pipeline holds the folder" 4 "in use by a pipeline" \
     sh -c "exec 9>>'$tmp/ej/.railvib-lock'; flock -n 9 && $(sed -n 2p "$tmp/ej.txt" | sed 's/ 2>>.*//')"
+expect "emit-jobs: the plan's job refuses to run while a pipeline holds the folder" 4 "in use by a pipeline" \
+    sh -c "exec 9>>'$tmp/ej/.railvib-lock'; flock -n 9 && $(cat "$tmp/ej/jobs/phase-2.txt")"
 # a folder copied with hard links (cp -al): the copy's runs do not write
 # into the original's files
 $PL "$tmp/l.yaml" -o "$tmp/hl" >/dev/null 2>&1

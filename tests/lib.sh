@@ -25,3 +25,16 @@ expect_in() {
     expect "$n_" "$c_" "$p_" "$@"
     input=
 }
+
+# run_phases LIST [parallel]: the phase files of a pipeline --emit-jobs
+# (LIST holds their paths, one a line), phase after phase; each line is a
+# command, run by sh in turn or by GNU Parallel two at a time.
+run_phases() {
+    while IFS= read -r p_; do
+        if [ -n "${2:-}" ]; then
+            parallel --will-cite -j 2 <"$p_"
+        else
+            sh "$p_"
+        fi
+    done <"$1"
+}
