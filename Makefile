@@ -7,6 +7,16 @@ CFLAGS  += $(CSTD) $(WARN) $(OPT) -Ilib -Itrack2d -Iground2d -Iground3d -Ipipeli
 LDLIBS  := -lumfpack -lcholmod -lamd -lsuitesparseconfig -llapack -lblas -lyaml -lm
 BUILD   ?= build
 BIN     ?= bin
+# make install: PREFIX/bin, PREFIX/share/railvib/{plots,cases},
+# PREFIX/share/man/man1; DESTDIR stages it (a package's root).
+PREFIX  ?= /usr/local
+DESTDIR ?=
+PROGRAMS := track2d ground2d ground3d pipeline
+# The source revision --version prints: git describe of this tree when it
+# is built; empty without a .git (a tarball: "unknown revision"), looked
+# for here so that a tarball unpacked inside another repository does not
+# take that one's revision.
+REVISION := $(shell test -e .git && git describe --always --dirty --tags 2>/dev/null)
 
 LIB_SRC := $(wildcard lib/*.c)
 T2_SRC  := $(filter-out track2d/main.c,$(wildcard track2d/*.c))
@@ -21,9 +31,20 @@ PL_OBJ  := $(PL_SRC:%.c=$(BUILD)/%.o)
 TEST_SRC := $(wildcard tests/unit/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
-.PHONY: all test clean sanitize valgrind bench docs main plots
+MAN_PAGES := $(PROGRAMS:%=$(BUILD)/man/%.1)
 
-all: $(BIN)/track2d $(BIN)/ground2d $(BIN)/ground3d $(BIN)/pipeline $(TEST_BIN)
+.PHONY: all test clean sanitize valgrind bench docs main plots man install uninstall FORCE
+
+all: $(BIN)/track2d $(BIN)/ground2d $(BIN)/ground3d $(BIN)/pipeline $(TEST_BIN) $(MAN_PAGES)
+
+# The revision, rewritten only when it changes: rv_cli.o (which prints it)
+# is compiled again then, and only then.
+$(BUILD)/revision: FORCE
+	@mkdir -p $(dir $@)
+	@echo '$(REVISION)' | cmp -s - $@ || echo '$(REVISION)' >$@
+
+$(BUILD)/lib/rv_cli.o: $(BUILD)/revision
+$(BUILD)/lib/rv_cli.o: CFLAGS += -DRV_REVISION='"$(REVISION)"'
 
 $(BUILD)/%.o: %.c $(wildcard lib/*.h track2d/*.h ground2d/*.h ground3d/*.h pipeline/*.h)
 	@mkdir -p $(dir $@)
@@ -70,6 +91,38 @@ $(BUILD)/bench/%: tests/bench/%.c $(TEST_LIBS)
 $(BUILD)/tests/%: tests/unit/%.c $(wildcard tests/unit/*.h) $(TEST_EXTRA) $(TEST_LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -Itests/unit $< $(TEST_EXTRA) $(TEST_LIBS) $(LDLIBS) -o $@
+
+# A man page per program: its --help text (the one source of the synopsis,
+# the description and the options) turned into roff, with the sections
+# --help has no room for from docs/man/PROGRAM.in.  tests/cli_unix.sh checks
+# that every option of --help is in the page.
+man: $(MAN_PAGES)
+
+$(BUILD)/man/%.1: $(BIN)/% docs/man/%.in docs/man/mkman.sh
+	@mkdir -p $(dir $@)
+	sh docs/man/mkman.sh $(BIN)/$* docs/man/$*.in >$@.tmp && mv $@.tmp $@
+
+# make install [PREFIX=/usr/local] [DESTDIR=stage]: the programs, the
+# figure scripts (which the pipeline finds at bin/../share/railvib/plots),
+# the example cases and the man pages; make uninstall removes those files
+# and railvib's own folders, nothing else.
+SHARE := $(DESTDIR)$(PREFIX)/share/railvib
+PLOT_FILES := $(notdir $(wildcard plots/*.gp))
+CASE_FILES := $(notdir $(wildcard cases/*.yaml))
+
+install: $(PROGRAMS:%=$(BIN)/%) $(MAN_PAGES)
+	install -d $(DESTDIR)$(PREFIX)/bin $(SHARE)/plots $(SHARE)/cases \
+	    $(DESTDIR)$(PREFIX)/share/man/man1
+	install -m 755 $(PROGRAMS:%=$(BIN)/%) $(DESTDIR)$(PREFIX)/bin
+	install -m 644 $(PLOT_FILES:%=plots/%) $(SHARE)/plots
+	install -m 644 $(CASE_FILES:%=cases/%) $(SHARE)/cases
+	install -m 644 $(MAN_PAGES) $(DESTDIR)$(PREFIX)/share/man/man1
+
+uninstall:
+	rm -f $(PROGRAMS:%=$(DESTDIR)$(PREFIX)/bin/%) \
+	    $(PROGRAMS:%=$(DESTDIR)$(PREFIX)/share/man/man1/%.1) \
+	    $(PLOT_FILES:%=$(SHARE)/plots/%) $(CASE_FILES:%=$(SHARE)/cases/%)
+	rmdir $(SHARE)/plots $(SHARE)/cases $(SHARE) 2>/dev/null || true
 
 # The whole suite: unit and verification tests, then command-line runs.
 test: all

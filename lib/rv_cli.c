@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -264,13 +265,53 @@ void rv_cli_warn(const rv_cli *cli, const char *fmt, ...)
     fprintf(stderr, "%s: warning: %s\n", cli->program, safe);
 }
 
+/* The source revision the Makefile found (git describe at build time),
+   empty for a tree without its history (a tarball): said so, not guessed. */
+#ifndef RV_REVISION
+#define RV_REVISION ""
+#endif
+
 int rv_cli_info(const rv_cli *cli, const char *program, const char *usage)
 {
     if (cli->help)
         fputs(usage, stdout);
     else if (cli->version)
-        printf("%s (railvib) %s\n", program, RV_VERSION);
+        printf("%s (railvib) %s (%s%s)\n", program, RV_VERSION,
+               RV_REVISION[0] ? "revision " : "unknown revision", RV_REVISION);
     return cli->help || cli->version;
+}
+
+int rv_cli_whole(const char *option, const char *text, long lo, long hi, long *out,
+                 rv_err *e)
+{
+    char range[96], note[64] = "";
+    const char *p;
+    long v = 0;
+    int over = 0;
+    if (hi == LONG_MAX)
+        snprintf(range, sizeof range, ">= %ld", lo);
+    else
+        snprintf(range, sizeof range, "from %ld to %ld", lo, hi);
+    /* Digits alone: strtol would take " 5", "+5" and "5 " too, and clamp
+       99999999999999999999 to LONG_MAX without a word. */
+    for (p = text; *p >= '0' && *p <= '9'; p++) {
+        if (v > (LONG_MAX - (*p - '0')) / 10)
+            over = 1;
+        else
+            v = 10 * v + (*p - '0');
+    }
+    if (p == text || *p)
+        return rv_fail(e, RV_EUSAGE, "%s needs a whole number %s, got \"%s\"", option, range,
+                       text);
+    if (over)
+        snprintf(note, sizeof note, " (too large: at most %ld)", hi);
+    else if (text[0] == '0' && text[1])
+        snprintf(note, sizeof note, " (write it without leading zeros: %ld)", v);
+    if (over || *note || v < lo || v > hi)
+        return rv_fail(e, RV_EUSAGE, "%s needs a whole number %s, got \"%s\"%s", option,
+                       range, text, note);
+    *out = v;
+    return RV_OK;
 }
 
 int rv_cli_exit(rv_cli *cli, const char *program, int rc, const rv_err *e)

@@ -63,8 +63,18 @@ int rv_cli_open_output(const rv_cli *cli, rv_out *o, const char *path, rv_err *e
 /* Print "program: message" to stderr (made safe for a terminal). */
 void rv_cli_report(const char *program, const rv_err *e);
 
-/* --help (the usage text) or --version, printed: 1 when one was asked. */
+/* --help (the usage text) or --version (with the source revision the
+   program was built from), printed: 1 when one was asked. */
 int rv_cli_info(const rv_cli *cli, const char *program, const char *usage);
+
+/*
+ * A whole-number option's value: digits only, from lo to hi (hi = LONG_MAX:
+ * no upper bound but the type's).  A sign, a space, a leading zero or a
+ * number beyond a long is RV_EUSAGE naming the option, not a value strtol
+ * would quietly bend.
+ */
+int rv_cli_whole(const char *option, const char *text, long lo, long hi, long *out,
+                 rv_err *e);
 
 /*
  * A program's end: the error reported (rc != RV_OK), stdout flushed (a

@@ -383,13 +383,8 @@ int main(int argc, char **argv)
         args[n++] = strcmp(argv[k], "-j") == 0 ? (char *)"--jobs" : argv[k];
     args[n] = NULL;
     rc = rv_cli_parse(&cli, "pipeline", n, args, extra, &e);
-    if (rc == RV_OK && jobs_s) {
-        char *end;
-        jobs = strtol(jobs_s, &end, 10);
-        if (*end || jobs < 1 || jobs > 256)
-            rc = rv_fail(&e, RV_EUSAGE, "-j needs a whole number from 1 to 256, got "
-                         "\"%s\"", jobs_s);
-    }
+    if (rc == RV_OK && jobs_s)
+        rc = rv_cli_whole("-j", jobs_s, 1, 256, &jobs, &e);
     if (rc == RV_OK && rv_cli_info(&cli, "pipeline", usage)) {
         /* printed */
     } else if (rc == RV_OK && cli.n_positional == 2 &&

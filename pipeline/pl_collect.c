@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "pl_assess.h"
 #include "pl_fit.h"
@@ -1609,19 +1610,35 @@ static int fig_run(const pl_sweep *s, size_t r, pl_batch *b, rv_err *e)
     return rc;
 }
 
-/* The figure scripts' folder: $RAILVIB_PLOTS, or plots/ beside the
-   programs' folder (bin/../plots). */
+/* The figure scripts' folder: $RAILVIB_PLOTS; else, beside the programs'
+   folder, share/railvib/plots (where make install puts them: PREFIX/bin
+   and PREFIX/share) or plots (a source tree's bin/).  The installed one
+   comes first: PREFIX/plots is nothing of railvib's when PREFIX is a home
+   folder.  A folder counts when it holds common.gp, which every script
+   loads, so that an unrelated plots/ is not taken. */
 static int scripts_dir(char *buf, size_t size, rv_err *e)
 {
+    static const char *const beside[] = {"../share/railvib/plots", "../plots"};
     const char *env = getenv("RAILVIB_PLOTS");
-    char bindir[4096], probe[4200], *real;
+    char bindir[4096], probe[4200], marker[4300], *real;
+    size_t i;
     int rc;
     if (env && *env) {
         snprintf(probe, sizeof probe, "%s", env);
     } else {
         if ((rc = pl_bindir(bindir, sizeof bindir, e)))
             return rc;
-        snprintf(probe, sizeof probe, "%s/../plots", bindir);
+        for (i = 0; i < sizeof beside / sizeof beside[0]; i++) {
+            snprintf(probe, sizeof probe, "%s/%s", bindir, beside[i]);
+            snprintf(marker, sizeof marker, "%s/common.gp", probe);
+            if (access(marker, R_OK) == 0)
+                break;
+        }
+        if (i == sizeof beside / sizeof beside[0])
+            return rv_fail(e, RV_EIO, "the figure scripts are neither in %s/%s nor in %s/%s "
+                           "(no common.gp): install railvib (make install) or set "
+                           "RAILVIB_PLOTS to its plots folder", bindir, beside[0], bindir,
+                           beside[1]);
     }
     if (!(real = realpath(probe, NULL)))
         return rv_fail(e, RV_EIO, "%s: the figure scripts' folder: %s (set RAILVIB_PLOTS "

@@ -3,6 +3,7 @@
  * unsupported sleepers and writes the load record (SPEC §4–5).
  */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -276,13 +277,8 @@ int main(int argc, char **argv)
                                 {NULL, 0, NULL, NULL}};
     rv_err_clear(&e);
     rc = rv_cli_parse(&cli, "track2d", argc, argv, extra, &e);
-    if (rc == RV_OK && every_s) {
-        char *end;
-        every = strtol(every_s, &end, 10);
-        if (*end || every < 1)
-            rc = rv_fail(&e, RV_EUSAGE, "--history-every needs a whole number "
-                         ">= 1, got \"%s\"", every_s);
-    }
+    if (rc == RV_OK && every_s)
+        rc = rv_cli_whole("--history-every", every_s, 1, LONG_MAX, &every, &e);
     /* Two outputs under one name: the second rename would silently win, and
        on stdout the two tables would be interleaved; an output on the case
        file would overwrite the input. */
