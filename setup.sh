@@ -1,8 +1,27 @@
 #!/bin/sh
 # railvib set-up: installs the Debian packages railvib needs when they are
 # missing (as root, or through sudo), then builds.  Safe to run again.
+#   sh setup.sh         what building and running railvib needs: a C
+#                       compiler, make, SuiteSparse, OpenBLAS/LAPACK, libyaml
+#                       and gnuplot (the figures)
+#   sh setup.sh --dev   that, and the developer tools: valgrind (make
+#                       valgrind), clang and its sanitizer and libFuzzer
+#                       runtime (make fuzz), GNU Parallel (the emitted-jobs
+#                       test), GNU time (make bench), groff (the man page
+#                       test renders the pages)
 set -eu
-packages="make gcc libc6-dev libsuitesparse-dev libopenblas-dev liblapack-dev libyaml-dev gnuplot-nox valgrind time bc parallel clang libclang-rt-14-dev"
+user="make gcc libc6-dev libsuitesparse-dev libopenblas-dev liblapack-dev libyaml-dev gnuplot-nox"
+dev="valgrind clang libclang-rt-14-dev parallel time groff-base"
+case ${1:-} in
+"") packages=$user ;;
+--dev) packages="$user $dev" ;;
+-h | --help)
+    sed -n '2,11s/^# \{0,1\}//p' "$0"
+    exit 0 ;;
+*)
+    echo "setup: unknown option \"$1\": expected nothing (to build and run) or --dev (the developer tools too)" >&2
+    exit 2 ;;
+esac
 missing=""
 for p in $packages; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||

@@ -205,6 +205,26 @@ for p in $PROGRAMS; do
         fail "$p -o twice wrote or took long" "$(ls "$tmp")"
 done
 
+# --- setup.sh: a user's packages, and the developer tools with --dev -------
+user=$(sed -n 's/^user="\(.*\)"$/\1/p' setup.sh)
+dev=$(sed -n 's/^dev="\(.*\)"$/\1/p' setup.sh)
+# has LIST WORD...: every WORD is a word of LIST.
+has() {
+    l=" $1 "; shift
+    for w in "$@"; do
+        case $l in *" $w "*) ;; *) return 1 ;; esac
+    done
+}
+bad=""
+for w in valgrind clang parallel time groff-base; do has "$user" $w && bad="$bad $w"; done
+has "$user" make gcc libsuitesparse-dev libopenblas-dev liblapack-dev libyaml-dev gnuplot-nox &&
+    [ -z "$bad" ] && has "$dev" valgrind clang parallel time &&
+    grep -q '^sh setup.sh --dev$' .ci/run &&
+    pass "setup.sh: a user's packages alone; the developer tools with --dev, which CI uses" ||
+    fail "setup.sh" "user: $user; dev: $dev; developer tools among the user's:$bad"
+expect "setup.sh: an unknown option is a usage error, nothing installed" 2 \
+    '^setup: unknown option "--devel": expected nothing (to build and run) or --dev' sh setup.sh --devel
+
 # --- the scratch folder of the repository ------------------------------------
 if [ -e .git ] && command -v git >/dev/null 2>&1; then
     [ -z "$(git ls-files tmp)" ] && git check-ignore -q tmp/anything &&
