@@ -112,6 +112,7 @@ state == "options" { text($0); next }
 state == "description" || state == "after" {
     if (state == "after") { section("NOTES"); state = "description" }
     if ($0 ~ /^  /) {
+        if (para) { print ".PP"; para = 0 }
         if (!literal) { print ".RS"; print ".nf"; literal = 1 }
         s = $0; sub(/^  /, "", s)
         print esc(s)
