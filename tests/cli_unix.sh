@@ -158,7 +158,7 @@ fi
 # which --version prints as "unknown revision".
 mkdir -p "$tmp/tarball/fuzz"
 cp -R Makefile lib "$tmp/tarball/" && cp fuzz/fuzz.mk "$tmp/tarball/fuzz/"
-(cd "$tmp/tarball" && make -n build/lib/rv_cli.o 2>&1) >"$tmp/tarball.log"
+(cd "$tmp/tarball" && make -n BUILD=build build/lib/rv_cli.o 2>&1) >"$tmp/tarball.log"
 grep -q -- "-DRV_REVISION='\"\"'" "$tmp/tarball.log" &&
     grep -q 'RV_REVISION\[0\] ? "revision " : "unknown revision"' lib/rv_cli.c &&
     pass "a tree without .git is built with no revision: --version says \"unknown revision\"" ||
