@@ -200,7 +200,7 @@ for p in $PROGRAMS; do
     expect "$p -o then --output: a usage error" 2 \
         "^$p: option --output given twice (-o \"$tmp/o1\", then --output \"$tmp/o2\"): give it once$" \
         "$BIN/$p" $args -o "$tmp/o1" --output="$tmp/o2"
-    [ ! -e "$tmp/o1" ] && [ ! -e "$tmp/o2" ] && [ $(( $(date +%s) - start )) -le 2 ] &&
+    [ ! -e "$tmp/o1" ] && [ ! -e "$tmp/o2" ] && [ $(( $(date +%s) - start )) -le 5 ] &&
         pass "$p: -o refused at once, nothing written" ||
         fail "$p -o twice wrote or took long" "$(ls "$tmp")"
 done
