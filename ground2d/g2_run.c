@@ -27,12 +27,12 @@ static double line_load(const rv_load *l, double scale, double t, size_t *hint)
 int g2_load_shape(const rv_ground *c, rv_load *l, rv_err *e)
 {
     const double tau = c->pulse_duration, dt = tau / 1000.0;
-    double peak = -HUGE_VAL, *t, *f;
+    double peak, *t, *f;
     size_t i, n;
     if (c->load_shape != RV_GROUND_SHAPE_PEAK_SCALED)
         return RV_OK;
-    for (i = 0; i < l->n; i++)
-        peak = fmax(peak, l->force[i]);
+    /* The rows' own peak (rv_load_read), not a resampled one's. */
+    peak = l->h.peak_force_N;
     /* the pulse, then as long again at rest (the record's end is where
        the ground's window is measured from) */
     n = 2000 + 1;
@@ -57,6 +57,82 @@ int g2_load_shape(const rv_ground *c, rv_load *l, rv_err *e)
     l->h.rows = (long)n;
     l->h.peak_force_N = peak;
     l->h.peak_time_s = 0.5 * tau;
+    return RV_OK;
+}
+
+double g2_load_step(const rv_ground *c)
+{
+    double f = isnan(c->max_frequency) ? c->frequency_cap : c->max_frequency;
+    return f > 0.0 && isfinite(f) ? 1.0 / (100.0 * f) : 0.0;
+}
+
+int g2_load_check(const rv_ground *c, const rv_load *l, const char *name, rv_err *e)
+{
+    const double scale = (double)c->rails / l->h.spacing_m;
+    double big = 0.0, energy = 0.0;
+    size_t k;
+    for (k = 0; k < l->n; k++) {
+        double q = scale * (l->force[k] - l->force[0]);
+        big = fmax(big, fabs(q));
+        if (k + 1 < l->n) {
+            double d = scale * (l->force[k + 1] - l->force[k]);
+            energy += d * d;
+        }
+    }
+    /* The padded FFT of the rate (g2_setup_init) sums up to 8n times
+       this energy; the velocities are far smaller than the load, but a
+       load this size leaves them no headroom either. */
+    energy *= 8.0 * (double)l->n;
+    if (!isfinite(big) || !isfinite(energy))
+        return rv_fail(e, RV_ENUM, "%s: the line load (F - F(0))*rails/spacing reaches %.3g "
+                       "N/m and its spectrum's energy %.3g: beyond what double precision "
+                       "carries through the ground model (the record's peak force is %.3g "
+                       "N; is it scaled, or in another unit than N?)", name, big, energy,
+                       l->h.peak_force_N);
+    return RV_OK;
+}
+
+/* The first value of x[0..n) that is not finite, or n. */
+static size_t first_bad(const double *x, size_t n)
+{
+    size_t k;
+    for (k = 0; x && k < n; k++)
+        if (!isfinite(x[k]))
+            return k;
+    return n;
+}
+
+int g2_result_check(const g2_setup *s, const g2_result *r, const rv_load *l, rv_err *e)
+{
+    const char *why = "the computation overflowed double precision or diverged";
+    size_t j, k;
+    if ((k = first_bad(s->q, s->n_steps)) < s->n_steps)
+        return rv_fail(e, RV_ENUM, "the line load is %g N/m at t = %.6g s: %s (the load "
+                       "record's peak force is %.3g N)", s->q[k], (double)k * s->dt, why,
+                       l->h.peak_force_N);
+    for (j = 0; j < r->n_rec; j++) {
+        const double *v[2] = {r->vz + j * r->n, r->vx + j * r->n};
+        const double per[5] = {r->ppv[j], r->ppv_z[j], r->ppv_x[j], r->f_dom[j], r->ar[j]};
+        static const char *const what[5] = {"PPV", "vertical PPV", "horizontal PPV",
+                                            "dominant frequency", "PPV ratio"};
+        int c;
+        for (c = 0; c < 2; c++)
+            if ((k = first_bad(v[c], r->n)) < r->n)
+                return rv_fail(e, RV_ENUM, "the %s velocity at the receiver at %g m is %g "
+                               "at t = %.6g s: %s (the load record's peak force is %.3g N, "
+                               "the line load's peak %.3g N/m)", c ? "horizontal" : "vertical",
+                               r->x[j], v[c][k], (double)k * r->dt, why, l->h.peak_force_N,
+                               s->q_peak);
+        for (c = 0; c < 5; c++)
+            if (!isfinite(per[c]))
+                return rv_fail(e, RV_ENUM, "the %s at the receiver at %g m is %g: %s (the "
+                               "load record's peak force is %.3g N)", what[c], r->x[j],
+                               per[c], why, l->h.peak_force_N);
+    }
+    if ((k = first_bad(r->surface_ppv, r->n_surface)) < r->n_surface)
+        return rv_fail(e, RV_ENUM, "the surface PPV at %g m is %g: %s (the load record's peak "
+                       "force is %.3g N)", r->surface_x[k], r->surface_ppv[k], why,
+                       l->h.peak_force_N);
     return RV_OK;
 }
 

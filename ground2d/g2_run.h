@@ -48,9 +48,36 @@ typedef struct g2_result {
 int g2_load_shape(const rv_ground *c, rv_load *l, rv_err *e);
 
 /*
+ * The finest step of a load record the ground can use (s): a hundredth of
+ * the period of the highest frequency it may resolve (ground.mesh.
+ * max_frequency, or else ground.mesh.frequency_cap); 0 if none is set.
+ * A long record read at this step (rv_load_read_at) keeps everything the
+ * mesh, the time step and the load's spectrum use: the resampling's
+ * triangle removes 3·10⁻⁴ of the amplitude at that frequency.
+ */
+double g2_load_step(const rv_ground *c);
+
+/*
+ * RV_ENUM, naming the record (name) and its peak, when the line load it
+ * makes, (F − F(0))·rails/spacing, or its spectrum's energy would
+ * overflow double precision — a record scaled by 1e150 or in the wrong
+ * unit — before any of it is computed with.
+ */
+int g2_load_check(const rv_ground *c, const rv_load *l, const char *name, rv_err *e);
+
+/*
+ * RV_ENUM, naming what and where, if a run's line load, velocities, PPV,
+ * dominant frequencies or ratios are not all finite (an overflow on the
+ * way), so that no table of inf or nan is written.
+ */
+int g2_result_check(const g2_setup *s, const g2_result *r, const rv_load *l, rv_err *e);
+
+/*
  * Resolve everything a run needs.  warn (may be NULL) is called with each
- * warning.  The load is F(t) − F(0) of the record: the ground is in
- * equilibrium under the track's weight at t = 0.
+ * warning.  The load is F(t) − F(t0) of the record, F(t0) its first
+ * row's force: the ground is in equilibrium under the track's weight at
+ * t0, nothing moves before it, and after the last row its change stays
+ * applied (g2_setup_sample).
  */
 int g2_setup_init(const rv_ground *c, const rv_tree *t, const rv_load *load,
                   void (*warn)(void *ctx, const char *msg), void *ctx,

@@ -181,15 +181,17 @@ static int commit_outputs(rv_out *out, rv_err *e)
     return rc;
 }
 
-static int read_load(const char *path, rv_load *l, rv_err *e)
+/* A load record, resampled as it is read when it is long and much finer
+   than the ground resolves (g2_load_step). */
+static int read_load(const char *path, double step, rv_load *l, rv_err *e)
 {
     if (path && strcmp(path, "-") != 0)
-        return rv_load_read_path(path, l, e);
+        return rv_load_read_path(path, step, l, e);
     /* A terminal would wait silently for a record that never comes. */
     if (isatty(STDIN_FILENO))
         return rv_fail(e, RV_EUSAGE, "no load record: pipe one in (track2d "
                        "CASE | ground2d CASE) or give --load FILE");
-    return rv_load_read(stdin, "stdin", l, e);
+    return rv_load_read_at(stdin, "stdin", step, l, e);
 }
 
 /* Everything one invocation holds, freed by session_free. */
@@ -231,11 +233,19 @@ static int read_loads(const rv_cli *cli, const opts *o, session *x, rv_err *e)
     if (!x->loads)
         return rv_fail(e, RV_EIO, "out of memory");
     for (i = 0; i < n && rc == RV_OK; i++) {
-        rc = read_load(n > 1 || cli->n_positional > 1 ? cli->positional[i + 1] : o->load,
-                       &x->loads[i], e);
+        const char *path = n > 1 || cli->n_positional > 1 ? cli->positional[i + 1] : o->load;
+        const char *name = path && strcmp(path, "-") != 0 ? path : "stdin";
+        rc = read_load(path, g2_load_step(&x->c), &x->loads[i], e);
         x->n_loads = i + 1;
+        /* A run's case must not contradict its record's stiffness; the
+           loads of one response each bring their own. */
+        if (rc == RV_OK)
+            rc = rv_load_take_case(&x->loads[i], x->tree, x->c.support_k, !o->unit_response,
+                                   name, e);
         if (rc == RV_OK)
             rc = g2_load_shape(&x->c, &x->loads[i], e);
+        if (rc == RV_OK)
+            rc = g2_load_check(&x->c, &x->loads[i], name, e);
     }
     return rc;
 }
@@ -343,7 +353,8 @@ static int run(rv_cli *cli, const opts *o, rv_err *e)
         rc = unit_response(cli, o, &x, e);
         goto done;
     }
-    if ((rc = open_outputs(cli, o, out, e)) || (rc = ppv_run(cli, o, &x, &key, e)))
+    if ((rc = open_outputs(cli, o, out, e)) || (rc = ppv_run(cli, o, &x, &key, e)) ||
+        (rc = g2_result_check(&x.s, &x.r, &x.loads[0], e)))
         goto done;
     if (out[OUT_HISTORY].f)
         write_history(out[OUT_HISTORY].f, &x.r);

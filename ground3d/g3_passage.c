@@ -282,6 +282,14 @@ int g3_passage_forces(const rv_ground *g, const rv_forces *rec, double end_margi
         }
     for (i = 0; i < n * ns; i++)
         out->peak_force = fmax(out->peak_force, rec->f[i]);
+    /* band_limit's padded FFT sums up to 8n times the energy of a rate,
+       at most n·max_rate² (a record scaled by 1e150 overflows). */
+    if (!isfinite(8.0 * (double)n * (double)n * max_rate * max_rate)) {
+        rc = rv_fail(e, RV_ENUM, "%s: the rate of change of the record's forces overflows "
+                     "double precision in its spectrum (the peak force is %.3g N; is the "
+                     "record scaled, or in another unit than N?)", name, out->peak_force);
+        goto done;
+    }
     {
         long obs = rec->h.sleeper;
         if (obs < 0) {
@@ -467,6 +475,12 @@ done:
     return rc;
 }
 
+double g3_load_step(const rv_ground *g)
+{
+    double f = isnan(g->spec_max_frequency) ? g->spec_frequency_cap : g->spec_max_frequency;
+    return f > 0.0 && isfinite(f) ? 1.0 / (100.0 * f) : 0.0;
+}
+
 int g3_passage_load(const rv_ground *g, const rv_load *rec, double cs_min, const char *name,
                     const double *rec_x, size_t n_rec, g3_passage *out, rv_err *e)
 {
@@ -479,8 +493,21 @@ int g3_passage_load(const rv_ground *g, const rv_load *rec, double cs_min, const
         return rc;
     if (!(rate = malloc(nr * sizeof *rate)))
         return rv_fail(e, RV_EIO, "out of memory");
-    for (i = 0; i < nr; i++)
-        rate[i] = (rec->force[i + 1] - rec->force[i]) / dt;
+    {
+        double energy = 0.0;
+        for (i = 0; i < nr; i++) {
+            rate[i] = (rec->force[i + 1] - rec->force[i]) / dt;
+            energy += rate[i] * rate[i];
+        }
+        /* The padded FFT of band_limit sums up to 8n times this. */
+        if (!isfinite(8.0 * (double)n * energy)) {
+            free(rate);
+            return rv_fail(e, RV_ENUM, "%s: the rate of change of the record's force "
+                           "overflows double precision in its spectrum (the peak force is "
+                           "%.3g N; is the record scaled, or in another unit than N?)",
+                           name, rec->h.peak_force_N);
+        }
+    }
     for (i = 0; i < n; i++)
         out->peak_force = fmax(out->peak_force, rec->force[i]);
     out->receiver_y = isnan(g->receiver_y) ? (double)rec->h.sleeper * rec->h.spacing_m

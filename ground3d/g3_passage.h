@@ -73,9 +73,17 @@ int g3_passage_forces(const rv_ground *g, const rv_forces *rec, double end_margi
                       g3_passage *out, rv_err *e);
 
 /* The same for a load record (one sleeper's force).  cs_min: the slowest
-   shear speed of the ground (the window must hold its travel). */
+   shear speed of the ground (the window must hold its travel).  Like the
+   forces, its rate of change is what loads the ground: F(t) − F(t0), held
+   after the last row.  RV_ENUM if that rate's spectrum would overflow
+   double precision (a record scaled by 1e150). */
 int g3_passage_load(const rv_ground *g, const rv_load *rec, double cs_min, const char *name,
                     const double *rec_x, size_t n_rec, g3_passage *out, rv_err *e);
+
+/* The finest step of a load record the ground can use (s): a hundredth
+   of the period of ground.spectrum.max_frequency, or else of its
+   frequency_cap (rv_load_read_at resamples long records to it). */
+double g3_load_step(const rv_ground *g);
 
 void g3_passage_free(g3_passage *p);
 

@@ -159,8 +159,9 @@ static int read_record(const char *path, session *x, rv_err *e)
                      "track2d --forces) nor a load record (\"# format: %s %d\")", name,
                      RV_FORCES_FORMAT, RV_FORCES_VERSION, RV_LOAD_FORMAT, RV_LOAD_VERSION);
     if (rc == RV_OK)
-        rc = x->kind == RV_RECORD_FORCES ? rv_forces_read(m, name, &x->forces, e)
-                                         : rv_load_read(m, name, &x->load, e);
+        rc = x->kind == RV_RECORD_FORCES
+                 ? rv_forces_read(m, name, &x->forces, e)
+                 : rv_load_read_at(m, name, g3_load_step(&x->g), &x->load, e);
     if (m && m != f)
         fclose(m);
     if (f != stdin)
@@ -169,20 +170,23 @@ static int read_record(const char *path, session *x, rv_err *e)
     return rc;
 }
 
-/* The record's support stiffness is the run's; a case that writes another
-   would silently describe another track. */
+/* The record's support stiffness is the run's (it describes the track
+   that made the load); a case that writes another would silently
+   describe another track (strict: refused).  A load record without
+   spacing_m takes the case's. */
 static int check_record(int strict, session *x, const char *name, rv_err *e)
 {
-    double k = x->kind == RV_RECORD_FORCES ? x->forces.h.support_k_N_m
-                                           : x->load.h.support_k_N_m;
+    double k;
+    int rc;
+    if (x->kind == RV_RECORD_FORCES) {
+        k = x->forces.h.support_k_N_m;
+        rc = strict ? rv_record_check_support_k(x->tree, x->g.support_k, k, name, e) : RV_OK;
+    } else {
+        k = x->load.h.support_k_N_m;
+        rc = rv_load_take_case(&x->load, x->tree, x->g.support_k, strict, name, e);
+    }
     x->support_k = k > 0.0 ? k : x->g.support_k;
-    if (strict && k > 0.0 && rv_tree_get(x->tree, "track.support.k") &&
-        fabs(k - x->g.support_k) > 1e-9 * k)
-        return rv_case_fail_at(x->tree, "track.support.k", e, "%.6g N/m, but the record "
-                               "%s was made with %.6g N/m: run track2d on this case again "
-                               "(the record's stiffness would otherwise set the subgrade)",
-                               x->g.support_k, name, k);
-    return RV_OK;
+    return rc;
 }
 
 /* The layers under the record's support stiffness, and their key. */
@@ -240,6 +244,30 @@ static size_t samples(const session *x)
 {
     size_t n = (size_t)ceil(x->pass.duration / x->res.dt);
     return n < x->res.n_t ? n : x->res.n_t;
+}
+
+/* RV_ENUM, naming the point, the component and the time, if a velocity
+   is not finite (an overflow on the way): no table of inf or nan. */
+static int check_finite(const session *x, rv_err *e)
+{
+    size_t j, k, c, n = samples(x);
+    for (j = 0; j < x->n_rec + x->n_surf; j++)
+        for (c = 0; c < 3; c++) {
+            const double *v = (c == 0 ? x->res.vz : c == 1 ? x->res.vx : x->res.vy) +
+                              j * x->res.n_t;
+            for (k = 0; k < n; k++)
+                if (!isfinite(v[k]))
+                    return rv_fail(e, RV_ENUM, "the %s velocity %s %g m is %g at t = %.6g "
+                                   "s: the computation overflowed double precision (the "
+                                   "record's peak force is %.3g N; is it scaled, or in "
+                                   "another unit than N?)", c == 0 ? "vertical" :
+                                   c == 1 ? "across-track" : "along-track",
+                                   j < x->n_rec ? "at the receiver at" : "at the surface "
+                                   "point at", x->pts[j].x, v[k],
+                                   x->pass.t_start + (double)k * x->res.dt,
+                                   x->pass.peak_force);
+        }
+    return RV_OK;
 }
 
 static int write_table(FILE *f, const session *x, rv_err *e)
@@ -574,6 +602,8 @@ static int run(rv_cli *cli, const opts *o, rv_err *e)
             goto done;
         }
     }
+    if ((rc = check_finite(&x, e)))
+        goto done;
     t_out = rv_time_wall();
     if ((rc = write_table(out[OUT_TABLE].f, &x, e)))
         goto done;

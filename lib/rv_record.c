@@ -5,9 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rv_case.h"
 #include "rv_fmt.h"
 #include "rv_units.h"
-#include <stddef.h>
 
 void rv_record_header_num(FILE *f, const char *key, double v)
 {
@@ -49,7 +49,7 @@ int rv_record_write_load(FILE *f, const rv_load_header *h, const double *t,
     return RV_OK;
 }
 
-int rv_load_read_path(const char *path, rv_load *out, rv_err *e)
+int rv_load_read_path(const char *path, double step, rv_load *out, rv_err *e)
 {
     FILE *f = fopen(path, "rb");
     int rc;
@@ -57,7 +57,7 @@ int rv_load_read_path(const char *path, rv_load *out, rv_err *e)
         memset(out, 0, sizeof *out);
         return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
     }
-    rc = rv_load_read(f, path, out, e);
+    rc = rv_load_read_at(f, path, step, out, e);
     fclose(f);
     return rc;
 }
@@ -95,20 +95,67 @@ static long read_line(FILE *f, char **buf, size_t *cap, int *complete)
     return (long)len;
 }
 
-static int header_number(const char *name, long line, const char *key,
-                         const char *val, double *out, rv_err *e)
+/* ---- header lines ---- */
+
+/*
+ * A header key a record knows, and the values it accepts.  Every numeric
+ * key is range-checked where it is read: a spacing of 0 or a negative
+ * stiffness would otherwise reach the ground model as a line load of
+ * infinity or a subgrade modulus silently taken from the case instead.
+ */
+enum { HK_FORMAT, HK_TEXT, HK_WHOLE, HK_NUM };
+#define HK_LO_EXCL 1u  /* the value must be > lo (else >= lo) */
+
+typedef struct hkey {
+    const char *key;
+    int type;
+    double lo, hi;
+    unsigned flags;
+    const char *what;  /* "is not <what>" */
+} hkey;
+
+#define MAX_HKEYS 16
+
+/* The header read so far: which keys (bit i: keys[i]), where, their
+   values, and the case name. */
+typedef struct hstate {
+    unsigned has;
+    long at[MAX_HKEYS];
+    double v[MAX_HKEYS];
+    char text[128];
+} hstate;
+
+/* The known key nearest to an unknown one, if it is probably a slip for
+   it ("spacing" for spacing_m, "support_k" for support_k_N_m); NULL for
+   a comment that happens to hold ": ". */
+static const char *near_key(const char *key, const hkey *keys, size_t n)
 {
-    if (rv_parse_number(val, out) != 0)
-        return rv_fail(e, RV_EINPUT, "%s:%ld: header %s: \"%s\" is not a "
-                       "finite number", name, line, key, val);
-    return RV_OK;
+    size_t i, len = strlen(key);
+    if (len == 0 || len > 64)
+        return NULL;
+    for (i = 0; i < n; i++) {
+        size_t kl = strlen(keys[i].key);
+        if (kl > len && strncmp(keys[i].key, key, len) == 0 && keys[i].key[len] == '_')
+            return keys[i].key;
+        if (rv_edit_distance(key, keys[i].key) <= 2)
+            return keys[i].key;
+    }
+    return NULL;
 }
 
-/* Parse "# key: value" into the header. */
-static int load_header_line(const char *name, long line, char *text,
-                            rv_load_header *h, unsigned *seen, rv_err *e)
+/*
+ * A header line "# key: value" (or a comment: no ": ") against the keys
+ * of a record of `what`, format `format` version `version`.  A key given
+ * twice is refused (which of the two was meant?), as is an unknown key
+ * that looks like a misspelt known one (it would be ignored silently).
+ */
+static int header_line(const char *name, long line, char *text, const hkey *keys,
+                       size_t n_keys, const char *what, const char *format, int version,
+                       hstate *hs, rv_err *e)
 {
     char *key = text + 1, *val;
+    size_t i;
+    double v = 0.0;
     while (*key == ' ')
         key++;
     val = strstr(key, ": ");
@@ -116,68 +163,249 @@ static int load_header_line(const char *name, long line, char *text,
         return RV_OK; /* a comment */
     *val = '\0';
     val += 2;
-    if (strcmp(key, "format") == 0) {
-        /* "railvib-load N": strtol, not sscanf's %d, whose overflow is
-           undefined; nothing may follow the version. */
-        size_t flen = strlen(RV_LOAD_FORMAT);
+    for (i = 0; i < n_keys && strcmp(key, keys[i].key) != 0; i++)
+        ;
+    if (i == n_keys) {
+        const char *near = near_key(key, keys, n_keys);
+        if (near)
+            return rv_fail(e, RV_EINPUT, "%s:%ld: header %s: not a key of a %s; did you "
+                           "mean %s?", name, line, key, what, near);
+        return RV_OK; /* another key: a comment to the reader */
+    }
+    if (hs->has & (1u << i))
+        return rv_fail(e, RV_EINPUT, "%s:%ld: header %s given twice (first on line %ld): "
+                       "keep one", name, line, key, hs->at[i]);
+    if (keys[i].type == HK_FORMAT) {
+        /* "NAME N": strtol, not sscanf's %d, whose overflow is undefined;
+           nothing may follow the version. */
+        size_t flen = strlen(format);
         char *end;
-        long version = 0;
-        int ok = strncmp(val, RV_LOAD_FORMAT, flen) == 0 && val[flen] == ' ' &&
-                 val[flen + 1] >= '0' && val[flen + 1] <= '9';
+        long ver = 0;
+        int ok = strncmp(val, format, flen) == 0 && val[flen] == ' ' && val[flen + 1] >= '0' &&
+                 val[flen + 1] <= '9';
         if (ok) {
-            version = strtol(val + flen + 1, &end, 10);
+            ver = strtol(val + flen + 1, &end, 10);
             ok = *end == '\0';
         }
         if (!ok)
-            return rv_fail(e, RV_EINPUT, "%s:%ld: not a load record (format "
-                           "\"%s\", expected \"%s %d\")", name, line, val,
-                           RV_LOAD_FORMAT, RV_LOAD_VERSION);
-        if (version != RV_LOAD_VERSION)
-            return rv_fail(e, RV_EINPUT, "%s:%ld: load record version %s; this "
-                           "program reads version %d", name, line, val + flen + 1,
-                           RV_LOAD_VERSION);
-        *seen |= 1u;
-    } else if (strcmp(key, "case") == 0) {
-        snprintf(h->case_name, sizeof h->case_name, "%s", val);
-    } else if (strcmp(key, "sleeper") == 0) {
-        double v;
-        /* Bounded before the conversion: (long) of a huge double is
-           undefined. */
-        if (header_number(name, line, key, val, &v, e) || v != floor(v) || v < 0 ||
-            v > 1e9)
-            return rv_fail(e, RV_EINPUT, "%s:%ld: header sleeper: \"%s\" is "
-                           "not a sleeper index", name, line, val);
-        h->sleeper = (long)v;
-    } else if (strcmp(key, "rows") == 0) {
-        double v;
-        if (header_number(name, line, key, val, &v, e) || v != floor(v) || v < 2 ||
-            v > 1e12)
-            return rv_fail(e, RV_EINPUT, "%s:%ld: header rows: \"%s\" is not a "
-                           "row count", name, line, val);
-        h->rows = (long)v;
+            return rv_fail(e, RV_EINPUT, "%s:%ld: not a %s (format \"%s\", expected \"%s "
+                           "%d\")", name, line, what, val, format, version);
+        if (ver != version)
+            return rv_fail(e, RV_EINPUT, "%s:%ld: %s version %s; this program reads version "
+                           "%d", name, line, what, val + flen + 1, version);
+    } else if (keys[i].type == HK_TEXT) {
+        /* Kept whole or refused: a name cut to fit could end inside a
+           UTF-8 sequence. */
+        if (strlen(val) >= sizeof hs->text)
+            return rv_fail(e, RV_EINPUT, "%s:%ld: header %s: %zu bytes; at most %zu are "
+                           "kept", name, line, key, strlen(val), sizeof hs->text - 1);
+        snprintf(hs->text, sizeof hs->text, "%s", val);
     } else {
-        static const struct { const char *key; size_t off; } nums[] = {
-            {"spacing_m", offsetof(rv_load_header, spacing_m)},
-            {"peak_force_N", offsetof(rv_load_header, peak_force_N)},
-            {"peak_time_s", offsetof(rv_load_header, peak_time_s)},
-            {"peak_sleeper_displacement_m",
-             offsetof(rv_load_header, peak_sleeper_displacement_m)},
-            {"support_k_N_m", offsetof(rv_load_header, support_k_N_m)},
-            {"speed_m_s", offsetof(rv_load_header, speed_m_s)},
-        };
-        size_t i;
-        for (i = 0; i < sizeof nums / sizeof nums[0]; i++)
-            if (strcmp(key, nums[i].key) == 0) {
-                int rc = header_number(name, line, key, val,
-                                       (double *)(void *)((char *)h + nums[i].off), e);
-                if (rc)
-                    return rc;
-                if (i == 0)
-                    *seen |= 2u;
-            }
+        const hkey *k = &keys[i];
+        if (rv_parse_number(val, &v) != 0)
+            return rv_fail(e, RV_EINPUT, "%s:%ld: header %s: \"%s\" is not a finite number",
+                           name, line, key, val);
+        /* Bounded before any conversion: (long) of a huge double is
+           undefined. */
+        if ((k->flags & HK_LO_EXCL ? !(v > k->lo) : !(v >= k->lo)) || !(v <= k->hi) ||
+            (k->type == HK_WHOLE && v != floor(v)))
+            return rv_fail(e, RV_EINPUT, "%s:%ld: header %s: \"%s\" is not %s", name, line,
+                           key, val, k->what);
     }
+    hs->has |= 1u << i;
+    hs->at[i] = line;
+    hs->v[i] = v;
     return RV_OK;
 }
+
+/*
+ * What a record reader does with each kind of line: the driver below reads
+ * the lines and keeps the rules every record shares (a format line first,
+ * a byte-order mark skipped, no NUL byte, no line cut off, no header line
+ * among the rows, no empty row, a column line, two rows or more and as
+ * many as the header says, when it says).
+ */
+typedef struct record_kind {
+    const char *what;              /* "load record" */
+    const char *format;
+    int version;
+    const char *from;              /* the program that writes it */
+    const hkey *keys;              /* keys[0]: format; keys[rows_key]: rows */
+    size_t n_keys, rows_key;
+    int (*columns)(void *r, const char *name, long line, char *buf, const hstate *hs,
+                   rv_err *e);
+    int (*row)(void *r, const char *name, long line, char *buf, rv_err *e);
+    /* after the last row, before the row counts are checked (may be NULL) */
+    int (*end_rows)(void *r, const char *name, rv_err *e);
+    size_t (*n_rows)(const void *r);
+    /* after the row counts (may be NULL) */
+    int (*after_rows)(void *r, const char *name, const hstate *hs, rv_err *e);
+} record_kind;
+
+static int read_record(FILE *f, const char *name, const record_kind *k, void *r, rv_err *e)
+{
+    char *buf = NULL;
+    size_t cap = 0;
+    long line = 0, len;
+    int complete = 1, rc = RV_OK, columns = 0;
+    hstate hs;
+    memset(&hs, 0, sizeof hs);
+    while (rc == RV_OK && (len = read_line(f, &buf, &cap, &complete)) >= 0) {
+        line++;
+        /* A UTF-8 byte-order mark, as spreadsheets and Windows editors
+           write: not part of the format line. */
+        if (line == 1 && len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0) {
+            memmove(buf, buf + 3, (size_t)len - 2);
+            len -= 3;
+        }
+        if (!complete) {
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record is cut off in the middle of a "
+                         "line (truncated?)", name, line);
+        } else if (!columns && buf[0] != '#' && !(hs.has & 1u)) {
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: not a %s (no \"# format: %s %d\" line "
+                         "first)", name, line, k->what, k->format, k->version);
+        } else if (memchr(buf, '\0', (size_t)len)) {
+            /* The text functions below would stop at it and read a cut
+               line as a whole one. */
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: a NUL byte: not a text record", name, line);
+        } else if (buf[0] == '#') {
+            if (columns)
+                rc = rv_fail(e, RV_EINPUT, "%s:%ld: header line after the column names",
+                             name, line);
+            else
+                rc = header_line(name, line, buf, k->keys, k->n_keys, k->what, k->format,
+                                 k->version, &hs, e);
+        } else if (!columns) {
+            rc = k->columns(r, name, line, buf, &hs, e);
+            columns = 1;
+        } else if (len == 0) {
+            rc = rv_fail(e, RV_EINPUT, "%s:%ld: empty line in the rows", name, line);
+        } else {
+            rc = k->row(r, name, line, buf, e);
+        }
+    }
+    if (len == -2)
+        rc = rv_fail(e, RV_EIO, "out of memory");
+    free(buf);
+    if (rc == RV_OK && ferror(f))
+        rc = rv_fail(e, RV_EIO, "%s: read error%s%s", name, errno ? ": " : "",
+                     errno ? strerror(errno) : "");
+    if (rc == RV_OK && line == 0)
+        rc = rv_fail(e, RV_EINPUT, "%s: empty input (expected a %s from %s)", name, k->what,
+                     k->from);
+    if (rc == RV_OK && !columns)
+        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record ends before its column names "
+                     "(truncated?)", name, line);
+    if (rc == RV_OK && k->end_rows)
+        rc = k->end_rows(r, name, e);
+    if (rc == RV_OK && k->n_rows(r) < 2)
+        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; at least two are "
+                     "needed (truncated?)", name, line, k->n_rows(r));
+    if (rc == RV_OK && (hs.has & (1u << k->rows_key)) &&
+        hs.v[k->rows_key] != (double)k->n_rows(r))
+        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; its header says %.0f "
+                     "(truncated?)", name, line, k->n_rows(r), hs.v[k->rows_key]);
+    if (rc == RV_OK && k->after_rows)
+        rc = k->after_rows(r, name, &hs, e);
+    return rc;
+}
+
+/* ---- load records ---- */
+
+/* The keys of a load record, in the order of the RV_LOAD_HAS_* bits. */
+static const hkey load_keys[] = {
+    {"format", HK_FORMAT, 0, 0, 0, NULL},
+    {"case", HK_TEXT, 0, 0, 0, NULL},
+    {"sleeper", HK_WHOLE, 0, 1e9, 0, "a sleeper index (a whole number from 0)"},
+    {"spacing_m", HK_NUM, 0, 10, HK_LO_EXCL, "a sleeper spacing in metres (0 < spacing_m "
+                                             "<= 10; 600 mm is 0.6)"},
+    {"peak_force_N", HK_NUM, -HUGE_VAL, HUGE_VAL, 0, "a force"},
+    {"peak_time_s", HK_NUM, -HUGE_VAL, HUGE_VAL, 0, "a time"},
+    {"peak_sleeper_displacement_m", HK_NUM, -1, 1, 0, "a sleeper displacement in metres "
+                                                     "(-1 to 1; 1.2 mm is 0.0012)"},
+    {"support_k_N_m", HK_NUM, 0, HUGE_VAL, HK_LO_EXCL, "a support stiffness in N/m (> 0; "
+                                                       "50 MN/m is 5e7)"},
+    {"speed_m_s", HK_NUM, 0, 150, HK_LO_EXCL, "a train speed in m/s (0 < speed_m_s <= 150; "
+                                             "100 km/h is 27.78)"},
+    {"rows", HK_WHOLE, 2, 1e12, 0, "a row count (a whole number from 2)"},
+};
+enum { LK_FORMAT, LK_CASE, LK_SLEEPER, LK_SPACING, LK_PEAK_F, LK_PEAK_T, LK_DISP, LK_K,
+       LK_SPEED, LK_ROWS, N_LK };
+
+/*
+ * Resampling of a long record, as it is read: the piecewise-linear force
+ * of the rows (held before the first and after the last), averaged with a
+ * triangle of half-width h around each output time t0 + k·h.  The
+ * triangle's response, sinc², keeps a component at 1 % of the output rate
+ * to 3·10⁻⁴ and folds what lies near multiples of the rate down with at
+ * most (f/rate)² of its amplitude.  Each input point lies under two
+ * triangles, so two running sums suffice: memory does not grow with the
+ * input.
+ */
+typedef struct resampler {
+    double t0, h;
+    size_t k;            /* acc0: output k's integral so far; acc1: k+1's */
+    double acc0, acc1;
+    double *t, *f;       /* the outputs */
+    size_t n, cap;
+} resampler;
+
+static int rs_emit(resampler *rs, rv_err *e)
+{
+    if (rs->n == rs->cap) {
+        size_t nc = rs->cap ? 2 * rs->cap : 4096;
+        double *nt = realloc(rs->t, nc * sizeof *nt), *nf;
+        if (!nt)
+            return rv_fail(e, RV_EIO, "out of memory");
+        rs->t = nt;
+        if (!(nf = realloc(rs->f, nc * sizeof *nf)))
+            return rv_fail(e, RV_EIO, "out of memory");
+        rs->f = nf;
+        rs->cap = nc;
+    }
+    rs->t[rs->n] = rs->t0 + (double)rs->k * rs->h;
+    rs->f[rs->n] = rs->acc0 / rs->h;
+    rs->n++;
+    rs->acc0 = rs->acc1;
+    rs->acc1 = 0.0;
+    rs->k++;
+    return RV_OK;
+}
+
+/* The segment from (a, fa) to (b, fb), a < b, a at or after output k. */
+static int rs_feed(resampler *rs, double a, double fa, double b, double fb, rv_err *e)
+{
+    int rc = RV_OK;
+    const double fa0 = fa, a0 = a;
+    while (rc == RV_OK && a < b) {
+        double tk = rs->t0 + (double)rs->k * rs->h, tk1 = rs->t0 + (double)(rs->k + 1) * rs->h;
+        int ends = b >= tk1;
+        double q = ends ? tk1 : b;
+        double fq = ends ? fa0 + (fb - fa0) * ((q - a0) / (b - a0)) : fb;
+        double wa = (a - tk) / rs->h, wq = (q - tk) / rs->h, L = q - a;
+        /* ∫ of the product of two linear functions over [a, q] */
+        rs->acc1 += L / 6.0 * (2.0 * fa * wa + fa * wq + fq * wa + 2.0 * fq * wq);
+        rs->acc0 += L / 6.0 * (2.0 * fa * (1.0 - wa) + fa * (1.0 - wq) + fq * (1.0 - wa) +
+                               2.0 * fq * (1.0 - wq));
+        if (ends)
+            rc = rs_emit(rs, e);
+        a = q;
+        fa = fq;
+    }
+    return rc;
+}
+
+/* A load record being read: the rows kept (all, or the resampled ones),
+   the resampler once it has started, the count and the peak of the
+   rows read. */
+typedef struct load_reader {
+    rv_load *l;
+    double step;         /* resample to this step when long (0: never) */
+    int decided, resampling;
+    resampler rs;
+    size_t cap, n_read;
+    double t_first, t_prev, f_prev, peak, peak_t;
+} load_reader;
 
 /* Append a row, growing the arrays. */
 static int push_row(rv_load *l, size_t *cap, double t, double f, rv_err *e)
@@ -200,8 +428,32 @@ static int push_row(rv_load *l, size_t *cap, double t, double f, rv_err *e)
     return RV_OK;
 }
 
-static int load_row(const char *name, long line, char *text, rv_load *l,
-                    size_t *cap, rv_err *e)
+/* Once RV_LOAD_KEEP_ROWS rows are in: a record finer than half the step
+   asked for goes on through the resampler (the rows so far first). */
+static int load_decide(load_reader *lr, rv_err *e)
+{
+    rv_load *l = lr->l;
+    double dt = (l->t[l->n - 1] - l->t[0]) / (double)(l->n - 1);
+    size_t i;
+    int rc = RV_OK;
+    lr->decided = 1;
+    if (!(lr->step > 0.0) || !(lr->step >= 2.0 * dt))
+        return RV_OK;
+    lr->resampling = 1;
+    lr->rs.t0 = l->t[0];
+    lr->rs.h = lr->step;
+    lr->rs.acc0 = 0.5 * lr->step * l->force[0]; /* held before the first row */
+    for (i = 0; i + 1 < l->n && rc == RV_OK; i++)
+        rc = rs_feed(&lr->rs, l->t[i], l->force[i], l->t[i + 1], l->force[i + 1], e);
+    free(l->t);
+    free(l->force);
+    l->t = l->force = NULL;
+    l->n = 0;
+    lr->cap = 0;
+    return rc;
+}
+
+static int load_row(const char *name, long line, char *text, load_reader *lr, rv_err *e)
 {
     char *tab = strchr(text, '\t');
     double t, f;
@@ -212,107 +464,37 @@ static int load_row(const char *name, long line, char *text, rv_load *l,
     if (rv_parse_number(text, &t) != 0 || rv_parse_number(tab + 1, &f) != 0)
         return rv_fail(e, RV_EINPUT, "%s:%ld: \"%s\", \"%s\" are not two finite "
                        "numbers", name, line, text, tab + 1);
-    if (l->n > 0 && !(t > l->t[l->n - 1]))
+    if (lr->n_read > 0 && !(t > lr->t_prev))
         return rv_fail(e, RV_EINPUT, "%s:%ld: time %.17g does not increase "
-                       "(previous %.17g)", name, line, t, l->t[l->n - 1]);
-    return push_row(l, cap, t, f, e);
-}
-
-/*
- * What a record reader does with each kind of line: the driver below reads
- * the lines and keeps the rules every record shares (a format line first,
- * no NUL byte, no line cut off, no header line among the rows, no empty
- * row, a column line, two rows or more and as many as the header says).
- */
-typedef struct record_kind {
-    const char *what;              /* "load record" */
-    const char *format;
-    int version;
-    const char *from;              /* the program that writes it */
-    int (*header)(void *r, const char *name, long line, char *buf, unsigned *seen,
-                  rv_err *e);
-    int (*columns)(void *r, const char *name, long line, char *buf, unsigned seen,
-                   rv_err *e);
-    int (*row)(void *r, const char *name, long line, char *buf, size_t *rcap, rv_err *e);
-    /* checks of the complete header before the row counts', and after */
-    int (*before_rows)(const void *r, const char *name, unsigned seen, rv_err *e);
-    int (*after_rows)(const void *r, const char *name, rv_err *e);
-    size_t (*n_rows)(const void *r);
-    long (*rows_promised)(const void *r);
-} record_kind;
-
-static int read_record(FILE *f, const char *name, const record_kind *k, void *r, rv_err *e)
-{
-    char *buf = NULL;
-    size_t cap = 0, rcap = 0;
-    long line = 0, len;
-    int complete = 1, rc = RV_OK, columns = 0;
-    unsigned seen = 0;
-    while (rc == RV_OK && (len = read_line(f, &buf, &cap, &complete)) >= 0) {
-        line++;
-        if (!complete) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record is cut off in the middle of a "
-                         "line (truncated?)", name, line);
-        } else if (!columns && buf[0] != '#' && !(seen & 1u)) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: not a %s (no \"# format: %s %d\" line "
-                         "first)", name, line, k->what, k->format, k->version);
-        } else if (memchr(buf, '\0', (size_t)len)) {
-            /* The text functions below would stop at it and read a cut
-               line as a whole one. */
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: a NUL byte: not a text record", name, line);
-        } else if (buf[0] == '#') {
-            if (columns)
-                rc = rv_fail(e, RV_EINPUT, "%s:%ld: header line after the column names",
-                             name, line);
-            else
-                rc = k->header(r, name, line, buf, &seen, e);
-        } else if (!columns) {
-            rc = k->columns(r, name, line, buf, seen, e);
-            columns = 1;
-        } else if (len == 0) {
-            rc = rv_fail(e, RV_EINPUT, "%s:%ld: empty line in the rows", name, line);
-        } else {
-            rc = k->row(r, name, line, buf, &rcap, e);
-        }
+                       "(previous %.17g)", name, line, t, lr->t_prev);
+    if (lr->n_read == 0 || f > lr->peak) {
+        lr->peak = f;
+        lr->peak_t = t;
     }
-    if (len == -2)
-        rc = rv_fail(e, RV_EIO, "out of memory");
-    free(buf);
-    if (rc == RV_OK && ferror(f))
-        rc = rv_fail(e, RV_EIO, "%s: read error%s%s", name, errno ? ": " : "",
-                     errno ? strerror(errno) : "");
-    if (rc == RV_OK && line == 0)
-        rc = rv_fail(e, RV_EINPUT, "%s: empty input (expected a %s from %s)", name, k->what,
-                     k->from);
-    if (rc == RV_OK && !columns)
-        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record ends before its column names "
-                     "(truncated?)", name, line);
-    if (rc == RV_OK && k->before_rows)
-        rc = k->before_rows(r, name, seen, e);
-    if (rc == RV_OK && k->n_rows(r) < 2)
-        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; at least two are "
-                     "needed (truncated?)", name, line, k->n_rows(r));
-    if (rc == RV_OK && k->rows_promised(r) > 0 && (size_t)k->rows_promised(r) != k->n_rows(r))
-        rc = rv_fail(e, RV_EINPUT, "%s:%ld: the record has %zu rows; its header says %ld "
-                     "(truncated?)", name, line, k->n_rows(r), k->rows_promised(r));
-    if (rc == RV_OK && k->after_rows)
-        rc = k->after_rows(r, name, e);
-    return rc;
+    if (lr->n_read == 0)
+        lr->t_first = t;
+    if (lr->resampling) {
+        int rc = rs_feed(&lr->rs, lr->t_prev, lr->f_prev, t, f, e);
+        if (rc)
+            return rc;
+    } else {
+        int rc = push_row(lr->l, &lr->cap, t, f, e);
+        if (rc)
+            return rc;
+        if (!lr->decided && lr->l->n > RV_LOAD_KEEP_ROWS && (rc = load_decide(lr, e)))
+            return rc;
+    }
+    lr->n_read++;
+    lr->t_prev = t;
+    lr->f_prev = f;
+    return RV_OK;
 }
 
-/* ---- load records ---- */
-
-static int load_header_cb(void *r, const char *name, long line, char *buf, unsigned *seen,
-                          rv_err *e)
-{
-    return load_header_line(name, line, buf, &((rv_load *)r)->h, seen, e);
-}
-
-static int load_columns_cb(void *r, const char *name, long line, char *buf, unsigned seen,
+static int load_columns_cb(void *r, const char *name, long line, char *buf, const hstate *hs,
                            rv_err *e)
 {
-    (void)r;
-    (void)seen;
+    rv_load_header *h = &((load_reader *)r)->l->h;
+    (void)hs;
     if (strcmp(buf, "t_s\tforce_N") != 0) {
         /* Shown as written, tabs as <TAB> like the expected line. */
         char got[400];
@@ -329,42 +511,104 @@ static int load_columns_cb(void *r, const char *name, long line, char *buf, unsi
         return rv_fail(e, RV_EINPUT, "%s:%ld: expected the columns \"t_s<TAB>force_N\", "
                        "got \"%s\"", name, line, got);
     }
+    /* The header as read (the peak is replaced by the rows' own). */
+    snprintf(h->case_name, sizeof h->case_name, "%s", hs->text);
+    h->sleeper = (long)hs->v[LK_SLEEPER];
+    h->spacing_m = hs->v[LK_SPACING];
+    h->peak_force_N = hs->v[LK_PEAK_F];
+    h->peak_time_s = hs->v[LK_PEAK_T];
+    h->peak_sleeper_displacement_m = hs->v[LK_DISP];
+    h->support_k_N_m = hs->v[LK_K];
+    h->speed_m_s = hs->v[LK_SPEED];
+    h->rows = (long)hs->v[LK_ROWS];
+    h->has = hs->has;
     return RV_OK;
 }
 
-static int load_row_cb(void *r, const char *name, long line, char *buf, size_t *rcap,
-                       rv_err *e)
+static int load_row_cb(void *r, const char *name, long line, char *buf, rv_err *e)
 {
-    return load_row(name, line, buf, r, rcap, e);
+    return load_row(name, line, buf, r, e);
 }
 
-static int load_before_rows(const void *r, const char *name, unsigned seen, rv_err *e)
+/* The end of the rows: a resampled record is completed to the first
+   output at or after the last row (the last force held), and replaces
+   the rows. */
+static int load_end_rows(void *r, const char *name, rv_err *e)
 {
-    (void)r;
-    return seen & 2u ? RV_OK : rv_fail(e, RV_EINPUT, "%s: the header lacks spacing_m", name);
+    load_reader *lr = r;
+    rv_load *l = lr->l;
+    (void)name;
+    l->rows_read = lr->n_read;
+    if (lr->resampling) {
+        double last = ceil((lr->t_prev - lr->rs.t0) / lr->rs.h - 1e-9);
+        double end = lr->rs.t0 + (last + 1.0) * lr->rs.h;
+        int rc = rs_feed(&lr->rs, lr->t_prev, lr->f_prev, end, lr->f_prev, e);
+        /* Rounding may leave the last output one short of the end. */
+        while (rc == RV_OK && (double)lr->rs.k <= last)
+            rc = rs_emit(&lr->rs, e);
+        if (rc)
+            return rc;
+        l->t = lr->rs.t;
+        l->force = lr->rs.f;
+        l->n = lr->rs.n;
+        l->step = lr->rs.h;
+        lr->rs.t = lr->rs.f = NULL;
+    }
+    return RV_OK;
 }
 
 static size_t load_n_rows(const void *r)
 {
-    return ((const rv_load *)r)->n;
+    return ((const load_reader *)r)->n_read;
 }
 
-static long load_rows_promised(const void *r)
+/* The peak is the rows' (a hand-made record need not say it); a header
+   that says it must agree with them, to the 4 digits a hand would copy. */
+static int load_after_rows(void *r, const char *name, const hstate *hs, rv_err *e)
 {
-    return ((const rv_load *)r)->h.rows;
+    load_reader *lr = r;
+    rv_load_header *h = &lr->l->h;
+    if ((hs->has & (1u << LK_PEAK_F)) &&
+        !(fabs(hs->v[LK_PEAK_F] - lr->peak) <= 5e-4 * fabs(lr->peak)))
+        return rv_fail(e, RV_EINPUT, "%s:%ld: header peak_force_N: %.9g N, but the rows "
+                       "peak at %.9g N (t = %.9g s): the header does not describe these "
+                       "rows (were they scaled or edited after it was written?); correct "
+                       "the line or delete it (the peak is taken from the rows)", name,
+                       hs->at[LK_PEAK_F], hs->v[LK_PEAK_F], lr->peak, lr->peak_t);
+    if ((hs->has & (1u << LK_PEAK_T)) &&
+        !(hs->v[LK_PEAK_T] >= lr->t_first && hs->v[LK_PEAK_T] <= lr->t_prev))
+        return rv_fail(e, RV_EINPUT, "%s:%ld: header peak_time_s: %.9g s is not within the "
+                       "rows' times (%.9g to %.9g s); the rows peak at %.9g s", name,
+                       hs->at[LK_PEAK_T], hs->v[LK_PEAK_T], lr->t_first, lr->t_prev,
+                       lr->peak_t);
+    h->peak_force_N = lr->peak;
+    h->peak_time_s = lr->peak_t;
+    return RV_OK;
 }
 
 static const record_kind load_kind = {
-    "load record", RV_LOAD_FORMAT, RV_LOAD_VERSION, "track2d", load_header_cb,
-    load_columns_cb, load_row_cb, load_before_rows, NULL, load_n_rows, load_rows_promised};
+    "load record", RV_LOAD_FORMAT, RV_LOAD_VERSION, "track2d", load_keys, N_LK, LK_ROWS,
+    load_columns_cb, load_row_cb, load_end_rows, load_n_rows, load_after_rows};
+
+int rv_load_read_at(FILE *f, const char *name, double step, rv_load *out, rv_err *e)
+{
+    load_reader lr;
+    int rc;
+    memset(out, 0, sizeof *out);
+    memset(&lr, 0, sizeof lr);
+    lr.l = out;
+    lr.step = step;
+    rc = read_record(f, name, &load_kind, &lr, e);
+    free(lr.rs.t);
+    free(lr.rs.f);
+    if (rc != RV_OK)
+        rv_load_free(out);
+    return rc;
+}
 
 int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e)
 {
-    int rc;
-    memset(out, 0, sizeof *out);
-    if ((rc = read_record(f, name, &load_kind, out, e)) != RV_OK)
-        rv_load_free(out);
-    return rc;
+    return rv_load_read_at(f, name, 0.0, out, e);
 }
 
 /* ---- forces records ---- */
@@ -414,6 +658,8 @@ int rv_record_kind(const char *line)
 {
     static const char head[] = "# format: ";
     size_t n = sizeof head - 1;
+    if (strncmp(line, "\xEF\xBB\xBF", 3) == 0)
+        line += 3; /* a byte-order mark, skipped as the readers do */
     if (strncmp(line, head, n) != 0)
         return RV_RECORD_UNKNOWN;
     line += n;
@@ -424,89 +670,29 @@ int rv_record_kind(const char *line)
     return RV_RECORD_UNKNOWN;
 }
 
-/* A header line "# key: value" of a forces record. */
-static int forces_header_line(const char *name, long line, char *text, rv_forces_header *h,
-                              unsigned *seen, rv_err *e)
-{
-    char *key = text + 1, *val;
-    double v;
-    while (*key == ' ')
-        key++;
-    val = strstr(key, ": ");
-    if (!val)
-        return RV_OK; /* a comment */
-    *val = '\0';
-    val += 2;
-    if (strcmp(key, "format") == 0) {
-        size_t flen = strlen(RV_FORCES_FORMAT);
-        char *end;
-        long version = 0;
-        int ok = strncmp(val, RV_FORCES_FORMAT, flen) == 0 && val[flen] == ' ' &&
-                 val[flen + 1] >= '0' && val[flen + 1] <= '9';
-        if (ok) {
-            version = strtol(val + flen + 1, &end, 10);
-            ok = *end == '\0';
-        }
-        if (!ok)
-            return rv_fail(e, RV_EINPUT, "%s:%ld: not a forces record (format \"%s\", "
-                           "expected \"%s %d\")", name, line, val, RV_FORCES_FORMAT,
-                           RV_FORCES_VERSION);
-        if (version != RV_FORCES_VERSION)
-            return rv_fail(e, RV_EINPUT, "%s:%ld: forces record version %s; this program "
-                           "reads version %d", name, line, val + flen + 1, RV_FORCES_VERSION);
-        *seen |= 1u;
-    } else if (strcmp(key, "case") == 0) {
-        snprintf(h->case_name, sizeof h->case_name, "%s", val);
-    } else if (strcmp(key, "sleepers") == 0 || strcmp(key, "rows") == 0 ||
-               strcmp(key, "sleeper") == 0 || strcmp(key, "cars") == 0) {
-        static const struct { const char *key, *what; double lo, hi; } w[] = {
-            {"sleepers", "sleeper count (1 to 100000)", 1, 1e5},
-            {"rows", "row count", 2, 1e12},
-            {"sleeper", "sleeper index", 0, 1e5},
-            {"cars", "car count (1 to 100)", 1, 100}};
-        size_t q;
-        for (q = 0; strcmp(key, w[q].key) != 0; q++)
-            ;
-        /* Bounded before the conversion: (long) of a huge double is
-           undefined. */
-        if (header_number(name, line, key, val, &v, e) || v != floor(v) || v < w[q].lo ||
-            v > w[q].hi)
-            return rv_fail(e, RV_EINPUT, "%s:%ld: header %s: \"%s\" is not a %s", name,
-                           line, key, val, w[q].what);
-        if (q == 0)
-            h->sleepers = (long)v;
-        else if (q == 1)
-            h->rows = (long)v;
-        else if (q == 2)
-            h->sleeper = (long)v;
-        else
-            h->cars = (long)v;
-        *seen |= q == 0 ? 8u : 0u;
-    } else if (strcmp(key, "car_length_m") == 0) {
-        int rc = header_number(name, line, key, val, &v, e);
-        if (rc)
-            return rc;
-        if (!(v >= 0.0 && v <= 1e4))
-            return rv_fail(e, RV_EINPUT, "%s:%ld: header car_length_m: \"%s\" is not a "
-                           "car length", name, line, val);
-        h->car_length_m = v;
-    } else if (strcmp(key, "spacing_m") == 0 || strcmp(key, "speed_m_s") == 0 ||
-               strcmp(key, "support_k_N_m") == 0) {
-        int rc = header_number(name, line, key, val, &v, e);
-        if (rc)
-            return rc;
-        if (key[1] == 'p' && key[2] == 'a') {
-            h->spacing_m = v;
-            *seen |= 2u;
-        } else if (key[1] == 'p') {
-            h->speed_m_s = v;
-            *seen |= 4u;
-        } else {
-            h->support_k_N_m = v;
-        }
-    }
-    return RV_OK;
-}
+/* The keys of a forces record. */
+static const hkey forces_keys[] = {
+    {"format", HK_FORMAT, 0, 0, 0, NULL},
+    {"case", HK_TEXT, 0, 0, 0, NULL},
+    {"spacing_m", HK_NUM, 0, 10, HK_LO_EXCL, "a sleeper spacing in metres (0 < spacing_m "
+                                             "<= 10; 600 mm is 0.6)"},
+    {"speed_m_s", HK_NUM, 0, 150, HK_LO_EXCL, "a train speed in m/s (0 < speed_m_s <= 150; "
+                                             "100 km/h is 27.78)"},
+    {"support_k_N_m", HK_NUM, 0, HUGE_VAL, HK_LO_EXCL, "a support stiffness in N/m (> 0; "
+                                                       "50 MN/m is 5e7)"},
+    {"sleepers", HK_WHOLE, 1, 1e5, 0, "a sleeper count (1 to 100000)"},
+    {"rows", HK_WHOLE, 2, 1e12, 0, "a row count (a whole number from 2)"},
+    {"sleeper", HK_WHOLE, 0, 1e5, 0, "a sleeper index (a whole number from 0)"},
+    {"cars", HK_WHOLE, 1, 100, 0, "a car count (1 to 100)"},
+    {"car_length_m", HK_NUM, 0, 1e4, 0, "a car length in metres (0 to 10000)"},
+};
+enum { FK_FORMAT, FK_CASE, FK_SPACING, FK_SPEED, FK_K, FK_SLEEPERS, FK_ROWS, FK_SLEEPER,
+       FK_CARS, FK_CAR_LENGTH, N_FK };
+
+typedef struct forces_reader {
+    rv_forces *r;
+    size_t cap;
+} forces_reader;
 
 /* The column line: t_s then F_s0_N ... F_s<N-1>_N, tab-separated. */
 static int forces_columns(const char *name, long line, const char *text, long sleepers,
@@ -578,34 +764,40 @@ static int forces_row(const char *name, long line, char *text, rv_forces *r, siz
     return RV_OK;
 }
 
-static int forces_header_cb(void *r, const char *name, long line, char *buf, unsigned *seen,
-                            rv_err *e)
-{
-    return forces_header_line(name, line, buf, &((rv_forces *)r)->h, seen, e);
-}
-
-static int forces_columns_cb(void *r, const char *name, long line, char *buf, unsigned seen,
+static int forces_columns_cb(void *r, const char *name, long line, char *buf, const hstate *hs,
                              rv_err *e)
 {
-    if ((seen & 14u) != 14u)
-        return rv_fail(e, RV_EINPUT, "%s:%ld: the header lacks %s", name, line,
-                       !(seen & 2u) ? "spacing_m" : !(seen & 4u) ? "speed_m_s" : "sleepers");
-    return forces_columns(name, line, buf, ((rv_forces *)r)->h.sleepers, e);
+    rv_forces_header *h = &((forces_reader *)r)->r->h;
+    static const int need[] = {FK_SPACING, FK_SPEED, FK_SLEEPERS};
+    size_t i;
+    for (i = 0; i < sizeof need / sizeof need[0]; i++)
+        if (!(hs->has & (1u << need[i])))
+            return rv_fail(e, RV_EINPUT, "%s:%ld: the header lacks %s", name, line,
+                           forces_keys[need[i]].key);
+    snprintf(h->case_name, sizeof h->case_name, "%s", hs->text);
+    h->spacing_m = hs->v[FK_SPACING];
+    h->speed_m_s = hs->v[FK_SPEED];
+    h->support_k_N_m = hs->v[FK_K];
+    h->sleepers = (long)hs->v[FK_SLEEPERS];
+    h->rows = (long)hs->v[FK_ROWS];
+    if (hs->has & (1u << FK_SLEEPER))
+        h->sleeper = (long)hs->v[FK_SLEEPER];
+    if (hs->has & (1u << FK_CARS))
+        h->cars = (long)hs->v[FK_CARS];
+    h->car_length_m = hs->v[FK_CAR_LENGTH];
+    return forces_columns(name, line, buf, h->sleepers, e);
 }
 
-static int forces_row_cb(void *r, const char *name, long line, char *buf, size_t *rcap,
-                         rv_err *e)
+static int forces_row_cb(void *r, const char *name, long line, char *buf, rv_err *e)
 {
-    return forces_row(name, line, buf, r, rcap, e);
+    forces_reader *fr = r;
+    return forces_row(name, line, buf, fr->r, &fr->cap, e);
 }
 
-static int forces_after_rows(const void *r, const char *name, rv_err *e)
+static int forces_after_rows(void *r, const char *name, const hstate *hs, rv_err *e)
 {
-    const rv_forces_header *h = &((const rv_forces *)r)->h;
-    if (!(h->spacing_m > 0.0))
-        return rv_fail(e, RV_EINPUT, "%s: header spacing_m must be > 0", name);
-    if (!(h->speed_m_s > 0.0))
-        return rv_fail(e, RV_EINPUT, "%s: header speed_m_s must be > 0", name);
+    const rv_forces_header *h = &((forces_reader *)r)->r->h;
+    (void)hs;
     if (h->sleeper >= h->sleepers)
         return rv_fail(e, RV_EINPUT, "%s: header sleeper %ld is not one of the %ld sleepers",
                        name, h->sleeper, h->sleepers);
@@ -614,26 +806,66 @@ static int forces_after_rows(const void *r, const char *name, rv_err *e)
 
 static size_t forces_n_rows(const void *r)
 {
-    return ((const rv_forces *)r)->n;
-}
-
-static long forces_rows_promised(const void *r)
-{
-    return ((const rv_forces *)r)->h.rows;
+    return ((const forces_reader *)r)->r->n;
 }
 
 static const record_kind forces_kind = {
-    "forces record", RV_FORCES_FORMAT, RV_FORCES_VERSION, "track2d --forces",
-    forces_header_cb, forces_columns_cb, forces_row_cb, NULL, forces_after_rows,
-    forces_n_rows, forces_rows_promised};
+    "forces record", RV_FORCES_FORMAT, RV_FORCES_VERSION, "track2d --forces", forces_keys,
+    N_FK, FK_ROWS, forces_columns_cb, forces_row_cb, NULL, forces_n_rows, forces_after_rows};
 
 int rv_forces_read(FILE *f, const char *name, rv_forces *out, rv_err *e)
 {
+    forces_reader fr;
     int rc;
     memset(out, 0, sizeof *out);
     out->h.sleeper = -1;
     out->h.cars = 1;
-    if ((rc = read_record(f, name, &forces_kind, out, e)) != RV_OK)
+    fr.r = out;
+    fr.cap = 0;
+    if ((rc = read_record(f, name, &forces_kind, &fr, e)) != RV_OK)
         rv_forces_free(out);
     return rc;
+}
+
+/* ---- a record and the case it is run with ---- */
+
+int rv_record_check_support_k(const rv_tree *t, double case_k, double record_k,
+                              const char *name, rv_err *e)
+{
+    if (record_k > 0.0 && rv_tree_get(t, "track.support.k") &&
+        fabs(record_k - case_k) > 1e-9 * record_k)
+        return rv_case_fail_at(t, "track.support.k", e, "%.6g N/m, but the record %s was "
+                               "made with %.6g N/m (its support_k_N_m): the record's "
+                               "stiffness is the one used (it sets the subgrade modulus "
+                               "of a from_support layer), so this case describes another "
+                               "track than the one that made the load; run track2d on this "
+                               "case again, or leave track.support.k out", case_k, name,
+                               record_k);
+    return RV_OK;
+}
+
+int rv_load_take_case(rv_load *l, const rv_tree *t, double case_k, int strict,
+                      const char *name, rv_err *e)
+{
+    const rv_node *n = rv_tree_get(t, "track.spacing");
+    double k = l->h.support_k_N_m;
+    if (!(l->h.has & RV_LOAD_HAS_SPACING)) {
+        /* track2d's default (t2_case.c) when the case says nothing */
+        const rv_dim length = RV_D_LENGTH;
+        double s = 0.6;
+        char why[256];
+        if (n && (n->kind != RV_NODE_SCALAR || !n->text ||
+                  rv_quantity_parse(n->text, length, &s, why, sizeof why,
+                                    NULL) != 0))
+            return rv_case_fail_at(t, "track.spacing", e, "%s (the load record %s gives "
+                                   "no spacing_m, so the case's is used)",
+                                   n->kind == RV_NODE_SCALAR && n->text ? why
+                                                                        : "expected a length",
+                                   name);
+        if (!(s > 0.0 && s <= 10.0))
+            return rv_case_fail_at(t, "track.spacing", e, "%g m is not a sleeper spacing "
+                                   "(0 < spacing <= 10 m)", s);
+        l->h.spacing_m = s;
+    }
+    return strict ? rv_record_check_support_k(t, case_k, k, name, e) : RV_OK;
 }

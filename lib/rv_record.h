@@ -10,42 +10,99 @@
 #include <stdio.h>
 
 #include "rv_err.h"
+#include "rv_tree.h"
 
 #define RV_LOAD_FORMAT "railvib-load"
 #define RV_LOAD_VERSION 1
 
-/* The header of a load record (track2d → ground2d). */
+/* The header of a load record (track2d → ground2d).  Only the format
+   line is required: a record written by hand may say no more, and a
+   value it leaves out is 0 (the `has` bits tell which it gave). */
 typedef struct rv_load_header {
     char case_name[128];
     long sleeper;             /* the sleeper whose support force this is */
-    double spacing_m;
-    double peak_force_N, peak_time_s, peak_sleeper_displacement_m;
-    double support_k_N_m;     /* the support stiffness of the run */
+    double spacing_m;         /* 0: not said (the case's track.spacing) */
+    double peak_force_N, peak_time_s;  /* read back: the rows' largest force
+                                          and its first time, whatever the
+                                          header says (it must agree) */
+    double peak_sleeper_displacement_m;
+    double support_k_N_m;     /* the support stiffness of the run; 0: not said */
     double speed_m_s;
     long rows;                /* the rows that follow (0: not said; a record
                                  that says is checked against it, so a cut
                                  at a line boundary is caught) */
+    unsigned has;             /* read back: RV_LOAD_HAS_* of the lines given */
 } rv_load_header;
+
+#define RV_LOAD_HAS_CASE (1u << 1)
+#define RV_LOAD_HAS_SLEEPER (1u << 2)
+#define RV_LOAD_HAS_SPACING (1u << 3)
+#define RV_LOAD_HAS_PEAK_FORCE (1u << 4)
+#define RV_LOAD_HAS_PEAK_TIME (1u << 5)
+#define RV_LOAD_HAS_DISPLACEMENT (1u << 6)
+#define RV_LOAD_HAS_SUPPORT_K (1u << 7)
+#define RV_LOAD_HAS_SPEED (1u << 8)
+#define RV_LOAD_HAS_ROWS (1u << 9)
 
 /* A load record read back. */
 typedef struct rv_load {
     rv_load_header h;
     size_t n;
     double *t, *force;      /* owned */
+    size_t rows_read;       /* the rows of the file */
+    double step;            /* 0: t, force are the rows; else the rows
+                               resampled to this step (rv_load_read_at) */
 } rv_load;
 
+/* Records of more rows than this may be resampled as they are read. */
+#define RV_LOAD_KEEP_ROWS 262144
+
 /*
- * Read a load record from f (name used in messages, e.g. "stdin").  Rejects
- * another format or version, a missing header key or column, a non-number,
- * NaN/Inf, a sleeper that is not an index (0 to 1e9), time that does not
- * increase, fewer than two rows, a NUL byte, and a file cut mid-line — each
- * with a message naming the line (RV_EINPUT).
+ * Read a load record from f (name used in messages, e.g. "stdin").  Needs
+ * the format line and the column line; every header line given is checked
+ * (a number in its key's range, a sleeper index that is a whole number, a
+ * peak that is the rows', a row count that is theirs, no key twice, no
+ * misspelt key), and a UTF-8 byte-order mark is skipped.  Rejects another
+ * format or version, a missing column, a non-number, NaN/Inf, time that
+ * does not increase, fewer than two rows, a NUL byte, and a file cut
+ * mid-line — each with a message naming the line (RV_EINPUT).  Reads in
+ * linear time.
  */
 int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e);
-/* The same from a file by name (RV_EIO, with the reason, if it cannot be
-   opened). */
-int rv_load_read_path(const char *path, rv_load *out, rv_err *e);
+
+/*
+ * The same, for a stage that resolves nothing finer than `step` (s; 0:
+ * keep every row): a record of more than RV_LOAD_KEEP_ROWS rows whose
+ * step is under half of it is resampled to it as it is read — the rows'
+ * piecewise-linear force averaged over a triangle of half-width `step`,
+ * at t0 + k·step to the first time at or after the last row (the last
+ * force held) — so memory and the work after it follow the resolution,
+ * not the file.  Checks, the row count and the peak are the file's rows'.
+ */
+int rv_load_read_at(FILE *f, const char *name, double step, rv_load *out, rv_err *e);
+
+/* rv_load_read_at from a file by name (RV_EIO, with the reason, if it
+   cannot be opened). */
+int rv_load_read_path(const char *path, double step, rv_load *out, rv_err *e);
 void rv_load_free(rv_load *l);
+
+/*
+ * A load record against the case it is run with (t: the case tree,
+ * case_k: its track.support.k in N/m, name: the record's, for messages).
+ * Without spacing_m the record takes the case's track.spacing (0.6 m if
+ * the case says none).  The record's support_k_N_m, when given, is the
+ * stiffness the ground uses (it describes the track that made the load);
+ * with strict, a case that writes another track.support.k (by a file or
+ * --set) is refused (RV_EINPUT) naming both, rather than one of them
+ * being ignored.
+ */
+int rv_load_take_case(rv_load *l, const rv_tree *t, double case_k, int strict,
+                      const char *name, rv_err *e);
+
+/* The strict check of rv_load_take_case for any record's support_k_N_m
+   (record_k; 0: not said, nothing to check). */
+int rv_record_check_support_k(const rv_tree *t, double case_k, double record_k,
+                              const char *name, rv_err *e);
 
 /* Write a load record: header, then n rows t_s, force_N. */
 int rv_record_write_load(FILE *f, const rv_load_header *h, const double *t,
@@ -89,7 +146,8 @@ int rv_record_write_forces(FILE *f, const rv_forces_header *h, const double *t,
 /*
  * Read a forces record from f (name for messages).  Rejects another format
  * or version, a header without spacing_m, speed_m_s or sleepers (1 to
- * 100000), columns that are not t_s and F_s0_N … in order, a row with
+ * 100000), a header value out of its key's range, a key given twice or
+ * misspelt, columns that are not t_s and F_s0_N … in order, a row with
  * another number of fields, a non-number, NaN/Inf, time that does not
  * increase, fewer than two rows, a row count other than the header's, a
  * NUL byte and a file cut mid-line — each naming the line (RV_EINPUT).

@@ -39,9 +39,11 @@ static int run_ground(const pl_sweep *s, pl_folder *f, size_t r, double f_max,
         (rc = rv_tree_load_string(text, "case.yaml", &t, e)) ||
         (rc = rv_ground_load(t, &c, e)) || (rc = pl_folder_read_run(f, r, "load.tsv", &in, e)))
         goto done;
-    rc = rv_load_read(in, path, &l, e);
+    /* As ground2d reads it: resampled if long, the case's spacing if
+       the record gives none. */
+    rc = rv_load_read_at(in, path, g2_load_step(&c), &l, e);
     fclose(in);
-    if (rc)
+    if (rc || (rc = rv_load_take_case(&l, t, c.support_k, 0, path, e)))
         goto done;
     if (!isnan(f_max))
         c.max_frequency = f_max;
