@@ -370,8 +370,8 @@ awk 'NR == 20 {print "1\t2\t3"; next} {print}' "$tmp/load.tsv" >"$tmp/fields.tsv
 expect "L11 three fields in a row" 3 "fields.tsv:20: expected two tab-separated numbers (t_s, force_N)$" $G2 "$ref" --load "$tmp/fields.tsv"
 sed 's/^# spacing_m: .*/# spacing_m: abc/' "$tmp/load.tsv" >"$tmp/hdr.tsv"
 expect "L12 header value not a number" 3 'hdr.tsv:4: header spacing_m: "abc" is not a finite number$' $G2 "$ref" --load "$tmp/hdr.tsv"
-grep -v '^# spacing_m' "$tmp/load.tsv" >"$tmp/nospacing.tsv"
-expect "L13 header without spacing_m" 3 "nospacing.tsv: the header lacks spacing_m$" $G2 "$ref" --load "$tmp/nospacing.tsv"
+# L13: a record without spacing_m takes the case's track.spacing (issue 13;
+# tests/cli_records.sh R1).
 awk 'NR == 20 {print "# late: 1"} {print}' "$tmp/load.tsv" >"$tmp/late.tsv"
 expect "L14 header line among the rows" 3 "late.tsv:20: header line after the column names$" $G2 "$ref" --load "$tmp/late.tsv"
 awk 'NR == 20 {print ""} {print}' "$tmp/load.tsv" >"$tmp/blank.tsv"

@@ -1,0 +1,419 @@
+/*
+ * test_record — the load-record reader against records written here by
+ * hand (issue 13): what a minimal record holds, every header check with
+ * its message, the resampling of long records against the triangle
+ * average worked out analytically, the case a record meets (spacing,
+ * stiffness), and the overflow checks of the ground stages (exit 5).
+ */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "g2_run.h"
+#include "g3_passage.h"
+#include "rv_record.h"
+#include "rv_tree.h"
+
+static int starts(const char *s, const char *prefix)
+{
+    return strncmp(s, prefix, strlen(prefix)) == 0;
+}
+
+static int has(const char *s, const char *part)
+{
+    return strstr(s, part) != NULL;
+}
+
+/* A record from text, read at step (0: as it is). */
+static int read_text(const char *text, size_t len, double step, rv_load *l, rv_err *e)
+{
+    FILE *f = fmemopen((void *)(uintptr_t)text, len, "rb");
+    int rc;
+    rv_err_clear(e);
+    if (!f)
+        return -1;
+    rc = rv_load_read_at(f, "x.tsv", step, l, e);
+    fclose(f);
+    return rc;
+}
+
+static int read_str(const char *text, rv_load *l, rv_err *e)
+{
+    return read_text(text, strlen(text), 0.0, l, e);
+}
+
+#define HEAD "# format: railvib-load 1\n"
+#define ROWS "t_s\tforce_N\n0\t1000\n0.01\t5000\n0.02\t1000\n"
+
+static void minimal(void)
+{
+    rv_load l;
+    rv_err e;
+    int rc = read_str(HEAD ROWS, &l, &e);
+    CHECK("record: the format and column lines are enough",
+          rc == RV_OK && l.n == 3 && l.rows_read == 3 && l.step == 0.0 &&
+              l.h.has == 1u && l.h.spacing_m == 0.0 && l.h.support_k_N_m == 0.0 &&
+              l.h.sleeper == 0 && l.h.case_name[0] == '\0',
+          "rc=%d %s n=%zu has=%x", rc, e.msg, l.n, l.h.has);
+    CHECK("record: the peak is the rows' largest force, at its first time",
+          rc == RV_OK && l.h.peak_force_N == 5000.0 && l.h.peak_time_s == 0.01,
+          "peak %g at %g", l.h.peak_force_N, l.h.peak_time_s);
+    rv_load_free(&l);
+
+    rc = read_str("\xEF\xBB\xBF" HEAD "# spacing_m: 0.6\n" ROWS, &l, &e);
+    CHECK("record: a UTF-8 byte-order mark is skipped",
+          rc == RV_OK && l.n == 3 && l.h.spacing_m == 0.6 &&
+              (l.h.has & RV_LOAD_HAS_SPACING),
+          "rc=%d %s", rc, e.msg);
+    rv_load_free(&l);
+    CHECK("record: the kind of a record after a byte-order mark",
+          rv_record_kind("\xEF\xBB\xBF# format: railvib-load 1") == RV_RECORD_LOAD &&
+              rv_record_kind("\xEF\xBB\xBF# format: railvib-forces 1") == RV_RECORD_FORCES,
+          "not recognised");
+
+    rc = read_str(HEAD "# source: measured at km 12.3, sleeper 40\n# a note\n" ROWS, &l, &e);
+    CHECK("record: another key is a comment", rc == RV_OK && l.n == 3, "rc=%d %s", rc, e.msg);
+    rv_load_free(&l);
+
+    rc = read_str(HEAD "# peak_force_N: 5000\n# peak_time_s: 0.01\n" ROWS, &l, &e);
+    CHECK("record: a header peak that is the rows' is accepted", rc == RV_OK,
+          "rc=%d %s", rc, e.msg);
+    rv_load_free(&l);
+    rc = read_str(HEAD "# peak_force_N: 5001\n" ROWS, &l, &e);
+    CHECK("record: a header peak rounded to 4 digits is accepted", rc == RV_OK,
+          "rc=%d %s", rc, e.msg);
+    rv_load_free(&l);
+}
+
+/* One header line that must be refused with a message that starts so. */
+static void refused(const char *name, const char *line, const char *want)
+{
+    char text[1024];
+    rv_load l;
+    rv_err e;
+    int rc;
+    snprintf(text, sizeof text, HEAD "%s\n" ROWS, line);
+    rc = read_str(text, &l, &e);
+    CHECK(name, rc == RV_EINPUT && starts(e.msg, want) && l.t == NULL && l.n == 0,
+          "rc=%d \"%s\", want \"%s...\"", rc, e.msg, want);
+    rv_load_free(&l);
+}
+
+static void header_checks(void)
+{
+    char longname[300];
+    refused("record: spacing_m 0", "# spacing_m: 0",
+            "x.tsv:2: header spacing_m: \"0\" is not a sleeper spacing in metres "
+            "(0 < spacing_m <= 10; 600 mm is 0.6)");
+    refused("record: spacing_m negative", "# spacing_m: -0.6",
+            "x.tsv:2: header spacing_m: \"-0.6\" is not a sleeper spacing");
+    refused("record: spacing_m in mm", "# spacing_m: 600",
+            "x.tsv:2: header spacing_m: \"600\" is not a sleeper spacing");
+    refused("record: support_k_N_m negative", "# support_k_N_m: -5e7",
+            "x.tsv:2: header support_k_N_m: \"-5e7\" is not a support stiffness in N/m "
+            "(> 0; 50 MN/m is 5e7)");
+    refused("record: support_k_N_m 0", "# support_k_N_m: 0",
+            "x.tsv:2: header support_k_N_m: \"0\" is not a support stiffness");
+    refused("record: speed_m_s 0", "# speed_m_s: 0",
+            "x.tsv:2: header speed_m_s: \"0\" is not a train speed in m/s");
+    refused("record: speed_m_s in km/h beyond any train", "# speed_m_s: 300",
+            "x.tsv:2: header speed_m_s: \"300\" is not a train speed in m/s");
+    refused("record: sleeper a fraction", "# sleeper: 1.5",
+            "x.tsv:2: header sleeper: \"1.5\" is not a sleeper index (a whole number from 0)");
+    refused("record: sleeper negative", "# sleeper: -1", "x.tsv:2: header sleeper: \"-1\"");
+    refused("record: displacement in mm", "# peak_sleeper_displacement_m: 1.2",
+            "x.tsv:2: header peak_sleeper_displacement_m: \"1.2\" is not a sleeper "
+            "displacement in metres (-1 to 1; 1.2 mm is 0.0012)");
+    refused("record: rows 1", "# rows: 1", "x.tsv:2: header rows: \"1\" is not a row count");
+    refused("record: rows a fraction", "# rows: 2.5", "x.tsv:2: header rows: \"2.5\"");
+    refused("record: a number that is not one", "# peak_force_N: 5 kN",
+            "x.tsv:2: header peak_force_N: \"5 kN\" is not a finite number");
+    refused("record: inf in the header", "# peak_time_s: inf",
+            "x.tsv:2: header peak_time_s: \"inf\" is not a finite number");
+    refused("record: a peak the rows do not have", "# peak_force_N: 10000",
+            "x.tsv:2: header peak_force_N: 10000 N, but the rows peak at 5000 N "
+            "(t = 0.01 s)");
+    refused("record: a peak time outside the rows", "# peak_time_s: 3",
+            "x.tsv:2: header peak_time_s: 3 s is not within the rows' times (0 to 0.02 s); "
+            "the rows peak at 0.01 s");
+    refused("record: rows the header does not say", "# rows: 4",
+            "x.tsv:6: the record has 3 rows; its header says 4 (truncated?)");
+    refused("record: a key given twice", "# spacing_m: 0.6\n# spacing_m: 0.65",
+            "x.tsv:3: header spacing_m given twice (first on line 2): keep one");
+    refused("record: format given twice", "# format: railvib-load 1",
+            "x.tsv:2: header format given twice (first on line 1)");
+    refused("record: a misspelt key", "# spacing: 0.6",
+            "x.tsv:2: header spacing: not a key of a load record; did you mean spacing_m?");
+    refused("record: a key without its unit", "# support_k: 5e7",
+            "x.tsv:2: header support_k: not a key of a load record; did you mean "
+            "support_k_N_m?");
+    memset(longname, 'a', 200);
+    memcpy(longname, "# case: ", 8);
+    longname[200] = '\0';
+    refused("record: a case name longer than is kept", longname,
+            "x.tsv:2: header case: 192 bytes; at most 127 are kept");
+}
+
+static void forces_checks(void)
+{
+    static const char body[] = "t_s\tF_s0_N\tF_s1_N\n0\t1\t2\n0.001\t2\t3\n";
+    char text[512];
+    rv_forces r;
+    rv_err e;
+    FILE *f;
+    int rc;
+    snprintf(text, sizeof text, "\xEF\xBB\xBF# format: railvib-forces 1\n# spacing_m: 0.6\n"
+             "# speed_m_s: 27\n# support_k_N_m: -5e7\n# sleepers: 2\n%s", body);
+    f = fmemopen(text, strlen(text), "rb");
+    rv_err_clear(&e);
+    rc = rv_forces_read(f, "f.tsv", &r, &e);
+    fclose(f);
+    CHECK("forces record: a negative support_k_N_m is refused (after a BOM)",
+          rc == RV_EINPUT && starts(e.msg, "f.tsv:4: header support_k_N_m: \"-5e7\" is not a "
+                                           "support stiffness"),
+          "rc=%d %s", rc, e.msg);
+    rv_forces_free(&r);
+    snprintf(text, sizeof text, "# format: railvib-forces 1\n# spacing_m: 0.6\n"
+             "# speed_m_s: 27\n# sleepers: 2\n# sleepers: 3\n%s", body);
+    f = fmemopen(text, strlen(text), "rb");
+    rv_err_clear(&e);
+    rc = rv_forces_read(f, "f.tsv", &r, &e);
+    fclose(f);
+    CHECK("forces record: a key given twice",
+          rc == RV_EINPUT && starts(e.msg, "f.tsv:5: header sleepers given twice"),
+          "rc=%d %s", rc, e.msg);
+    rv_forces_free(&r);
+    snprintf(text, sizeof text, "# format: railvib-forces 1\n# spacing_m: 0.6\n"
+             "# speed_m_s: 27\n# sleepers: 2\n# cars: 3\n%s", body);
+    f = fmemopen(text, strlen(text), "rb");
+    rv_err_clear(&e);
+    rc = rv_forces_read(f, "f.tsv", &r, &e);
+    fclose(f);
+    CHECK("forces record: still read", rc == RV_OK && r.n == 2 && r.h.sleepers == 2 &&
+          r.h.cars == 3 && r.h.sleeper == -1 && r.f[3] == 3.0, "rc=%d %s", rc, e.msg);
+    rv_forces_free(&r);
+}
+
+/* A long record of F = a + b·sin(2πf t) at dt, n rows, as text. */
+static char *sine_record(size_t n, double dt, double a, double b, double fr, const char *extra,
+                         size_t *len)
+{
+    size_t cap = n * 48 + 256, used = 0, i;
+    char *s = malloc(cap);
+    if (!s)
+        return NULL;
+    used += (size_t)snprintf(s, cap, HEAD "%st_s\tforce_N\n", extra);
+    for (i = 0; i < n; i++) {
+        double t = (double)i * dt;
+        used += (size_t)snprintf(s + used, cap - used, "%.17g\t%.17g\n", t,
+                                 a + b * sin(2.0 * M_PI * fr * t));
+    }
+    *len = used;
+    return s;
+}
+
+static void resampling(void)
+{
+    const size_t n = 300000;
+    const double dt = 1e-5, h = 2e-4, a = 2000.0, b = 500.0, fr = 7.0;
+    size_t len, k, bad = 0;
+    double worst = 0.0, x, gain;
+    char *text = sine_record(n, dt, a, b, fr, "# rows: 300000\n", &len);
+    rv_load l;
+    rv_err e;
+    int rc;
+    if (!text) {
+        CHECK("resampling: memory", 0, "out of memory");
+        return;
+    }
+    rc = read_text(text, len, h, &l, &e);
+    CHECK("resampling: a long fine record is resampled to the step asked for",
+          rc == RV_OK && l.step == h && l.rows_read == n &&
+              l.n == (size_t)ceil(((double)(n - 1) * dt) / h - 1e-9) + 1,
+          "rc=%d %s n=%zu step=%g rows_read=%zu", rc, e.msg, l.n, l.step, l.rows_read);
+    if (rc == RV_OK) {
+        /* The triangle of half-width h passes a sine at f with the gain
+           sinc²(f·h); the first and last outputs see the held ends. */
+        x = M_PI * fr * h;
+        gain = pow(sin(x) / x, 2.0);
+        for (k = 1; k + 1 < l.n; k++) {
+            double want = a + b * gain * sin(2.0 * M_PI * fr * l.t[k]);
+            double err = fabs(l.force[k] - want);
+            if (fabs(l.t[k] - (double)k * h) > 1e-12)
+                bad++;
+            worst = fmax(worst, err);
+        }
+        CHECK("resampling: outputs on t0 + k*step", bad == 0, "%zu off the grid", bad);
+        CHECK("resampling: the triangle average of a sine, to 1e-6 of its amplitude",
+              worst <= 1e-6 * b, "worst error %.3g N", worst);
+        CHECK("resampling: the end reaches the last row", l.t[l.n - 1] >= (double)(n - 1) * dt &&
+              l.t[l.n - 1] < (double)(n - 1) * dt + h, "last %g", l.t[l.n - 1]);
+        CHECK("resampling: the peak is the rows'",
+              l.h.peak_force_N == a + b * sin(2.0 * M_PI * fr * l.h.peak_time_s) &&
+                  l.h.peak_force_N > a + b * (1.0 - 1e-9),
+              "peak %.17g at %g", l.h.peak_force_N, l.h.peak_time_s);
+    }
+    rv_load_free(&l);
+    rc = read_text(text, len, 0.0, &l, &e);
+    CHECK("resampling: not without a step", rc == RV_OK && l.n == n && l.step == 0.0,
+          "rc=%d n=%zu", rc, l.n);
+    rv_load_free(&l);
+    rc = read_text(text, len, 1.5 * dt, &l, &e);
+    CHECK("resampling: not when the record is not twice as fine", rc == RV_OK && l.n == n,
+          "rc=%d n=%zu", rc, l.n);
+    rv_load_free(&l);
+    free(text);
+
+    /* A constant stays exactly constant (the triangles sum to one), and a
+       record of fewer rows than RV_LOAD_KEEP_ROWS is kept as it is. */
+    text = sine_record(RV_LOAD_KEEP_ROWS + 10, dt, a, 0.0, fr, "", &len);
+    if (text) {
+        rc = read_text(text, len, h, &l, &e);
+        for (k = 0, worst = 0.0; rc == RV_OK && k < l.n; k++)
+            worst = fmax(worst, fabs(l.force[k] - a));
+        CHECK("resampling: a constant stays constant", rc == RV_OK && l.step == h &&
+              worst <= 1e-9 * a, "rc=%d worst %.3g", rc, worst);
+        rv_load_free(&l);
+        free(text);
+    }
+    text = sine_record(200000, dt, a, b, fr, "# rows: 199999\n", &len);
+    if (text) {
+        rc = read_text(text, len, h, &l, &e);
+        CHECK("record: 200000 rows read, the row count checked at the end",
+              rc == RV_EINPUT && starts(e.msg, "x.tsv:200003: the record has 200000 rows; its "
+                                               "header says 199999"),
+              "rc=%d %s", rc, e.msg);
+        rv_load_free(&l);
+        free(text);
+    }
+}
+
+static void with_case(void)
+{
+    rv_tree *t = NULL;
+    rv_load l;
+    rv_err e;
+    int rc;
+    rv_err_clear(&e);
+    rc = rv_tree_load_string("name: x\ntrack:\n  spacing: 65 cm\n  support:\n    k: 200 MN/m\n",
+                             "case.yaml", &t, &e);
+    if (rc) {
+        CHECK("case: parsed", 0, "%s", e.msg);
+        return;
+    }
+    rc = read_str(HEAD ROWS, &l, &e);
+    if (rc == RV_OK)
+        rc = rv_load_take_case(&l, t, 2e8, 1, "x.tsv", &e);
+    CHECK("record without spacing_m: the case's track.spacing", rc == RV_OK &&
+          fabs(l.h.spacing_m - 0.65) < 1e-15, "rc=%d %s %g", rc, e.msg, l.h.spacing_m);
+    rv_load_free(&l);
+    rc = read_str(HEAD "# support_k_N_m: 5e7\n" ROWS, &l, &e);
+    if (rc == RV_OK)
+        rc = rv_load_take_case(&l, t, 2e8, 1, "x.tsv", &e);
+    CHECK("record: a case that contradicts its stiffness is refused, naming both",
+          rc == RV_EINPUT && has(e.msg, "track.support.k: 2e+08 N/m, but the record x.tsv was "
+                                        "made with 5e+07 N/m") &&
+              has(e.msg, "the record's stiffness is the one used"),
+          "rc=%d %s", rc, e.msg);
+    rv_load_free(&l);
+    rc = read_str(HEAD "# support_k_N_m: 5e7\n" ROWS, &l, &e);
+    if (rc == RV_OK)
+        rc = rv_load_take_case(&l, t, 2e8, 0, "x.tsv", &e);
+    CHECK("record: not strict (a unit response's loads)", rc == RV_OK, "rc=%d %s", rc, e.msg);
+    rv_load_free(&l);
+    rv_tree_free(&t);
+    rc = rv_tree_load_string("name: x\ntrack: {spacing: 6 m/s}\n", "case.yaml", &t, &e);
+    if (rc == RV_OK) {
+        rc = read_str(HEAD ROWS, &l, &e);
+        if (rc == RV_OK)
+            rc = rv_load_take_case(&l, t, 5e7, 1, "x.tsv", &e);
+        CHECK("record without spacing_m: a case spacing that is no length",
+              rc == RV_EINPUT && has(e.msg, "track.spacing") &&
+                  has(e.msg, "the load record x.tsv gives no spacing_m"),
+              "rc=%d %s", rc, e.msg);
+        rv_load_free(&l);
+    }
+    rv_tree_free(&t);
+}
+
+static void overflow(void)
+{
+    rv_ground c;
+    rv_load l;
+    rv_err e;
+    g2_setup s;
+    g2_result r;
+    double q[3] = {0.0, 1.0, 2.0}, vz[3] = {0, 1, 2}, vx[3] = {0, INFINITY, 0};
+    double x0 = 3.0, ppv = 1.0, zero = 0.0, one = 1.0;
+    int rc;
+    memset(&c, 0, sizeof c);
+    c.rails = 2;
+    rv_err_clear(&e);
+    rc = read_str(HEAD "# spacing_m: 0.6\nt_s\tforce_N\n0\t1e150\n0.01\t5e154\n0.02\t1e150\n",
+                  &l, &e);
+    if (rc == RV_OK)
+        rc = g2_load_check(&c, &l, "x.tsv", &e);
+    CHECK("ground2d: a load whose spectrum overflows is exit 5, named",
+          rc == RV_ENUM && starts(e.msg, "x.tsv: the line load (F - F(0))*rails/spacing "
+                                         "reaches 1.67e+155 N/m"),
+          "rc=%d %s", rc, e.msg);
+    rv_load_free(&l);
+    rc = read_str(HEAD "# spacing_m: 0.6\n" ROWS, &l, &e);
+    CHECK("ground2d: an ordinary load passes", rc == RV_OK &&
+          g2_load_check(&c, &l, "x.tsv", &e) == RV_OK, "%s", e.msg);
+    memset(&s, 0, sizeof s);
+    memset(&r, 0, sizeof r);
+    s.q = q;
+    s.n_steps = 3;
+    s.dt = 0.5;
+    r.n_rec = 1;
+    r.n = 3;
+    r.dt = 0.5;
+    r.x = &x0;
+    r.vz = vz;
+    r.vx = vx;
+    r.ppv = r.ppv_z = r.ppv_x = &ppv;
+    r.f_dom = &zero;
+    r.ar = &one;
+    rv_err_clear(&e);
+    rc = g2_result_check(&s, &r, &l, &e);
+    CHECK("ground2d: an infinite velocity is exit 5, naming the receiver and the time",
+          rc == RV_ENUM && starts(e.msg, "the horizontal velocity at the receiver at 3 m is "
+                                         "inf at t = 0.5 s: the computation overflowed"),
+          "rc=%d %s", rc, e.msg);
+    vx[1] = 0.0;
+    q[2] = NAN;
+    rv_err_clear(&e);
+    rc = g2_result_check(&s, &r, &l, &e);
+    CHECK("ground2d: a nan line load is exit 5", rc == RV_ENUM &&
+          starts(e.msg, "the line load is nan N/m at t = 1 s"), "rc=%d %s", rc, e.msg);
+    q[2] = 2.0;
+    rv_err_clear(&e);
+    CHECK("ground2d: finite results pass", g2_result_check(&s, &r, &l, &e) == RV_OK, "%s",
+          e.msg);
+    rv_load_free(&l);
+    memset(&c, 0, sizeof c);
+    c.frequency_cap = 50.0;
+    c.max_frequency = NAN;
+    CHECK("ground2d: the load step is a hundredth of the cap's period",
+          g2_load_step(&c) == 1.0 / 5000.0, "%g", g2_load_step(&c));
+    c.max_frequency = 80.0;
+    CHECK("ground2d: or of max_frequency's", g2_load_step(&c) == 1.0 / 8000.0, "%g",
+          g2_load_step(&c));
+    c.spec_frequency_cap = 60.0;
+    c.spec_max_frequency = NAN;
+    CHECK("ground3d: the load step", g3_load_step(&c) == 1.0 / 6000.0, "%g", g3_load_step(&c));
+}
+
+int main(void)
+{
+    minimal();
+    header_checks();
+    forces_checks();
+    resampling();
+    with_case();
+    overflow();
+    return check_exit();
+}
