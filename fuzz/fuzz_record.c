@@ -6,7 +6,7 @@
  * A record is either read whole or rejected with RV_EINPUT and a message
  * naming the record (and the line, where one is to blame); a record read
  * must hold what the reader promises: at least two rows, finite numbers,
- * increasing time.  Anything else aborts so that libFuzzer keeps the input.
+ * increasing time, header values in their ranges, the rows' own peak.  Anything else aborts so that libFuzzer keeps the input.
  */
 #include <math.h>
 
@@ -36,16 +36,33 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         return 0;
     }
-    if (l.n < 2 || !isfinite(l.h.spacing_m) || l.h.sleeper < 0) {
-        fprintf(stderr, "fuzz_record: accepted %zu rows, spacing %g, sleeper %ld\n", l.n,
-                l.h.spacing_m, l.h.sleeper);
+    /* Every header value in its key's range (0: not given), the peak
+       the rows' own. */
+    if (l.n < 2 || l.rows_read != l.n || !(l.h.spacing_m >= 0.0 && l.h.spacing_m <= 10.0) ||
+        l.h.sleeper < 0 || !(l.h.support_k_N_m >= 0.0 && isfinite(l.h.support_k_N_m)) ||
+        !(l.h.speed_m_s >= 0.0 && l.h.speed_m_s <= 150.0) ||
+        !(fabs(l.h.peak_sleeper_displacement_m) <= 1.0) || !(l.h.has & 1u)) {
+        fprintf(stderr, "fuzz_record: accepted %zu rows, spacing %g, sleeper %ld, k %g, "
+                "speed %g\n", l.n, l.h.spacing_m, l.h.sleeper, l.h.support_k_N_m,
+                l.h.speed_m_s);
         abort();
     }
-    for (i = 0; i < l.n; i++)
-        if (!isfinite(l.t[i]) || !isfinite(l.force[i]) || (i > 0 && !(l.t[i] > l.t[i - 1]))) {
-            fprintf(stderr, "fuzz_record: accepted row %zu: %g %g\n", i, l.t[i], l.force[i]);
+    {
+        double peak = -HUGE_VAL;
+        for (i = 0; i < l.n; i++) {
+            if (!isfinite(l.t[i]) || !isfinite(l.force[i]) ||
+                (i > 0 && !(l.t[i] > l.t[i - 1]))) {
+                fprintf(stderr, "fuzz_record: accepted row %zu: %g %g\n", i, l.t[i],
+                        l.force[i]);
+                abort();
+            }
+            peak = fmax(peak, l.force[i]);
+        }
+        if (peak != l.h.peak_force_N) {
+            fprintf(stderr, "fuzz_record: peak %g, the rows' %g\n", l.h.peak_force_N, peak);
             abort();
         }
+    }
     rv_load_free(&l);
     return 0;
 }

@@ -510,6 +510,8 @@ int g3_passage_load(const rv_ground *g, const rv_load *rec, double cs_min, const
     }
     for (i = 0; i < n; i++)
         out->peak_force = fmax(out->peak_force, rec->force[i]);
+    if (rec->step > 0.0)
+        out->peak_force = rec->h.peak_force_N; /* the file's rows', not the resampled */
     out->receiver_y = isnan(g->receiver_y) ? (double)rec->h.sleeper * rec->h.spacing_m
                                            : g->receiver_y;
     if ((rc = band_limit(g, rate, nr, dt, &out->f_max, e)))

@@ -170,6 +170,9 @@ if $G3 "$ref" $G3S --load "$tmp/long3.tsv" -o "$tmp/long3p.tsv" 2>"$tmp/err" &&
         "$tmp/long3p.tsv" "$tmp/thin3p.tsv" &&
         pass "R3 ground3d: a 300000-row record resampled gives the PPV of the record every 0.5 ms (0.1 %)" ||
         fail "R3 ground3d resampled PPV" "$(grep '^[0-9]' "$tmp/long3p.tsv") vs $(grep '^[0-9]' "$tmp/thin3p.tsv")"
+    [ "$(field "$tmp/long3p.tsv" peak_force_N)" = "$(field "$tmp/thin3p.tsv" peak_force_N)" ] &&
+        pass "R3 ground3d: the peak is the rows' own, not the resampled one" ||
+        fail "R3 ground3d peak" "$(field "$tmp/long3p.tsv" peak_force_N) $(field "$tmp/thin3p.tsv" peak_force_N)"
 else
     fail "R3 ground3d long record" "$(cat "$tmp/err")"
 fi
