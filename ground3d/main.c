@@ -3,7 +3,7 @@
  * record (or one sleeper's load record) on a horizontally layered
  * viscoelastic half-space; writes the PPV table of ground2d (SPEC §5, §9).
  */
-#define _GNU_SOURCE   /* fmemopen */
+#define _GNU_SOURCE   /* fopencookie */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -72,33 +72,26 @@ typedef struct opts {
    where the finite rail's free ends bend it otherwise. */
 #define END_MARGIN_M 3.0
 
-/* The whole input (a record) in memory. */
-static int slurp(FILE *f, const char *name, char **buf, size_t *len, rv_err *e)
+/* A pipe after its first line was read: the line given back, then the
+   rest as it comes (a record of millions of rows is not held twice). */
+typedef struct replay {
+    const char *head;
+    size_t len, pos;
+    FILE *rest;
+} replay;
+
+static ssize_t replay_read(void *cookie, char *buf, size_t size)
 {
-    size_t cap = 1 << 16, n = 0, got;
-    char *b = malloc(cap);
-    if (!b)
-        return rv_fail(e, RV_EIO, "out of memory");
-    while ((got = fread(b + n, 1, cap - n, f)) > 0) {
-        n += got;
-        if (n == cap) {
-            char *nb = cap > ((size_t)-1) / 4 ? NULL : realloc(b, 2 * cap);
-            if (!nb) {
-                free(b);
-                return rv_fail(e, RV_EIO, "%s: out of memory", name);
-            }
-            b = nb;
-            cap *= 2;
-        }
+    replay *r = cookie;
+    size_t got;
+    if (r->pos < r->len) {
+        got = r->len - r->pos < size ? r->len - r->pos : size;
+        memcpy(buf, r->head + r->pos, got);
+        r->pos += got;
+        return (ssize_t)got;
     }
-    if (ferror(f)) {
-        int err = errno;
-        free(b);
-        return rv_fail(e, RV_EIO, "%s: read error: %s", name, strerror(err));
-    }
-    *buf = b;
-    *len = n;
-    return RV_OK;
+    got = fread(buf, 1, size, r->rest);
+    return got == 0 && ferror(r->rest) ? -1 : (ssize_t)got;
 }
 
 /* A run's inputs and results, freed by session_free. */
@@ -138,8 +131,9 @@ static int read_record(const char *path, session *x, rv_err *e)
 {
     const char *name = path && strcmp(path, "-") != 0 ? path : "stdin";
     FILE *f = stdin, *m = NULL;
-    char *buf = NULL, first[128];
-    size_t len = 0;
+    char *head = NULL, first[128];
+    size_t cap = 0;
+    replay rp;
     int rc = RV_OK;
     if (path && strcmp(path, "-") != 0 && !(f = fopen(path, "rb")))
         return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
@@ -147,8 +141,8 @@ static int read_record(const char *path, session *x, rv_err *e)
         return rv_fail(e, RV_EUSAGE, "no record: pipe one in (track2d CASE --forces - | "
                        "ground3d CASE) or give --load FILE");
     /* Its first line says which record it is.  A file is read where it
-       lies, once the line is seen; a pipe is read into memory first (its
-       first line cannot be given back). */
+       lies, once the line is seen; a pipe's first line cannot be given
+       back, so the reader gets it replayed ahead of the rest. */
     if (fseek(f, 0, SEEK_CUR) == 0) {
         if (!fgets(first, sizeof first, f))
             first[0] = '\0';
@@ -156,10 +150,20 @@ static int read_record(const char *path, session *x, rv_err *e)
         if (fseek(f, 0, SEEK_SET) != 0)
             rc = rv_fail(e, RV_EIO, "%s: cannot read it again from its start", name);
         m = f;
-    } else if ((rc = slurp(f, name, &buf, &len, e)) == RV_OK) {
-        size_t n = strcspn(buf, "\n");
-        snprintf(first, sizeof first, "%.*s", (int)(n < len ? n : len), buf);
-        if (!(m = fmemopen(buf, len ? len : 1, "rb")))
+    } else {
+        ssize_t got;
+        cookie_io_functions_t io = {replay_read, NULL, NULL, NULL};
+        errno = 0;
+        got = getline(&head, &cap, f);
+        if (got < 0 && ferror(f))
+            rc = rv_fail(e, RV_EIO, "%s: read error: %s", name, strerror(errno));
+        rp.head = head;
+        rp.len = got > 0 ? (size_t)got : 0;
+        rp.pos = 0;
+        rp.rest = f;
+        snprintf(first, sizeof first, "%.*s", (int)strcspn(head ? head : "", "\n"),
+                 head ? head : "");
+        if (rc == RV_OK && !(m = fopencookie(&rp, "r", io)))
             rc = rv_fail(e, RV_EIO, "out of memory");
     }
     if (rc == RV_OK && (x->kind = rv_record_kind(first)) == RV_RECORD_UNKNOWN)
@@ -174,7 +178,7 @@ static int read_record(const char *path, session *x, rv_err *e)
         fclose(m);
     if (f != stdin)
         fclose(f);
-    free(buf);
+    free(head);
     return rc;
 }
 
