@@ -250,6 +250,11 @@ static int read_loads(const rv_cli *cli, const opts *o, session *x, rv_err *e)
         if (rc == RV_OK)
             rc = rv_load_take_case(&x->loads[i], x->tree, x->c.support_k, !o->unit_response,
                                    name, e);
+        if (rc == RV_OK) {
+            char msg[512];
+            if (rv_load_header_check(&x->loads[i], name, msg, sizeof msg))
+                rv_cli_warn(cli, "%s", msg);
+        }
         if (rc == RV_OK)
             rc = g2_load_shape(&x->c, &x->loads[i], e);
         if (rc == RV_OK)

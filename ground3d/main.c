@@ -369,6 +369,11 @@ static int open_session(rv_cli *cli, const char *path, int strict, session *x, r
         (rc = rv_ground_load(x->tree, &x->g, e)) || (rc = read_record(path, x, e)) ||
         (rc = check_record(strict, x, name, e)) || (rc = build_ground(x, e)))
         return rc;
+    if (x->kind == RV_RECORD_LOAD) {
+        char msg[512];
+        if (rv_load_header_check(&x->load, name, msg, sizeof msg))
+            rv_cli_warn(cli, "%s", msg);
+    }
     return RV_OK;
 }
 

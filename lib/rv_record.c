@@ -562,28 +562,44 @@ static size_t load_n_rows(const void *r)
     return ((const load_reader *)r)->n_read;
 }
 
-/* The peak is the rows' (a hand-made record need not say it); a header
-   that says it must agree with them, to the 4 digits a hand would copy. */
+/* The peak is the rows' (a hand-made record need not say it); what the
+   header says of it is kept for rv_load_header_check. */
 static int load_after_rows(void *r, const char *name, const hstate *hs, rv_err *e)
 {
     load_reader *lr = r;
-    rv_load_header *h = &lr->l->h;
-    if ((hs->has & (1u << LK_PEAK_F)) &&
-        !(fabs(hs->v[LK_PEAK_F] - lr->peak) <= 5e-4 * fabs(lr->peak)))
-        return rv_fail(e, RV_EINPUT, "%s:%ld: header peak_force_N: %.9g N, but the rows "
-                       "peak at %.9g N (t = %.9g s): the header does not describe these "
-                       "rows (were they scaled or edited after it was written?); correct "
-                       "the line or delete it (the peak is taken from the rows)", name,
-                       hs->at[LK_PEAK_F], hs->v[LK_PEAK_F], lr->peak, lr->peak_t);
-    if ((hs->has & (1u << LK_PEAK_T)) &&
-        !(hs->v[LK_PEAK_T] >= lr->t_first && hs->v[LK_PEAK_T] <= lr->t_prev))
-        return rv_fail(e, RV_EINPUT, "%s:%ld: header peak_time_s: %.9g s is not within the "
-                       "rows' times (%.9g to %.9g s); the rows peak at %.9g s", name,
-                       hs->at[LK_PEAK_T], hs->v[LK_PEAK_T], lr->t_first, lr->t_prev,
-                       lr->peak_t);
-    h->peak_force_N = lr->peak;
-    h->peak_time_s = lr->peak_t;
+    rv_load *l = lr->l;
+    (void)name;
+    (void)hs;
+    (void)e;
+    l->header_peak_force_N = l->h.peak_force_N;
+    l->header_peak_time_s = l->h.peak_time_s;
+    l->h.peak_force_N = lr->peak;
+    l->h.peak_time_s = lr->peak_t;
+    l->t_first = lr->t_first;
+    l->t_last = lr->t_prev;
     return RV_OK;
+}
+
+int rv_load_header_check(const rv_load *l, const char *name, char *msg, size_t n)
+{
+    const rv_load_header *h = &l->h;
+    if ((h->has & RV_LOAD_HAS_PEAK_FORCE) &&
+        !(fabs(l->header_peak_force_N - h->peak_force_N) <= 5e-4 * fabs(h->peak_force_N))) {
+        snprintf(msg, n, "%s: header peak_force_N is %.9g N, but the rows peak at %.9g N "
+                 "(t = %.9g s): the rows' peak is the one used and reported (were the rows "
+                 "scaled or edited after the header was written? correct the line or "
+                 "delete it)", name, l->header_peak_force_N, h->peak_force_N, h->peak_time_s);
+        return 1;
+    }
+    if ((h->has & RV_LOAD_HAS_PEAK_TIME) &&
+        !(l->header_peak_time_s >= l->t_first && l->header_peak_time_s <= l->t_last)) {
+        snprintf(msg, n, "%s: header peak_time_s is %.9g s, outside the rows' times (%.9g to "
+                 "%.9g s); the rows peak at %.9g s (were the rows shifted after the header "
+                 "was written? correct the line or delete it)", name,
+                 l->header_peak_time_s, l->t_first, l->t_last, h->peak_time_s);
+        return 1;
+    }
+    return 0;
 }
 
 static const record_kind load_kind = {

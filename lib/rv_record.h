@@ -52,6 +52,9 @@ typedef struct rv_load {
     size_t rows_read;       /* the rows of the file */
     double step;            /* 0: t, force are the rows; else the rows
                                resampled to this step (rv_load_read_at) */
+    double t_first, t_last; /* the first and last rows' times */
+    double header_peak_force_N, header_peak_time_s;  /* as the header says
+                               (h.has tells whether it does) */
 } rv_load;
 
 /* Records of more rows than this may be resampled as they are read. */
@@ -61,8 +64,8 @@ typedef struct rv_load {
  * Read a load record from f (name used in messages, e.g. "stdin").  Needs
  * the format line and the column line; every header line given is checked
  * (a number in its key's range, a sleeper index that is a whole number, a
- * peak that is the rows', a row count that is theirs, no key twice, no
- * misspelt key), and a UTF-8 byte-order mark is skipped.  Rejects another
+ * row count that is the rows', no key twice, no misspelt key; the peak:
+ * rv_load_header_check), and a UTF-8 byte-order mark is skipped.  Rejects another
  * format or version, a missing column, a non-number, NaN/Inf, time that
  * does not increase, fewer than two rows, a NUL byte, and a file cut
  * mid-line — each with a message naming the line (RV_EINPUT).  Reads in
@@ -80,6 +83,15 @@ int rv_load_read(FILE *f, const char *name, rv_load *out, rv_err *e);
  * not the file.  Checks, the row count and the peak are the file's rows'.
  */
 int rv_load_read_at(FILE *f, const char *name, double step, rv_load *out, rv_err *e);
+
+/*
+ * A header whose peak_force_N or peak_time_s disagrees with the rows (by
+ * more than the 5·10⁻⁴ of a value copied to 4 digits; or a time outside
+ * them) — rows scaled or edited after the header was written: 1, with a
+ * warning for the user in msg (n bytes) naming the record (name), the
+ * value read and the rows'; else 0.  The rows' peak is used either way.
+ */
+int rv_load_header_check(const rv_load *l, const char *name, char *msg, size_t n);
 
 /* rv_load_read_at from a file by name (RV_EIO, with the reason, if it
    cannot be opened). */

@@ -408,7 +408,9 @@ expect "N6 gap iteration does not converge" 5 "^track2d: step 87 (t = 0.0087 s):
     $T2 "$ref" $QUICK $FAILS_LATE -o "$tmp/n6.tsv"
 no_output "N6" "$tmp/n6.tsv"
 awk -F'\t' '!/^#/ && $1 != "t_s" {printf "%s\t%.17g\n", $1, $2 * 1e303; next} {print}' "$tmp/load.tsv" >"$tmp/huge.tsv"
-expect "N7 ground divergence" 5 "^ground2d: step [0-9]* (t = .* s): the ground velocity is not finite (divergence)$" \
+# (Forces this large are now refused before the run, naming the overflow:
+# tests/cli_records.sh R4.)
+expect "N7 ground divergence" 5 "^ground2d: $tmp/huge.tsv: the line load (F - F(0))\*rails/spacing reaches .* beyond what double precision carries" \
     $G2 "$ref" $SMALL --load "$tmp/huge.tsv" -o "$tmp/n7.tsv" --history "$tmp/n7v.tsv" --surface "$tmp/n7s.tsv"
 no_output "N7" "$tmp/n7.tsv" "$tmp/n7v.tsv" "$tmp/n7s.tsv"
 

@@ -118,10 +118,16 @@ expect "R2 ground2d: a misspelt key is refused with the key meant" 3 \
     "typo.tsv:2: header spacing: not a key of a load record; did you mean spacing_m?$" \
     $G2 "$ref" --load "$tmp/typo.tsv" -o "$tmp/r2.tsv"
 rec peak '# peak_force_N: 65000'
-expect "R2 ground2d: a header peak the rows do not have is refused" 3 \
-    "peak.tsv:2: header peak_force_N: 65000 N, but the rows peak at 32500 N (t = 0.06 s)" \
-    $G2 "$ref" --load "$tmp/peak.tsv" -o "$tmp/r2.tsv"
-no_output "R2 a wrong peak" "$tmp/r2.tsv"
+# shellcheck disable=SC2086
+expect "R2 ground2d: a header peak the rows do not have is warned of, with both values" 0 \
+    "^ground2d: warning: $tmp/peak.tsv: header peak_force_N is 65000 N, but the rows peak at 32500 N (t = 0.06 s): the rows' peak is the one used and reported" \
+    $G2 "$ref" $SMALL --load "$tmp/peak.tsv" -o "$tmp/peak2.tsv"
+[ "$(field "$tmp/peak2.tsv" peak_force_N)" = 32500 ] &&
+    pass "R2 ground2d: the table reports the rows' peak, not the header's" ||
+    fail "R2 peak reported" "$(field "$tmp/peak2.tsv" peak_force_N)"
+# shellcheck disable=SC2086
+expect "R2 ground3d: the same warning" 0 "^ground3d: warning: $tmp/peak.tsv: header peak_force_N is 65000 N" \
+    $G3 "$ref" $G3S --load "$tmp/peak.tsv" -o "$tmp/peak3.tsv"
 rec note '# measured: km 12.300, sleeper 40 (spreadsheet of 3 May)'
 # shellcheck disable=SC2086
 expect "R2 ground2d: a header line of another key is a comment" 0 "" \
@@ -178,12 +184,16 @@ else
 fi
 
 # --- R4 a record scaled to overflow: exit 5, named, nothing written
-awk -v n=3000 -v dt=1e-4 -v scale=1e150 -f "$gen" >"$tmp/huge.tsv"
+# Scaled as a user would, the rows only: the header's peak is then stale.
+awk -v n=3000 -v dt=1e-4 -v scale=1e150 -f "$gen" | sed 's/^# sleeper: 40$/# sleeper: 40\n# peak_force_N: 32500/' \
+    >"$tmp/huge.tsv"
 # shellcheck disable=SC2086
 expect "R4 ground2d: a load scaled by 1e150 is exit 5, named" 5 \
     "^ground2d: $tmp/huge.tsv: the line load (F - F(0))\*rails/spacing reaches .* beyond what double precision carries" \
     $G2 "$ref" $SMALL --load "$tmp/huge.tsv" -o "$tmp/r4.tsv" --history "$tmp/r4h.tsv" --surface "$tmp/r4s.tsv"
 no_output "R4 ground2d" "$tmp/r4.tsv" "$tmp/r4h.tsv" "$tmp/r4s.tsv"
+grep -q "^ground2d: warning: $tmp/huge.tsv: header peak_force_N is 32500 N, but the rows peak at 3.3" "$tmp/err" &&
+    pass "R4 ground2d: the stale header peak is warned of first" || fail "R4 warning" "$(cat "$tmp/err")"
 # shellcheck disable=SC2086
 expect "R4 ground3d: a load scaled by 1e150 is exit 5, named" 5 \
     "^ground3d: $tmp/huge.tsv: the rate of change of the record's force overflows double precision" \

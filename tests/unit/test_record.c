@@ -132,12 +132,6 @@ static void header_checks(void)
             "x.tsv:2: header peak_force_N: \"5 kN\" is not a finite number");
     refused("record: inf in the header", "# peak_time_s: inf",
             "x.tsv:2: header peak_time_s: \"inf\" is not a finite number");
-    refused("record: a peak the rows do not have", "# peak_force_N: 10000",
-            "x.tsv:2: header peak_force_N: 10000 N, but the rows peak at 5000 N "
-            "(t = 0.01 s)");
-    refused("record: a peak time outside the rows", "# peak_time_s: 3",
-            "x.tsv:2: header peak_time_s: 3 s is not within the rows' times (0 to 0.02 s); "
-            "the rows peak at 0.01 s");
     refused("record: rows the header does not say", "# rows: 4",
             "x.tsv:6: the record has 3 rows; its header says 4 (truncated?)");
     refused("record: a key given twice", "# spacing_m: 0.6\n# spacing_m: 0.65",
@@ -154,6 +148,37 @@ static void header_checks(void)
     longname[200] = '\0';
     refused("record: a case name longer than is kept", longname,
             "x.tsv:2: header case: 192 bytes; at most 127 are kept");
+}
+
+/* A header line the reader accepts, and the warning rv_load_header_check
+   gives of it (NULL: none). */
+static void warned(const char *name, const char *line, const char *want)
+{
+    char text[1024], msg[512];
+    rv_load l;
+    rv_err e;
+    int rc, w = 0;
+    snprintf(text, sizeof text, HEAD "%s\n" ROWS, line);
+    rc = read_str(text, &l, &e);
+    if (rc == RV_OK)
+        w = rv_load_header_check(&l, "x.tsv", msg, sizeof msg);
+    CHECK(name, rc == RV_OK && l.h.peak_force_N == 5000.0 &&
+          (want ? w && starts(msg, want) : !w), "rc=%d %s; warning %d \"%s\"", rc, e.msg, w,
+          w ? msg : "");
+    rv_load_free(&l);
+}
+
+static void peak_checks(void)
+{
+    warned("record: a header peak the rows do not have is warned of, the rows' used",
+           "# peak_force_N: 10000",
+           "x.tsv: header peak_force_N is 10000 N, but the rows peak at 5000 N (t = 0.01 s): "
+           "the rows' peak is the one used and reported");
+    warned("record: a header peak time outside the rows is warned of", "# peak_time_s: 3",
+           "x.tsv: header peak_time_s is 3 s, outside the rows' times (0 to 0.02 s); the rows "
+           "peak at 0.01 s");
+    warned("record: a header peak to 4 digits is no warning",
+           "# peak_force_N: 5001\n# peak_time_s: 0.0105", NULL);
 }
 
 static void forces_checks(void)
@@ -411,6 +436,7 @@ int main(void)
 {
     minimal();
     header_checks();
+    peak_checks();
     forces_checks();
     resampling();
     with_case();
