@@ -3,7 +3,7 @@
  * record (or one sleeper's load record) on a horizontally layered
  * viscoelastic half-space; writes the PPV table of ground2d (SPEC §5, §9).
  */
-#define _GNU_SOURCE   /* fmemopen */
+#define _GNU_SOURCE   /* fopencookie */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -29,6 +29,14 @@ static const char usage[] =
     "the PPV table of the surface receivers beside the track (ground.receivers,\n"
     "at ground.receiver_y along it).  A load record (one sleeper's force) is\n"
     "applied at its sleeper alone.\n"
+    "\n"
+    "The ground takes the change of each force from the record's first row,\n"
+    "F(t) - F(t0): it is at rest under F(t0), and the last row's change stays\n"
+    "applied after it.  A load record written by hand needs only the lines\n"
+    "\"# format: railvib-load 1\" and \"t_s<TAB>force_N\", then evenly spaced\n"
+    "rows (docs/records.md); without spacing_m it takes the case's\n"
+    "track.spacing.  The record's support_k_N_m is the stiffness used (it made\n"
+    "the load): a case that writes another track.support.k is refused.\n"
     "\n"
     "  track2d CASE --forces - | ground3d CASE > ppv.tsv\n"
     "\n"
@@ -64,33 +72,26 @@ typedef struct opts {
    where the finite rail's free ends bend it otherwise. */
 #define END_MARGIN_M 3.0
 
-/* The whole input (a record) in memory. */
-static int slurp(FILE *f, const char *name, char **buf, size_t *len, rv_err *e)
+/* A pipe after its first line was read: the line given back, then the
+   rest as it comes (a record of millions of rows is not held twice). */
+typedef struct replay {
+    const char *head;
+    size_t len, pos;
+    FILE *rest;
+} replay;
+
+static ssize_t replay_read(void *cookie, char *buf, size_t size)
 {
-    size_t cap = 1 << 16, n = 0, got;
-    char *b = malloc(cap);
-    if (!b)
-        return rv_fail(e, RV_EIO, "out of memory");
-    while ((got = fread(b + n, 1, cap - n, f)) > 0) {
-        n += got;
-        if (n == cap) {
-            char *nb = cap > ((size_t)-1) / 4 ? NULL : realloc(b, 2 * cap);
-            if (!nb) {
-                free(b);
-                return rv_fail(e, RV_EIO, "%s: out of memory", name);
-            }
-            b = nb;
-            cap *= 2;
-        }
+    replay *r = cookie;
+    size_t got;
+    if (r->pos < r->len) {
+        got = r->len - r->pos < size ? r->len - r->pos : size;
+        memcpy(buf, r->head + r->pos, got);
+        r->pos += got;
+        return (ssize_t)got;
     }
-    if (ferror(f)) {
-        int err = errno;
-        free(b);
-        return rv_fail(e, RV_EIO, "%s: read error: %s", name, strerror(err));
-    }
-    *buf = b;
-    *len = n;
-    return RV_OK;
+    got = fread(buf, 1, size, r->rest);
+    return got == 0 && ferror(r->rest) ? -1 : (ssize_t)got;
 }
 
 /* A run's inputs and results, freed by session_free. */
@@ -130,8 +131,9 @@ static int read_record(const char *path, session *x, rv_err *e)
 {
     const char *name = path && strcmp(path, "-") != 0 ? path : "stdin";
     FILE *f = stdin, *m = NULL;
-    char *buf = NULL, first[128];
-    size_t len = 0;
+    char *head = NULL, first[128];
+    size_t cap = 0;
+    replay rp;
     int rc = RV_OK;
     if (path && strcmp(path, "-") != 0 && !(f = fopen(path, "rb")))
         return rv_fail(e, RV_EIO, "%s: cannot open: %s", path, strerror(errno));
@@ -139,8 +141,8 @@ static int read_record(const char *path, session *x, rv_err *e)
         return rv_fail(e, RV_EUSAGE, "no record: pipe one in (track2d CASE --forces - | "
                        "ground3d CASE) or give --load FILE");
     /* Its first line says which record it is.  A file is read where it
-       lies, once the line is seen; a pipe is read into memory first (its
-       first line cannot be given back). */
+       lies, once the line is seen; a pipe's first line cannot be given
+       back, so the reader gets it replayed ahead of the rest. */
     if (fseek(f, 0, SEEK_CUR) == 0) {
         if (!fgets(first, sizeof first, f))
             first[0] = '\0';
@@ -148,10 +150,20 @@ static int read_record(const char *path, session *x, rv_err *e)
         if (fseek(f, 0, SEEK_SET) != 0)
             rc = rv_fail(e, RV_EIO, "%s: cannot read it again from its start", name);
         m = f;
-    } else if ((rc = slurp(f, name, &buf, &len, e)) == RV_OK) {
-        size_t n = strcspn(buf, "\n");
-        snprintf(first, sizeof first, "%.*s", (int)(n < len ? n : len), buf);
-        if (!(m = fmemopen(buf, len ? len : 1, "rb")))
+    } else {
+        ssize_t got;
+        cookie_io_functions_t io = {replay_read, NULL, NULL, NULL};
+        errno = 0;
+        got = getline(&head, &cap, f);
+        if (got < 0 && ferror(f))
+            rc = rv_fail(e, RV_EIO, "%s: read error: %s", name, strerror(errno));
+        rp.head = head;
+        rp.len = got > 0 ? (size_t)got : 0;
+        rp.pos = 0;
+        rp.rest = f;
+        snprintf(first, sizeof first, "%.*s", (int)strcspn(head ? head : "", "\n"),
+                 head ? head : "");
+        if (rc == RV_OK && !(m = fopencookie(&rp, "r", io)))
             rc = rv_fail(e, RV_EIO, "out of memory");
     }
     if (rc == RV_OK && (x->kind = rv_record_kind(first)) == RV_RECORD_UNKNOWN)
@@ -159,30 +171,34 @@ static int read_record(const char *path, session *x, rv_err *e)
                      "track2d --forces) nor a load record (\"# format: %s %d\")", name,
                      RV_FORCES_FORMAT, RV_FORCES_VERSION, RV_LOAD_FORMAT, RV_LOAD_VERSION);
     if (rc == RV_OK)
-        rc = x->kind == RV_RECORD_FORCES ? rv_forces_read(m, name, &x->forces, e)
-                                         : rv_load_read(m, name, &x->load, e);
+        rc = x->kind == RV_RECORD_FORCES
+                 ? rv_forces_read(m, name, &x->forces, e)
+                 : rv_load_read_at(m, name, g3_load_step(&x->g), &x->load, e);
     if (m && m != f)
         fclose(m);
     if (f != stdin)
         fclose(f);
-    free(buf);
+    free(head);
     return rc;
 }
 
-/* The record's support stiffness is the run's; a case that writes another
-   would silently describe another track. */
+/* The record's support stiffness is the run's (it describes the track
+   that made the load); a case that writes another would silently
+   describe another track (strict: refused).  A load record without
+   spacing_m takes the case's. */
 static int check_record(int strict, session *x, const char *name, rv_err *e)
 {
-    double k = x->kind == RV_RECORD_FORCES ? x->forces.h.support_k_N_m
-                                           : x->load.h.support_k_N_m;
+    double k;
+    int rc;
+    if (x->kind == RV_RECORD_FORCES) {
+        k = x->forces.h.support_k_N_m;
+        rc = strict ? rv_record_check_support_k(x->tree, x->g.support_k, k, name, e) : RV_OK;
+    } else {
+        k = x->load.h.support_k_N_m;
+        rc = rv_load_take_case(&x->load, x->tree, x->g.support_k, strict, name, e);
+    }
     x->support_k = k > 0.0 ? k : x->g.support_k;
-    if (strict && k > 0.0 && rv_tree_get(x->tree, "track.support.k") &&
-        fabs(k - x->g.support_k) > 1e-9 * k)
-        return rv_case_fail_at(x->tree, "track.support.k", e, "%.6g N/m, but the record "
-                               "%s was made with %.6g N/m: run track2d on this case again "
-                               "(the record's stiffness would otherwise set the subgrade)",
-                               x->g.support_k, name, k);
-    return RV_OK;
+    return rc;
 }
 
 /* The layers under the record's support stiffness, and their key. */
@@ -240,6 +256,30 @@ static size_t samples(const session *x)
 {
     size_t n = (size_t)ceil(x->pass.duration / x->res.dt);
     return n < x->res.n_t ? n : x->res.n_t;
+}
+
+/* RV_ENUM, naming the point, the component and the time, if a velocity
+   is not finite (an overflow on the way): no table of inf or nan. */
+static int check_finite(const session *x, rv_err *e)
+{
+    size_t j, k, c, n = samples(x);
+    for (j = 0; j < x->n_rec + x->n_surf; j++)
+        for (c = 0; c < 3; c++) {
+            const double *v = (c == 0 ? x->res.vz : c == 1 ? x->res.vx : x->res.vy) +
+                              j * x->res.n_t;
+            for (k = 0; k < n; k++)
+                if (!isfinite(v[k]))
+                    return rv_fail(e, RV_ENUM, "the %s velocity %s %g m is %g at t = %.6g "
+                                   "s: the computation overflowed double precision (the "
+                                   "record's peak force is %.3g N; is it scaled, or in "
+                                   "another unit than N?)", c == 0 ? "vertical" :
+                                   c == 1 ? "across-track" : "along-track",
+                                   j < x->n_rec ? "at the receiver at" : "at the surface "
+                                   "point at", x->pts[j].x, v[k],
+                                   x->pass.t_start + (double)k * x->res.dt,
+                                   x->pass.peak_force);
+        }
+    return RV_OK;
 }
 
 static int write_table(FILE *f, const session *x, rv_err *e)
@@ -329,6 +369,11 @@ static int open_session(rv_cli *cli, const char *path, int strict, session *x, r
         (rc = rv_ground_load(x->tree, &x->g, e)) || (rc = read_record(path, x, e)) ||
         (rc = check_record(strict, x, name, e)) || (rc = build_ground(x, e)))
         return rc;
+    if (x->kind == RV_RECORD_LOAD) {
+        char msg[512];
+        if (rv_load_header_check(&x->load, name, msg, sizeof msg))
+            rv_cli_warn(cli, "%s", msg);
+    }
     return RV_OK;
 }
 
@@ -574,6 +619,8 @@ static int run(rv_cli *cli, const opts *o, rv_err *e)
             goto done;
         }
     }
+    if ((rc = check_finite(&x, e)))
+        goto done;
     t_out = rv_time_wall();
     if ((rc = write_table(out[OUT_TABLE].f, &x, e)))
         goto done;
