@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "rv_esc.h"
+#include "rv_plausible.h"
 
 #define WHERE 512
 
@@ -296,24 +297,48 @@ static int fail_node(const rv_node *n, const char *path, rv_err *e,
                    path, what);
 }
 
+/* v as text with enough digits that it is seen to break the limit (150.0000001
+   is not shown as 150 against a limit of 150). */
+static const char *distinct(double v, const rv_key *k, int low, char *buf, size_t n)
+{
+    int p;
+    for (p = 6; p <= 17; p++) {
+        double shown;
+        snprintf(buf, n, "%.*g", p, v);
+        shown = strtod(buf, NULL);
+        if (low ? ((k->flags & RV_KEY_MIN_EXCL) ? !(shown > k->min) : !(shown >= k->min))
+                : ((k->flags & RV_KEY_MAX_EXCL) ? !(shown < k->max) : !(shown <= k->max)))
+            break;
+    }
+    return buf;
+}
+
 static int check_range(const rv_key *k, const rv_node *n, const char *path,
                        double v, rv_err *e)
 {
-    char msg[256];
+    char msg[512], got[40], sug[96];
     const char *unit = k->unit && strcmp(k->unit, "—") != 0 ? k->unit : "";
     const char *sp = *unit ? " " : "";
     int low = (k->flags & RV_KEY_MIN_EXCL) ? !(v > k->min) : !(v >= k->min);
     int high = (k->flags & RV_KEY_MAX_EXCL) ? !(v < k->max) : !(v <= k->max);
+    size_t len;
+    double bare;
     if (!low && !high)
         return RV_OK;
+    distinct(v, k, low, got, sizeof got);
     if (low)
-        snprintf(msg, sizeof msg, "must be %s %g%s%s, got %.6g%s%s",
-                 (k->flags & RV_KEY_MIN_EXCL) ? ">" : ">=", k->min, sp, unit, v,
-                 sp, unit);
+        len = (size_t)snprintf(msg, sizeof msg, "must be %s %g%s%s, got %s%s%s",
+                               (k->flags & RV_KEY_MIN_EXCL) ? ">" : ">=", k->min, sp, unit,
+                               got, sp, unit);
     else
-        snprintf(msg, sizeof msg, "must be %s %g%s%s, got %.6g%s%s",
-                 (k->flags & RV_KEY_MAX_EXCL) ? "<" : "<=", k->max, sp, unit, v,
-                 sp, unit);
+        len = (size_t)snprintf(msg, sizeof msg, "must be %s %g%s%s, got %s%s%s",
+                               (k->flags & RV_KEY_MAX_EXCL) ? "<" : "<=", k->max, sp, unit,
+                               got, sp, unit);
+    /* A bare number is SI: 1.5 for a void's depth is 1.5 m, likely 1.5 mm. */
+    if (len < sizeof msg && n->kind == RV_NODE_SCALAR && rv_parse_number(n->text, &bare) == 0 &&
+        rv_plausible_suggest(path, got, v, sug, sizeof sug))
+        snprintf(msg + len, sizeof msg - len, " (a number without a unit is read in SI); "
+                 "did you mean %s?", sug);
     return fail_node(n, path, e, msg);
 }
 
@@ -352,6 +377,11 @@ static int read_int(const rv_key *k, const rv_node *n, const char *path,
     if (is_auto(k, n)) {
         *out = -1;
         return RV_OK;
+    }
+    if (n->kind == RV_NODE_SCALAR && !n->is_null) {
+        char why[256];
+        if (rv_number_leading_zero(n->text, why, sizeof why))
+            return fail_node(n, path, e, why);
     }
     if (n->kind != RV_NODE_SCALAR || n->is_null ||
         rv_parse_number(n->text, &v) != 0 || v != floor(v) || fabs(v) > 1e9)
@@ -414,19 +444,95 @@ static int read_list(const rv_key *k, const rv_node *n, const char *path,
 static int read_value(const rv_key *k, const rv_node *n, const char *path,
                       char *base, rv_err *e);
 
+/* Is key f a field of the rows of ROWS key k ("k.*.field")? */
+static const char *row_field(const rv_key *k, const rv_key *f)
+{
+    size_t plen = strlen(k->path);
+    if (strncmp(f->path, k->path, plen) != 0 || strncmp(f->path + plen, ".*.", 3) != 0)
+        return NULL;
+    return f->path + plen + 3;
+}
+
+/*
+ * An item of a list of mappings as a user writes it, for messages about
+ * that list: the first item of its default, or else each field with its
+ * default or a typical value ({index: 0, gap: 1.5 mm}).
+ */
+static const char *row_example(const rv_schema *s, size_t ki, char *buf, size_t n)
+{
+    const rv_key *k = &s->keys[ki];
+    rv_tree *deft = NULL;
+    rv_err ignored;
+    char text[1200];
+    size_t used = 0, j;
+    rv_err_clear(&ignored);
+    snprintf(text, sizeof text, "v: %s", k->def ? k->def : "[]");
+    buf[0] = '\0';
+    if (rv_tree_load_string(text, "default", &deft, &ignored) == RV_OK &&
+        deft->root->items[0]->kind == RV_NODE_SEQ && deft->root->items[0]->n > 0 &&
+        deft->root->items[0]->items[0]->kind == RV_NODE_MAP) {
+        const rv_node *row = deft->root->items[0]->items[0];
+        used = (size_t)snprintf(buf, n, "{");
+        for (j = 0; j < row->n && used < n; j++)
+            used += (size_t)snprintf(buf + used, n - used, "%s%s: %s", j ? ", " : "",
+                                     row->keys[j], row->items[j]->kind == RV_NODE_SCALAR
+                                                       ? row->items[j]->text : "...");
+        if (used < n)
+            snprintf(buf + used, n - used, "}");
+        rv_tree_free(&deft);
+        return buf;
+    }
+    rv_tree_free(&deft);
+    used = (size_t)snprintf(buf, n, "{");
+    for (j = ki + 1; j < s->n_keys && used < n; j++) {
+        const rv_key *f = &s->keys[j];
+        const char *fname = row_field(k, f);
+        char value[64], fpath[600];
+        const rv_plausible *p;
+        if (!fname)
+            continue;
+        snprintf(fpath, sizeof fpath, "%s", f->path);
+        p = rv_plausible_find(fpath);
+        if (f->def && strcmp(f->def, "\"\"") != 0)
+            snprintf(value, sizeof value, "%s", f->def);
+        else if (f->kind == RV_KEY_NUMBER && p) {
+            double fs;
+            rv_dim d;
+            char why[64];
+            if (rv_unit_parse(p->show, &fs, &d, why, sizeof why) != 0)
+                fs = 1.0;
+            snprintf(value, sizeof value, "%g %s", p->typical / fs, p->show);
+        } else if (f->kind == RV_KEY_NUMBER || f->kind == RV_KEY_INT)
+            snprintf(value, sizeof value, "%g", f->min);
+        else
+            snprintf(value, sizeof value, "...");
+        used += (size_t)snprintf(buf + used, n - used, "%s%s: %s", used > 1 ? ", " : "",
+                                 fname, value);
+    }
+    if (used < n)
+        snprintf(buf + used, n - used, "}");
+    return buf;
+}
+
 /* Row fields of a ROWS key are the keys after it whose path extends it. */
 static int read_rows(const rv_schema *s, size_t ki, const rv_node *n,
                      const char *path, char *base, rv_err *e)
 {
     const rv_key *k = &s->keys[ki];
     rv_rows *rows = (rv_rows *)(base + k->offset);
-    size_t plen = strlen(k->path), i, j;
+    size_t i, j;
     free(rows->rows);
     rows->rows = NULL;
     rows->n = 0;
-    if (n->kind != RV_NODE_SEQ)
-        return fail_node(n, path, e, "expected a list of mappings, e.g. "
-                         "[{index: 50, gap: 1.5 mm}]");
+    if (n->kind != RV_NODE_SEQ) {
+        char ex[600], msg[700];
+        snprintf(msg, sizeof msg, "expected a list of mappings, e.g. [%s]%s",
+                 row_example(s, ki, ex, sizeof ex),
+                 n->kind == RV_NODE_MAP ? " (an item is addressed by its index or its "
+                                          "name: --set PATH.0.KEY=... or PATH.NAME.KEY=...)"
+                                        : "");
+        return fail_node(n, path, e, msg);
+    }
     if (n->n == 0)
         return RV_OK;
     rows->rows = calloc(n->n, k->row_size);
@@ -438,9 +544,12 @@ static int read_rows(const rv_schema *s, size_t ki, const rv_node *n,
         char *rbase = (char *)rows->rows + i * k->row_size;
         char rpath[512];
         snprintf(rpath, sizeof rpath, "%s.%zu", path, i);
-        if (row->kind != RV_NODE_MAP)
-            return fail_node(row, rpath, e, "expected a mapping such as "
-                             "{index: 50, gap: 1.5 mm}");
+        if (row->kind != RV_NODE_MAP) {
+            char ex[600], msg[700];
+            snprintf(msg, sizeof msg, "expected a mapping such as %s",
+                     row_example(s, ki, ex, sizeof ex));
+            return fail_node(row, rpath, e, msg);
+        }
         for (j = ki + 1; j < s->n_keys; j++) {
             const rv_key *f = &s->keys[j];
             const char *fname;
@@ -448,10 +557,8 @@ static int read_rows(const rv_schema *s, size_t ki, const rv_node *n,
             char fpath[600];
             int rc;
             long at;
-            if (strncmp(f->path, k->path, plen) != 0 ||
-                strncmp(f->path + plen, ".*.", 3) != 0)
+            if (!(fname = row_field(k, f)))
                 continue;
-            fname = f->path + plen + 3;
             snprintf(fpath, sizeof fpath, "%s.%s", rpath, fname);
             at = rv_node_find(row, fname);
             v = at >= 0 ? row->items[at] : NULL;
@@ -604,4 +711,68 @@ int rv_case_write_docs(const rv_schema *s, FILE *f)
                 k->source ? k->source : "");
     }
     return ferror(f) ? RV_EIO : RV_OK;
+}
+
+/* Bytes of the struct a schema's top-level keys write into. */
+static size_t struct_size(const rv_schema *s)
+{
+    size_t i, need = 1;
+    for (i = 0; i < s->n_keys; i++) {
+        const rv_key *k = &s->keys[i];
+        size_t end = k->offset;
+        if (strstr(k->path, ".*."))
+            continue;
+        switch (k->kind) {
+        case RV_KEY_NUMBER: end += sizeof(double); break;
+        case RV_KEY_INT: end += sizeof(long); break;
+        case RV_KEY_ENUM: end += sizeof(int); break;
+        case RV_KEY_STRING: end += RV_CASE_STRING; break;
+        case RV_KEY_NUMBER_LIST: end += sizeof(rv_list); break;
+        case RV_KEY_ROWS: end += sizeof(rv_rows); break;
+        }
+        if (end > need)
+            need = end;
+    }
+    return need;
+}
+
+int rv_case_check(const rv_schema *s, const rv_tree *t, rv_err *e)
+{
+    /* Read into a scratch struct of the size the table implies: the same
+       reading, so the same messages, as the stage's own. */
+    void *scratch = calloc(1, struct_size(s) + sizeof(double));
+    int rc;
+    if (!scratch)
+        return rv_fail(e, RV_EIO, "out of memory");
+    rc = rv_case_read(s, t, scratch, e);
+    rv_case_free_values(s, scratch);
+    free(scratch);
+    return rc;
+}
+
+/* A pattern component "*" matches an index or a name (a list item
+   addressed by its name field). */
+static int key_matches(const char *pattern, const char *path)
+{
+    while (*pattern && *path) {
+        if (*pattern == '*') {
+            size_t len = strcspn(path, ".");
+            if (len == 0)
+                return 0;
+            path += len;
+            pattern++;
+        } else if (*pattern++ != *path++) {
+            return 0;
+        }
+    }
+    return *pattern == '\0' && *path == '\0';
+}
+
+const rv_key *rv_case_find_key(const rv_schema *s, const char *path)
+{
+    size_t i;
+    for (i = 0; i < s->n_keys; i++)
+        if (key_matches(s->keys[i].path, path))
+            return &s->keys[i];
+    return NULL;
 }

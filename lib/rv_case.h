@@ -78,6 +78,17 @@ typedef struct rv_schema {
  */
 int rv_case_read(const rv_schema *s, const rv_tree *t, void *out, rv_err *e);
 
+/*
+ * Check a tree against a schema without keeping the values: rv_case_read
+ * into scratch space (so a program can check another stage's sections with
+ * that stage's own messages).
+ */
+int rv_case_check(const rv_schema *s, const rv_tree *t, rv_err *e);
+
+/* The key of a concrete path ("*" matches an index or an item's name), or
+   NULL. */
+const rv_key *rv_case_find_key(const rv_schema *s, const char *path);
+
 /* Free the lists and rows rv_case_read allocated in out. Idempotent. */
 void rv_case_free_values(const rv_schema *s, void *out);
 

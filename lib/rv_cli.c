@@ -13,6 +13,8 @@
 #include <unistd.h>
 
 #include "rv_esc.h"
+#include "rv_plausible.h"
+#include "rv_schemas.h"
 #include "rv_units.h"
 
 /* OpenBLAS, when it is the BLAS, would start threads for every tiny solve;
@@ -226,16 +228,74 @@ void rv_cli_free(rv_cli *cli)
     cli->n_sets = 0;
 }
 
+/*
+ * Before --set PATH.3.E=... or PATH.soil.E=... reaches into a list the case
+ * leaves at its default (ground.layers), the default is written into the
+ * tree: the item then exists to change, as it does for the stage.
+ */
+static int default_lists(rv_tree *t, const char *assignment, rv_err *e)
+{
+    const char *eq = strchr(assignment, '='), *dot;
+    char prefix[512], set[8192], origin[600];
+    int rc = RV_OK;
+    for (dot = strchr(assignment, '.'); rc == RV_OK && dot && eq && dot < eq;
+         dot = strchr(dot + 1, '.')) {
+        const rv_key *k;
+        if ((size_t)(dot - assignment) >= sizeof prefix)
+            break;
+        snprintf(prefix, sizeof prefix, "%.*s", (int)(dot - assignment), assignment);
+        if (rv_tree_get(t, prefix))
+            continue;
+        k = rv_schemas_find(prefix);
+        if (!k || (k->kind != RV_KEY_ROWS && k->kind != RV_KEY_NUMBER_LIST) || !k->def ||
+            k->def[0] != '[')
+            continue;
+        snprintf(set, sizeof set, "%s=%s", prefix, k->def);
+        snprintf(origin, sizeof origin, "default of %s", prefix);
+        rc = rv_tree_set_origin(t, set, origin, e);
+    }
+    return rc;
+}
+
+/* A warning at a value's place: "program: file:line:col: warning: ...". */
+static void warn_at(void *ctx, const char *where, const char *msg)
+{
+    const rv_cli *cli = ctx;
+    char line[2 * RV_ERR_MSG], safe[8 * RV_ERR_MSG];
+    snprintf(line, sizeof line, "%s: warning: %s", where, msg);
+    rv_esc_term(line, safe, sizeof safe);
+    fprintf(stderr, "%s: %s\n", cli->program, safe);
+}
+
 int rv_cli_load_case(const rv_cli *cli, const char *path, rv_tree **out,
                      rv_err *e)
 {
     size_t i;
-    int rc = rv_tree_load_file(path, out, e);
+    /* A case on top of `base: FILE` (a sweep file's, or a base's own) reads
+       as the merged case, as the pipeline reads it. */
+    int rc = rv_tree_load_based(path, out, e);
     for (i = 0; rc == RV_OK && i < cli->n_sets; i++)
-        rc = rv_tree_set(*out, cli->sets[i], e);
-    if (rc != RV_OK)
+        if ((rc = default_lists(*out, cli->sets[i], e)) == RV_OK)
+            rc = rv_tree_set(*out, cli->sets[i], e);
+    /* Every stage's keys, not only this program's: a typo in a section the
+       next stage reads is found now, with that stage's message. */
+    if (rc == RV_OK)
+        rc = rv_schemas_check(*out, e);
+    if (rc != RV_OK) {
         rv_tree_free(out);
-    return rc;
+        return rc;
+    }
+    if (!cli->quiet) {
+        const rv_node *sw = rv_tree_get(*out, "sweep");
+        rv_plausible_scan(*out, warn_at, (void *)cli);
+        if (sw) {
+            char where[512], msg[600];
+            snprintf(msg, sizeof msg, "sweep: %s runs the case once, without its sweep "
+                     "(the pipeline runs a sweep: pipeline %s -o DIR)", cli->program, path);
+            warn_at((void *)cli, rv_node_where(sw, where, sizeof where), msg);
+        }
+    }
+    return RV_OK;
 }
 
 int rv_cli_open_output(const rv_cli *cli, rv_out *o, const char *path, rv_err *e)

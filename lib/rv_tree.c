@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <yaml.h>
 
 /* Deep aliases are copied; these bound the copy (a "billion laughs" file).
@@ -124,6 +125,36 @@ static int is_null_scalar(const yaml_node_t *y)
            strcmp(s, "Null") == 0 || strcmp(s, "NULL") == 0;
 }
 
+/*
+ * A tag the reader would drop (!!binary, !custom): refused, since the value
+ * would silently mean something other than what the tag says.  The default
+ * tags (!!str, !!map, !!seq) are what every untagged node gets, so they add
+ * nothing and are accepted.  A NUL (\0, \u0000) in a scalar would cut it
+ * short where C strings end, hiding what follows from every later check.
+ */
+static int check_node(build_ctx *c, const yaml_node_t *y, const char *what)
+{
+    int line = (int)y->start_mark.line + 1, col = (int)y->start_mark.column + 1;
+    const char *tag = (const char *)y->tag;
+    if (tag && strcmp(tag, YAML_STR_TAG) != 0 && strcmp(tag, YAML_MAP_TAG) != 0 &&
+        strcmp(tag, YAML_SEQ_TAG) != 0) {
+        const char *core = "tag:yaml.org,2002:";
+        int is_core = strncmp(tag, core, strlen(core)) == 0;
+        rv_fail(c->e, RV_EINPUT, "%s:%d:%d: %s has the YAML tag \"%s%s\", which railvib "
+                "does not read: remove it and write the plain value (a number with its "
+                "unit, a word or a list)", c->origin, line, col, what,
+                is_core ? "!!" : "", is_core ? tag + strlen(core) : tag);
+        return -1;
+    }
+    if (y->type == YAML_SCALAR_NODE &&
+        memchr(y->data.scalar.value, '\0', y->data.scalar.length)) {
+        rv_fail(c->e, RV_EINPUT, "%s:%d:%d: %s holds a NUL character (\\0 or \\u0000), "
+                "which is not allowed in a case file", c->origin, line, col, what);
+        return -1;
+    }
+    return 0;
+}
+
 static rv_node *build(build_ctx *c, yaml_node_t *y, int depth)
 {
     int line = (int)y->start_mark.line + 1, col = (int)y->start_mark.column + 1;
@@ -140,6 +171,8 @@ static rv_node *build(build_ctx *c, yaml_node_t *y, int depth)
         return NULL;
     }
     c->built[idx] = 1;
+    if (check_node(c, y, "a value") != 0)
+        return NULL;
     switch (y->type) {
     case YAML_SCALAR_NODE:
         n = node_new(RV_NODE_SCALAR, c->origin, line, col);
@@ -179,6 +212,8 @@ static rv_node *build(build_ctx *c, yaml_node_t *y, int depth)
                         "name, not a list or mapping", c->origin, kl, kc);
                 goto fail;
             }
+            if (check_node(c, k, "a key") != 0)
+                goto fail;
             if (rv_node_find(n, (const char *)k->data.scalar.value) >= 0) {
                 rv_fail(c->e, RV_EINPUT, "%s:%d:%d: duplicate key \"%s\"",
                         c->origin, kl, kc, (const char *)k->data.scalar.value);
@@ -352,6 +387,97 @@ int rv_tree_load_file(const char *path, rv_tree **out, rv_err *e)
     return rc;
 }
 
+#define RV_TREE_MAX_BASES 16
+
+/* The files a chain of bases has read, to find one that leads back. */
+typedef struct base_chain {
+    const char *path[RV_TREE_MAX_BASES + 1];
+    dev_t dev[RV_TREE_MAX_BASES + 1];
+    ino_t ino[RV_TREE_MAX_BASES + 1];
+    size_t n;
+} base_chain;
+
+/* Read path and, through its `base:`, the files below it; where names the
+   base key that led here (NULL for the first file). */
+static int load_based(const char *path, const char *where, base_chain *ch, rv_tree **out,
+                      rv_err *e)
+{
+    const rv_node *b;
+    rv_tree *base = NULL;
+    char file[4096], at[512];
+    const char *slash;
+    struct stat st;
+    size_t i;
+    int rc;
+    if (stat(path, &st) == 0) {
+        for (i = 0; i < ch->n; i++)
+            if (ch->dev[i] == st.st_dev && ch->ino[i] == st.st_ino) {
+                char trail[1024];
+                size_t used = 0, j;
+                trail[0] = '\0';
+                for (j = 0; j < ch->n && used < sizeof trail; j++)
+                    used += (size_t)snprintf(trail + used, sizeof trail - used, "%s -> ",
+                                             ch->path[j]);
+                return rv_fail(e, RV_EINPUT, "%s: base: %s leads back to a file that "
+                               "names it (%s%s): bases must not form a cycle", where, path,
+                               trail, path);
+            }
+    } else {
+        st.st_dev = 0;
+        st.st_ino = 0;
+    }
+    if (ch->n >= RV_TREE_MAX_BASES)
+        return rv_fail(e, RV_EINPUT, "%s: base: more than %d files in a chain of bases",
+                       where, RV_TREE_MAX_BASES);
+    if ((rc = rv_tree_load_file(path, out, e)) != RV_OK) {
+        if (where)
+            rv_err_prefix(e, "%s: base: ", where);
+        return rc;
+    }
+    b = rv_tree_get(*out, "base");
+    if (!b)
+        return RV_OK;
+    rv_node_where(b, at, sizeof at);
+    if (b->kind != RV_NODE_SCALAR || b->is_null || !b->text[0]) {
+        rv_tree_free(out);
+        return rv_fail(e, RV_EINPUT, "%s: base: expected a file name (relative to %s)",
+                       at, path);
+    }
+    /* Relative to the file that names it. */
+    slash = strrchr(path, '/');
+    if (b->text[0] == '/' || !slash)
+        snprintf(file, sizeof file, "%s", b->text);
+    else
+        snprintf(file, sizeof file, "%.*s/%s", (int)(slash - path), path, b->text);
+    ch->path[ch->n] = path;
+    ch->dev[ch->n] = st.st_dev;
+    ch->ino[ch->n] = st.st_ino;
+    ch->n++;
+    rc = load_based(file, at, ch, &base, e);
+    ch->n--;
+    if (rc != RV_OK) {
+        rv_tree_free(out);
+        return rc;
+    }
+    /* The file's own sections over its base's; the base key goes. */
+    if ((rc = rv_tree_merge(base, (*out)->root, e)) == RV_OK &&
+        (rc = rv_tree_adopt_origins(base, *out, e)) == RV_OK)
+        rv_tree_remove(base, "base");
+    rv_tree_free(out);
+    if (rc != RV_OK)
+        rv_tree_free(&base);
+    *out = base;
+    return rc;
+}
+
+int rv_tree_load_based(const char *path, rv_tree **out, rv_err *e)
+{
+    base_chain ch;
+    ch.n = 0;
+    *out = NULL;
+    return load_based(path, NULL, &ch, out, e);
+}
+
 /* Parse a YAML text into a node of any kind (override values, defaults). */
 static int parse_value(rv_tree *t, const char *text, const char *origin,
                        rv_node **out, rv_err *e)
@@ -455,7 +581,54 @@ static long index_prefix(const char *p)
     return (*p == '.' || *p == '=') ? v : -1;
 }
 
+/*
+ * The item of a list whose `name` is comp: its index, or -1 with the
+ * message (no such name, or two items with it).  Lists of mappings with a
+ * name field (ground.layers) are addressed so as well as by index.
+ */
+static long named_item(const rv_node *seq, const char *comp, const char *origin,
+                       rv_err *e)
+{
+    size_t i, used = 0;
+    long found = -1;
+    char names[512];
+    names[0] = '\0';
+    for (i = 0; i < seq->n; i++) {
+        long at = rv_node_find(seq->items[i], "name");
+        const rv_node *nm = at >= 0 ? seq->items[i]->items[at] : NULL;
+        if (!nm || nm->kind != RV_NODE_SCALAR)
+            continue;
+        if (used < sizeof names)
+            used += (size_t)snprintf(names + used, sizeof names - used, "%s%s",
+                                     used ? ", " : "", nm->text);
+        if (strcmp(nm->text, comp) == 0) {
+            if (found >= 0) {
+                rv_fail(e, RV_EINPUT, "%s: items %ld and %zu of the list are both named "
+                        "\"%s\": address one by its index", origin, found, i, comp);
+                return -1;
+            }
+            found = (long)i;
+        }
+    }
+    if (found < 0) {
+        if (names[0])
+            rv_fail(e, RV_EINPUT, "%s: no item of the list is named \"%s\" (names: %s; "
+                    "or an index, 0 to %zu)", origin, comp, names,
+                    seq->n ? seq->n - 1 : 0);
+        else
+            rv_fail(e, RV_EINPUT, "%s: \"%s\" is not an index of this list (0 to %zu)",
+                    origin, comp, seq->n);
+    }
+    return found;
+}
+
 int rv_tree_set(rv_tree *t, const char *assignment, rv_err *e)
+{
+    return rv_tree_set_origin(t, assignment, NULL, e);
+}
+
+int rv_tree_set_origin(rv_tree *t, const char *assignment, const char *from,
+                       rv_err *e)
 {
     const char *eq = strchr(assignment, '=');
     char origin[300], comp[256];
@@ -465,8 +638,11 @@ int rv_tree_set(rv_tree *t, const char *assignment, rv_err *e)
     if (!eq || eq == assignment)
         return rv_fail(e, RV_EUSAGE, "--set %s: expected PATH=VALUE, e.g. "
                        "--set track.support.k=\"100 MN/m\"", assignment);
-    snprintf(origin, sizeof origin, "--set %.*s", (int)(eq - assignment),
-             assignment);
+    if (from)
+        snprintf(origin, sizeof origin, "%s", from);
+    else
+        snprintf(origin, sizeof origin, "--set %.*s", (int)(eq - assignment),
+                 assignment);
     if (eq[1] == '\0')
         return rv_fail(e, RV_EUSAGE, "--set %s empty value: give one, e.g. "
                        "--set %.*s=VALUE", assignment, (int)(eq - assignment),
@@ -503,6 +679,11 @@ int rv_tree_set(rv_tree *t, const char *assignment, rv_err *e)
             }
         } else if (n->kind == RV_NODE_SEQ) {
             i = as_index(comp);
+            if (i < 0 && comp[0] != '-' && (comp[0] < '0' || comp[0] > '9') &&
+                (i = named_item(n, comp, origin, e)) < 0) {
+                node_free(value);
+                return RV_EINPUT;
+            }
             if (i < 0 || (size_t)i > n->n) {
                 node_free(value);
                 return rv_fail(e, RV_EINPUT, "%s: \"%s\" is not an index of "

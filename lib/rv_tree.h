@@ -46,6 +46,15 @@ typedef struct rv_tree {
  */
 int rv_tree_load_file(const char *path, rv_tree **out, rv_err *e);
 
+/*
+ * rv_tree_load_file, then follow `base: FILE` (relative to the file that
+ * names it): the file's sections are merged over its base's (mappings key
+ * by key, anything else replaced), a base's own base is followed the same
+ * way, and the base key is removed.  A chain that leads back to a file it
+ * has read is RV_EINPUT naming the chain; so is one of more than 16 files.
+ */
+int rv_tree_load_based(const char *path, rv_tree **out, rv_err *e);
+
 /* Parse YAML text (one document) into a tree; origin names it in messages. */
 int rv_tree_load_string(const char *text, const char *origin, rv_tree **out,
                         rv_err *e);
@@ -53,9 +62,16 @@ int rv_tree_load_string(const char *text, const char *origin, rv_tree **out,
 /*
  * Apply an override "PATH=VALUE": VALUE is parsed as YAML; PATH is dotted,
  * numeric components index sequences (an index equal to the length appends).
- * Missing mappings along the path are created.
+ * A component that is not a number picks the item of a list whose `name`
+ * is that word (--set ground.layers.soil.E=30 MPa).  Missing mappings
+ * along the path are created.
  */
 int rv_tree_set(rv_tree *t, const char *assignment, rv_err *e);
+
+/* rv_tree_set with the value's nodes placed at origin (a default's name)
+   rather than at "--set PATH"; NULL: "--set PATH". */
+int rv_tree_set_origin(rv_tree *t, const char *assignment, const char *origin,
+                       rv_err *e);
 
 /* Find the node at a dotted path, or NULL. */
 const rv_node *rv_tree_get(const rv_tree *t, const char *path);

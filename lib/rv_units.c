@@ -289,6 +289,41 @@ int rv_parse_number(const char *text, double *value)
     return *s == '\0' ? 0 : -1;
 }
 
+int rv_number_leading_zero(const char *text, char *why, size_t n)
+{
+    const char *s = text;
+    size_t len, lead;
+    while (*s == ' ' || *s == '\t')
+        s++;
+    if (*s == '+' || *s == '-')
+        s++;
+    /* YAML 1.1 reads 0145 as octal, other tools as decimal: refused, so it
+       cannot silently mean either. */
+    if (s[0] != '0' || !isdigit((unsigned char)s[1]))
+        return 0;
+    for (lead = 0; s[lead] == '0' && isdigit((unsigned char)s[lead + 1]); lead++)
+        ;
+    len = strspn(s + lead, "0123456789");
+    snprintf(why, n, "\"%s\": a number must not start with 0 (leading zeros read as "
+             "octal in some YAML tools): write %.*s%s (octal such as 0o%.*s is not "
+             "supported)", text, (int)(s - text - strspn(text, " \t")),
+             text + strspn(text, " \t"), s + lead, (int)len, s + lead);
+    return 1;
+}
+
+/* "0,6": a comma where the decimal point goes (a spreadsheet's locale). */
+static int decimal_comma(const char *s)
+{
+    size_t i = 0;
+    if (s[i] == '+' || s[i] == '-')
+        i++;
+    if (!isdigit((unsigned char)s[i]))
+        return 0;
+    while (isdigit((unsigned char)s[i]))
+        i++;
+    return s[i] == ',' && isdigit((unsigned char)s[i + 1]);
+}
+
 /* text for a message: cut to 60 bytes (at a character) with "...", so the
    reason after it is never lost. */
 static const char *shown(const char *text, char *buf, size_t size)
@@ -316,6 +351,15 @@ int rv_quantity_parse(const char *text, rv_dim want, double *value,
         *offset = 0;
     while (*s == ' ' || *s == '\t')
         s++;
+    if (rv_number_leading_zero(text, why, n))
+        return -1;
+    if (decimal_comma(s)) {
+        size_t c = strcspn(s, ",");
+        snprintf(why, n, "\"%s\" is not a number: the decimal separator is a point, "
+                 "write %.*s.%s (expected %s)", shown(text, cut, sizeof cut), (int)c, s,
+                 s + c + 1, rv_dim_describe(want, want_s, sizeof want_s));
+        return -1;
+    }
     len = number_span(s);
     if (len == 0 || (conv = convert_number(s, len, &number)) != 0) {
         /* A number too large for a double (1e400) is a number all the same:

@@ -73,12 +73,21 @@ int rv_unit_parse(const char *unit, double *factor, rv_dim *dim, char *why,
 int rv_parse_number(const char *text, double *value);
 
 /*
+ * A number written with a leading zero ("0145", "-007.5"; not "0" or
+ * "0.5"): 1 with the message in why (size n), else 0.  YAML tools read
+ * such a number as octal or as decimal, so the case reader refuses it.
+ */
+int rv_number_leading_zero(const char *text, char *why, size_t n);
+
+/*
  * Parse "number" (SI) or "number unit".
  *   text     (in)  the scalar
  *   want     (in)  the dimension the key expects
  *   value    (out) SI value
  *   why      (out) on failure, the reason, naming expected and given
- *                  dimensions (size n)
+ *                  dimensions (size n); a leading zero (rv_number_leading_zero)
+ *                  and a decimal comma ("0,6 m") are refused with their own
+ *                  reasons
  *   offset   (out, may be NULL) byte offset of the offending part in text
  * Returns 0 on success, -1 on failure.
  */
