@@ -228,43 +228,10 @@ void rv_cli_free(rv_cli *cli)
     cli->n_sets = 0;
 }
 
-/*
- * Before --set PATH.3.E=... or PATH.soil.E=... reaches into a list the case
- * leaves at its default (ground.layers), the default is written into the
- * tree: the item then exists to change, as it does for the stage.
- */
-static int default_lists(rv_tree *t, const char *assignment, rv_err *e)
-{
-    const char *eq = strchr(assignment, '='), *dot;
-    char prefix[512], set[8192], origin[600];
-    int rc = RV_OK;
-    for (dot = strchr(assignment, '.'); rc == RV_OK && dot && eq && dot < eq;
-         dot = strchr(dot + 1, '.')) {
-        const rv_key *k;
-        if ((size_t)(dot - assignment) >= sizeof prefix)
-            break;
-        snprintf(prefix, sizeof prefix, "%.*s", (int)(dot - assignment), assignment);
-        if (rv_tree_get(t, prefix))
-            continue;
-        k = rv_schemas_find(prefix);
-        if (!k || (k->kind != RV_KEY_ROWS && k->kind != RV_KEY_NUMBER_LIST) || !k->def ||
-            k->def[0] != '[')
-            continue;
-        snprintf(set, sizeof set, "%s=%s", prefix, k->def);
-        snprintf(origin, sizeof origin, "default of %s", prefix);
-        rc = rv_tree_set_origin(t, set, origin, e);
-    }
-    return rc;
-}
-
-/* A warning at a value's place: "program: file:line:col: warning: ...". */
+/* rv_plausible's warnings, through rv_cli_warn_at. */
 static void warn_at(void *ctx, const char *where, const char *msg)
 {
-    const rv_cli *cli = ctx;
-    char line[2 * RV_ERR_MSG], safe[8 * RV_ERR_MSG];
-    snprintf(line, sizeof line, "%s: warning: %s", where, msg);
-    rv_esc_term(line, safe, sizeof safe);
-    fprintf(stderr, "%s: %s\n", cli->program, safe);
+    rv_cli_warn_at(ctx, where, "%s", msg);
 }
 
 int rv_cli_load_case(const rv_cli *cli, const char *path, rv_tree **out,
@@ -275,8 +242,7 @@ int rv_cli_load_case(const rv_cli *cli, const char *path, rv_tree **out,
        as the merged case, as the pipeline reads it. */
     int rc = rv_tree_load_based(path, out, e);
     for (i = 0; rc == RV_OK && i < cli->n_sets; i++)
-        if ((rc = default_lists(*out, cli->sets[i], e)) == RV_OK)
-            rc = rv_tree_set(*out, cli->sets[i], e);
+        rc = rv_schemas_set(*out, cli->sets[i], e);
     /* Every stage's keys, not only this program's: a typo in a section the
        next stage reads is found now, with that stage's message. */
     if (rc == RV_OK)
@@ -292,7 +258,7 @@ int rv_cli_load_case(const rv_cli *cli, const char *path, rv_tree **out,
             char where[512], msg[600];
             snprintf(msg, sizeof msg, "sweep: %s runs the case once, without its sweep "
                      "(the pipeline runs a sweep: pipeline %s -o DIR)", cli->program, path);
-            warn_at((void *)cli, rv_node_where(sw, where, sizeof where), msg);
+            rv_cli_warn_at(cli, rv_node_where(sw, where, sizeof where), "%s", msg);
         }
     }
     return RV_OK;
@@ -322,6 +288,20 @@ void rv_cli_warn(const rv_cli *cli, const char *fmt, ...)
     va_end(ap);
     rv_esc_term(msg, safe, sizeof safe);
     fprintf(stderr, "%s: warning: %s\n", cli->program, safe);
+}
+
+void rv_cli_warn_at(const rv_cli *cli, const char *where, const char *fmt, ...)
+{
+    char msg[RV_ERR_MSG], line[2 * RV_ERR_MSG], safe[8 * RV_ERR_MSG];
+    va_list ap;
+    if (cli->quiet)
+        return;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    snprintf(line, sizeof line, "%s: warning: %s", where, msg);
+    rv_esc_term(line, safe, sizeof safe);
+    fprintf(stderr, "%s: %s\n", cli->program, safe);
 }
 
 int rv_cli_info(const rv_cli *cli, const char *program, const char *usage)

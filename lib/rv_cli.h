@@ -51,7 +51,14 @@ int rv_cli_parse(rv_cli *cli, const char *program, int argc, char **argv,
                  const rv_cli_opt *extra, rv_err *e);
 void rv_cli_free(rv_cli *cli);
 
-/* Load the case file and apply the --set overrides in order. */
+/*
+ * Load the case file (following `base:`, rv_tree_load_based) and apply the
+ * --set overrides in order (rv_schemas_set: an item of a list left at its
+ * default can be set).  The whole case is then checked against every
+ * stage's schema (rv_schemas_check), and bare numbers outside their key's
+ * plausible range are warned about (rv_plausible), as is a sweep section
+ * the program does not run.
+ */
 int rv_cli_load_case(const rv_cli *cli, const char *path, rv_tree **out,
                      rv_err *e);
 
@@ -75,5 +82,10 @@ int rv_cli_exit(rv_cli *cli, const char *program, int rc, const rv_err *e);
 /* Print a warning unless quiet (made safe for a terminal). */
 void rv_cli_warn(const rv_cli *cli, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
+
+/* A warning about a value, at its place: "program: where: warning: ..."
+   (where is "file:line:col"), unless quiet; made safe for a terminal. */
+void rv_cli_warn_at(const rv_cli *cli, const char *where, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 
 #endif

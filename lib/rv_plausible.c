@@ -109,7 +109,7 @@ static const rv_plausible table[] = {
      "coarser than any useful profile", "points about 1 m apart"},
 };
 
-/* Does a concrete path match a pattern whose "*" stands for an index? */
+/* Does a concrete path match a pattern whose "*" stands for a list item? */
 static int matches(const char *pattern, const char *path)
 {
     while (*pattern && *path) {
@@ -117,10 +117,12 @@ static int matches(const char *pattern, const char *path)
             pattern++;
             path++;
         } else if (*pattern == '*') {
-            if (*path < '0' || *path > '9')
+            /* An index, or the name of a list item (a swept path such as
+               ground.layers.soil.E). */
+            size_t len = strcspn(path, ".");
+            if (len == 0)
                 return 0;
-            while (*path >= '0' && *path <= '9')
-                path++;
+            path += len;
             pattern++;
         } else if (*pattern++ != *path++) {
             return 0;

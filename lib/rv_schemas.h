@@ -29,4 +29,11 @@ int rv_schemas_check(const rv_tree *t, rv_err *e);
 /* The key of a path in any stage's schema ("*" matches an index), or NULL. */
 const rv_key *rv_schemas_find(const char *path);
 
+/*
+ * rv_tree_set, after writing into the tree the default of a list the path
+ * reaches into (--set ground.layers.soil.E=30 MPa on a case that leaves
+ * the layers at their default): the item then exists to change.
+ */
+int rv_schemas_set(rv_tree *t, const char *assignment, rv_err *e);
+
 #endif

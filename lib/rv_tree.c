@@ -686,8 +686,14 @@ int rv_tree_set_origin(rv_tree *t, const char *assignment, const char *from,
             }
             if (i < 0 || (size_t)i > n->n) {
                 node_free(value);
-                return rv_fail(e, RV_EINPUT, "%s: \"%s\" is not an index of "
-                               "this list (0 to %zu)", origin, comp, n->n);
+                if (n->n == 0)
+                    return rv_fail(e, RV_EINPUT, "%s: \"%s\" is not an index of this "
+                                   "list, which is empty%s (0 adds its first item)", origin,
+                                   comp, n->origin && strncmp(n->origin, "default of ", 11) == 0
+                                             ? " by default" : "");
+                return rv_fail(e, RV_EINPUT, "%s: \"%s\" is not an index of this list "
+                               "(0 to %zu, or %zu to add an item)", origin, comp, n->n - 1,
+                               n->n);
             }
             if ((size_t)i == n->n)
                 i = -1; /* one past the end appends */

@@ -132,6 +132,12 @@ static int finish(const pl_sweep *s, pl_folder *f, const pl_run_status *st, rv_e
     return rc;
 }
 
+/* A plausibility warning at its value's place. */
+static void warn_at(void *ctx, const char *where, const char *msg)
+{
+    rv_cli_warn_at(ctx, where, "%s", msg);
+}
+
 /* Read the sweep and check the criteria and every run's case: all before
    anything is written. */
 static int load_sweep(const rv_cli *cli, const char *path, pl_sweep *s, rv_err *e)
@@ -141,6 +147,8 @@ static int load_sweep(const rv_cli *cli, const char *path, pl_sweep *s, rv_err *
     int rc = pl_sweep_load(path, cli->sets, cli->n_sets, s, e);
     if (rc)
         return rc;
+    if (!cli->quiet)
+        pl_sweep_plausible(s, warn_at, (void *)cli);
     rc = pl_assess_cfg_read(s, &c, e);
     for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
         char *text = NULL;

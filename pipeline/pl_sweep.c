@@ -7,6 +7,8 @@
 #include "pl_fit.h"
 #include "rv_case.h"
 #include "rv_ground.h"
+#include "rv_plausible.h"
+#include "rv_schemas.h"
 #include "t2_case.h"
 
 void pl_sweep_free(pl_sweep *s)
@@ -31,40 +33,21 @@ void pl_sweep_free(pl_sweep *s)
     memset(s, 0, sizeof *s);
 }
 
-/* The key of a path in either stage's schema ("*" matches an index). */
+/* The key of a path in any stage's schema ("*" matches an index or a list
+   item's name). */
 static const rv_key *find_key(const char *path)
 {
-    const rv_schema *sch[2] = {t2_case_schema(), rv_ground_schema()};
-    size_t k, i;
-    for (k = 0; k < 2; k++)
-        for (i = 0; i < sch[k]->n_keys; i++) {
-            const char *p = sch[k]->keys[i].path, *q = path;
-            while (*p && *q) {
-                if (*p == '*') {
-                    p++;
-                    while (*q >= '0' && *q <= '9')
-                        q++;
-                } else if (*p == *q) {
-                    p++;
-                    q++;
-                } else {
-                    break;
-                }
-            }
-            if (!*p && !*q)
-                return &sch[k]->keys[i];
-        }
-    return NULL;
+    return rv_schemas_find(path);
 }
 
 /* The key path nearest to a misspelt one (NULL if none is near): a list
    index is compared as written, "*" in the table standing for "0". */
 static const char *nearest_key(const char *path)
 {
-    const rv_schema *sch[2] = {t2_case_schema(), rv_ground_schema()};
+    const rv_schema *sch[RV_SCHEMAS_MAX];
     const char *best = NULL;
-    size_t k, i, best_d = (size_t)-1;
-    for (k = 0; k < 2; k++)
+    size_t k, i, best_d = (size_t)-1, n = rv_schemas(sch, RV_SCHEMAS_MAX);
+    for (k = 0; k < n; k++)
         for (i = 0; i < sch[k]->n_keys; i++) {
             size_t d = rv_edit_distance(path, sch[k]->keys[i].path);
             if (d < best_d) {
@@ -144,7 +127,8 @@ static int resolve_base(const char *path, const rv_tree *sw, rv_tree **out, rv_e
             snprintf(file, sizeof file, "%s", b->text);
         else
             snprintf(file, sizeof file, "%.*s/%s", (int)(slash - path), path, b->text);
-        rc = rv_tree_load_file(file, out, e);
+        /* A base's own base is followed too (a cycle is refused). */
+        rc = rv_tree_load_based(file, out, e);
         if (rc)
             rv_err_prefix(e, "%s: base: ", rv_node_where(b, where, sizeof where));
     }
@@ -486,7 +470,7 @@ int pl_sweep_case(const pl_sweep *s, size_t r, char **out, rv_err *e)
         char assign[8192];
         snprintf(assign, sizeof assign, "%s=%s", s->axes[a].path,
                  s->axes[a].flow[pl_sweep_index(s, r, a)]);
-        if ((rc = rv_tree_set(t, assign, e)) != RV_OK)
+        if ((rc = rv_schemas_set(t, assign, e)) != RV_OK)
             note_swept(e, &s->axes[a], pl_sweep_index(s, r, a));
     }
     /* Both stages must accept the case before anything runs.  A load that
@@ -529,4 +513,35 @@ int pl_sweep_case(const pl_sweep *s, size_t r, char **out, rv_err *e)
     }
     *out = text;
     return RV_OK;
+}
+
+size_t pl_sweep_plausible(const pl_sweep *s, rv_plausible_fn fn, void *ctx)
+{
+    const char *sections[] = {"sweep", "rows"};
+    size_t count = rv_plausible_scan(s->base, fn, ctx), k, i, j;
+    /* The swept values, each under the path it sets. */
+    for (k = 0; k < 2; k++) {
+        const rv_node *sec = rv_tree_get(s->spec, sections[k]);
+        for (i = 0; sec && i < sec->n; i++) {
+            const rv_node *items = sec->items[i];
+            if (sec->kind == RV_NODE_MAP && items->kind == RV_NODE_SEQ) {
+                for (j = 0; j < items->n; j++) {
+                    char msg[1024], where[512];
+                    if (rv_plausible_check(sec->keys[i], items->items[j], msg, sizeof msg)) {
+                        fn(ctx, rv_node_where(items->items[j], where, sizeof where), msg);
+                        count++;
+                    }
+                }
+            } else if (sec->kind == RV_NODE_SEQ && items->kind == RV_NODE_MAP) {
+                for (j = 0; j < items->n; j++) {
+                    char msg[1024], where[512];
+                    if (rv_plausible_check(items->keys[j], items->items[j], msg, sizeof msg)) {
+                        fn(ctx, rv_node_where(items->items[j], where, sizeof where), msg);
+                        count++;
+                    }
+                }
+            }
+        }
+    }
+    return count;
 }

@@ -10,6 +10,7 @@
 #ifndef PL_SWEEP_H
 #define PL_SWEEP_H
 
+#include "rv_plausible.h"
 #include "rv_tree.h"
 #include "rv_units.h"
 
@@ -62,5 +63,12 @@ size_t pl_sweep_index(const pl_sweep *s, size_t r, size_t a);
  * both stages' schemas so a typo fails before any run starts.
  */
 int pl_sweep_case(const pl_sweep *s, size_t r, char **out, rv_err *e);
+
+/*
+ * The plausibility warnings of the sweep (rv_plausible): its case's bare
+ * numbers and its swept values, each under the path it sets; returns how
+ * many.
+ */
+size_t pl_sweep_plausible(const pl_sweep *s, rv_plausible_fn fn, void *ctx);
 
 #endif

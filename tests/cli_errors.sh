@@ -114,7 +114,7 @@ expect "K5 misspelt --set path" 3 '^track2d: --set trak.support.k: unknown key "
     $T2 "$ref" --set 'trak.support.k=1'
 expect "K5 misspelt ground key (ground2d)" 3 'did you mean "ground.receivers"' $G2 "$ref" --load "$tmp/load.tsv" \
     --set 'ground.recievers=[3]'
-expect "K6 --set into a list the file does not have" 3 '"sleepers" is not in the case file, so it has no item 5' \
+expect "K6 --set into a list the file does not have" 3 '"5" is not an index of this list, which is empty by default' \
     $T2 "$ref" --set track.unsupported.sleepers.5.gap=1
 expect "K7 list item without a required field" 3 'track.unsupported.sleepers:1:2: track.unsupported.sleepers.0: missing "gap"$' \
     $T2 "$ref" --set 'track.unsupported.sleepers=[{index: 3}]'
