@@ -3,6 +3,9 @@
 #include <string.h>
 
 #include "check.h"
+#include "rv_ground.h"
+#include "rv_plausible.h"
+#include "rv_schemas.h"
 #include "t2_case.h"
 
 static int load(const char *yaml, const char **sets, int nsets, t2_case *c,
@@ -19,6 +22,71 @@ static int load(const char *yaml, const char **sets, int nsets, t2_case *c,
         rc = t2_case_load(t, c, e);
     rv_tree_free(&t);
     return rc;
+}
+
+/* Is s valid UTF-8 (every sequence complete)? */
+static int valid_utf8(const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    while (*p) {
+        size_t need = *p < 0x80 ? 0 : *p >= 0xF0 ? 3 : *p >= 0xE0 ? 2 : *p >= 0xC0 ? 1 : 9;
+        size_t k;
+        if (need == 9)
+            return 0;
+        for (k = 1; k <= need; k++)
+            if ((p[k] & 0xC0) != 0x80)
+                return 0;
+        p += need + 1;
+    }
+    return 1;
+}
+
+/* A plausibility warning counted; it must name its place. */
+static void count_warning(void *ctx, const char *where, const char *msg)
+{
+    if (strcmp(where, "p.yaml:1:18") == 0 && strncmp(msg, "vehicle.speed: 140", 18) == 0)
+        ++*(size_t *)ctx;
+}
+
+/* Read a tree with every stage's schema, as rv_cli_load_case does. */
+static int check_all(const char *yaml, const char **sets, int nsets, rv_err *e)
+{
+    rv_tree *t = NULL;
+    int rc, i;
+    rv_err_clear(e);
+    rc = rv_tree_load_string(yaml, "test.yaml", &t, e);
+    for (i = 0; rc == RV_OK && i < nsets; i++)
+        rc = rv_schemas_set(t, sets[i], e);
+    if (rc == RV_OK)
+        rc = rv_schemas_check(t, e);
+    rv_tree_free(&t);
+    return rc;
+}
+
+/* The plausible range of a concrete path against its key: inside the legal
+   range (a suggestion is always accepted), and holding the key's default. */
+static int plausible_consistent(const char *pattern, char *why, size_t n)
+{
+    const rv_key *k = rv_schemas_find(pattern);
+    const rv_plausible *p = rv_plausible_find(pattern);
+    double def;
+    char parse[128];
+    if (!k || !p) {
+        snprintf(why, n, "%s: %s", pattern, k ? "no entry" : "not a key");
+        return 0;
+    }
+    if (p->lo < k->min || p->hi > k->max) {
+        snprintf(why, n, "%s: plausible %g..%g outside legal %g..%g", pattern, p->lo, p->hi,
+                 k->min, k->max);
+        return 0;
+    }
+    if (k->def && rv_quantity_parse(k->def, k->dim, &def, parse, sizeof parse, NULL) == 0 &&
+        def != 0.0 && !(def >= p->lo && def <= p->hi)) {
+        snprintf(why, n, "%s: default %s outside plausible %g..%g", pattern, k->def, p->lo,
+                 p->hi);
+        return 0;
+    }
+    return 1;
 }
 
 int main(void)
@@ -175,6 +243,203 @@ int main(void)
         free(text);
         rv_tree_free(&t1);
         rv_tree_free(&t2);
+    }
+
+    /* ---- issue 13: the case reader as a newcomer meets it ---- */
+    {
+        static const char *const keys[] = {
+            "vehicle.speed", "vehicle.axle_load", "vehicle.body.mass",
+            "vehicle.body.pitch_inertia", "vehicle.bogie.mass", "vehicle.bogie.pitch_inertia",
+            "vehicle.wheelset.mass", "vehicle.primary.k", "vehicle.primary.c",
+            "vehicle.secondary.k", "vehicle.secondary.c", "vehicle.axle_spacing",
+            "vehicle.bogie_spacing", "vehicle.wheel_radius", "vehicle.car_length",
+            "track.spacing", "track.rail.E", "track.rail.I", "track.rail.mass",
+            "track.fastener.k", "track.fastener.c", "track.sleeper.mass", "track.support.k",
+            "track.support.c", "track.unsupported.gap", "track.unsupported.sleepers.*.gap",
+            "contact.linear.k", "irregularity.amplitude", "solver.dt", "solver.damper_ramp",
+            "ground.layers.*.thickness", "ground.layers.*.E", "ground.layers.*.rho",
+            "ground.layers.*.damping", "ground.dt", "ground.mesh.size",
+            "ground.load.pulse_duration", "ground.sleeper.length", "ground.sleeper.width",
+            "ground.load.gauge", "ground.surface.spacing"};
+        size_t i;
+        char why[256] = "";
+        int ok = 1;
+        for (i = 0; ok && i < sizeof keys / sizeof keys[0]; i++)
+            ok = plausible_consistent(keys[i], why, sizeof why);
+        CHECK("plausible: every range is a key's, inside its legal range, around its default",
+              ok, "%s", why);
+    }
+    {
+        rv_tree *t = NULL;
+        char msg[1024];
+        int w_bare, w_unit, w_zero, w_ok;
+        rv_tree_load_string("vehicle: {speed: 140, body: {mass: 40 t}}\n"
+                            "track: {speed2: 140 m/s, support: {c: 0}}\n", "p.yaml", &t, &e);
+        w_bare = rv_plausible_check("vehicle.speed", rv_tree_get(t, "vehicle.speed"), msg,
+                                    sizeof msg);
+        CHECK("plausible: bare 140 m/s is warned, 140 km/h suggested", w_bare &&
+              strcmp(msg, "vehicle.speed: 140, a number without a unit, reads as 140 m/s "
+                     "(504 km/h), beyond any train on ballast (plausible: 5 to 350 km/h; "
+                     "service speeds on ballasted lines reach 350 km/h); did you mean "
+                     "140 km/h?") == 0, "%d %s", w_bare, msg);
+        w_unit = rv_plausible_check("vehicle.speed", rv_tree_get(t, "track.speed2"), msg,
+                                    sizeof msg);
+        w_zero = rv_plausible_check("track.support.c", rv_tree_get(t, "track.support.c"),
+                                    msg, sizeof msg);
+        w_ok = rv_plausible_check("vehicle.body.mass", rv_tree_get(t, "vehicle.body.mass"),
+                                  msg, sizeof msg);
+        CHECK("plausible: a unit written, a zero, a plausible value: no warning",
+              !w_unit && !w_zero && !w_ok, "%d %d %d", w_unit, w_zero, w_ok);
+        {
+            size_t count = 0;
+            CHECK("plausible: the scan finds the one bare speed, at its place",
+                  rv_plausible_scan(t, count_warning, &count) == 1 && count == 1, "%zu", count);
+        }
+        rv_tree_free(&t);
+    }
+    {
+        char sug[64];
+        int a = rv_plausible_suggest("ground.layers.3.E", "30", 30, sug, sizeof sug);
+        int ka = a && strcmp(sug, "30 MPa") == 0;
+        int b = rv_plausible_suggest("ground.layers.3.E", "30000", 30000, sug, sizeof sug);
+        int kb = b && strcmp(sug, "30000 kPa") == 0;
+        int c2 = rv_plausible_suggest("ground.layers.soil.E", "94.4", 94.4, sug, sizeof sug);
+        int d = rv_plausible_suggest("vehicle.speed", "0.5", 0.5, sug, sizeof sug);
+        CHECK("plausible: the unit nearest the typical value (30 MPa, 30000 kPa), by "
+              "index or name; none when no unit fits", ka && kb && c2 && !d, "%d %d %d %d",
+              ka, kb, c2, d);
+    }
+    {
+        const char *s1[] = {"track.spacing=abc"};
+        const char *s2[] = {"track.spacing=0,6 m"};
+        const char *s3[] = {"ground.mesh.order=abc"};
+        rc = check_all("name: x\n", s1, 1, &e);
+        CHECK("schemas: every stage's keys are checked (track.spacing=abc)",
+              rc == RV_EINPUT && strcmp(e.msg, "--set track.spacing:1:1: track.spacing: "
+                                        "\"abc\" is not a number (expected length (m))") == 0,
+              "rc=%d %s", rc, e.msg);
+        rc = check_all("name: x\n", s2, 1, &e);
+        CHECK("schemas: a decimal comma is named", rc == RV_EINPUT &&
+              strstr(e.msg, "the decimal separator is a point, write 0.6 m"), "rc=%d %s", rc,
+              e.msg);
+        rc = check_all("name: x\n", s3, 1, &e);
+        CHECK("schemas: and the ground's", rc == RV_EINPUT &&
+              strstr(e.msg, "ground.mesh.order: expected a whole number"), "rc=%d %s", rc, e.msg);
+        rc = check_all("name: x\nbase: other.yaml\nsweep: {a: [1]}\nrows: []\n"
+                       "regression: {}\nassessment: {}\n", NULL, 0, &e);
+        CHECK("schemas: the pipeline's sections stay the pipeline's", rc == RV_OK, "%s", e.msg);
+    }
+    {
+        const char *set[] = {"ground.layers.soil.E=30 MPa", "ground.layers.ballast.nu=0.25"};
+        rv_tree *t = NULL;
+        rv_ground g;
+        int i;
+        rv_err_clear(&e);
+        rc = rv_tree_load_string("name: x\n", "n.yaml", &t, &e);
+        for (i = 0; rc == RV_OK && i < 2; i++)
+            rc = rv_schemas_set(t, set[i], &e);
+        memset(&g, 0, sizeof g);
+        if (rc == RV_OK)
+            rc = rv_ground_load(t, &g, &e);
+        CHECK("names: --set ground.layers.soil.E on the default layers",
+              rc == RV_OK && g.layers.n == 4 && ((rv_layer *)g.layers.rows)[3].E == 3e7 &&
+              ((rv_layer *)g.layers.rows)[0].nu == 0.25 &&
+              ((rv_layer *)g.layers.rows)[1].E == 1.5e8, "rc=%d %s", rc, e.msg);
+        rv_ground_free(&g);
+        rv_tree_free(&t);
+    }
+    {
+        rv_tree *t = NULL;
+        rv_err_clear(&e);
+        rc = rv_tree_load_string("l: [{name: a}, {name: b}, {name: a}]\n", "d.yaml", &t, &e);
+        rc = rc ? rc : rv_tree_set(t, "l.a.x=1", &e);
+        CHECK("names: two items of one name are refused", rc == RV_EINPUT &&
+              strstr(e.msg, "items 0 and 2 of the list are both named \"a\""), "rc=%d %s", rc,
+              e.msg);
+        rv_tree_free(&t);
+    }
+    rc = load("vehicle: {speed: 150.0000001}\n", NULL, 0, &c, &e);
+    CHECK("range: the refused value shows the digits that break the limit",
+          rc == RV_EINPUT && strstr(e.msg, "must be <= 150 m/s, got 150.0000001 m/s"),
+          "rc=%d %s", rc, e.msg);
+    t2_case_free(&c);
+    rc = load("solver: {approach: 10000.000000000002}\n", NULL, 0, &c, &e);
+    CHECK("range: ... to the last digit a double holds",
+          rc == RV_EINPUT && strstr(e.msg, "got 10000.000000000002 m"), "rc=%d %s", rc, e.msg);
+    t2_case_free(&c);
+    rc = load("track: {unsupported: {gap: 1.5}}\n", NULL, 0, &c, &e);
+    CHECK("range: a bare number refused suggests the unit meant", rc == RV_EINPUT &&
+          strstr(e.msg, "got 1.5 m (a number without a unit is read in SI); did you mean "
+                 "1.5 mm?"), "rc=%d %s", rc, e.msg);
+    t2_case_free(&c);
+    {
+        static const char *const bad[] = {"0145", "-0145", "00.5", "0145 m"};
+        static const char *const good[] = {"0", "0.5", "-0.5", "0e3", "10"};
+        size_t i;
+        char why[256];
+        int ok = 1;
+        for (i = 0; i < 4; i++)
+            ok = ok && rv_number_leading_zero(bad[i], why, sizeof why);
+        for (i = 0; i < 5; i++)
+            ok = ok && !rv_number_leading_zero(good[i], why, sizeof why);
+        rv_number_leading_zero("0145", why, sizeof why);
+        CHECK("numbers: leading zeros refused, 0 and 0.5 not", ok &&
+              strcmp(why, "\"0145\": a number must not start with 0 (leading zeros read as "
+                     "octal in some YAML tools): write 145 (octal such as 0o145 is not "
+                     "supported)") == 0, "%s", why);
+    }
+    rc = load("track: {sleepers: 0101}\n", NULL, 0, &c, &e);
+    CHECK("numbers: a whole number with a leading zero", rc == RV_EINPUT &&
+          strstr(e.msg, "test.yaml:1:19: track.sleepers: \"0101\": a number must not start "
+                 "with 0"), "rc=%d %s", rc, e.msg);
+    t2_case_free(&c);
+    {
+        rv_tree *t = NULL;
+        rv_err_clear(&e);
+        rc = rv_tree_load_string("name: !!binary aGk=\n", "tag.yaml", &t, &e);
+        CHECK("yaml: !!binary refused", rc == RV_EINPUT &&
+              strstr(e.msg, "tag.yaml:1:7: a value has the YAML tag \"!!binary\""), "rc=%d %s",
+              rc, e.msg);
+        rv_tree_free(&t);
+        rv_err_clear(&e);
+        rc = rv_tree_load_string("!foo name: x\n", "tag.yaml", &t, &e);
+        CHECK("yaml: a tagged key refused", rc == RV_EINPUT &&
+              strstr(e.msg, "a key has the YAML tag \"!foo\""), "rc=%d %s", rc, e.msg);
+        rv_tree_free(&t);
+        rv_err_clear(&e);
+        rc = rv_tree_load_string("name: !!str x\nl: !!seq [1]\nm: !!map {a: 1}\n", "tag.yaml",
+                                 &t, &e);
+        CHECK("yaml: the default tags accepted", rc == RV_OK, "%s", e.msg);
+        rv_tree_free(&t);
+        rv_err_clear(&e);
+        rc = rv_tree_load_string("name: \"a\\u0000b\"\n", "nul.yaml", &t, &e);
+        CHECK("yaml: \\u0000 refused", rc == RV_EINPUT && strstr(e.msg, "NUL character"),
+              "rc=%d %s", rc, e.msg);
+        rv_tree_free(&t);
+    }
+    {
+        /* 1023 bytes fit: a message of two-byte characters cut there must
+           not keep half of one. */
+        char big[3000];
+        size_t i;
+        rv_err e2;
+        for (i = 0; i + 2 < sizeof big; i += 2) {
+            big[i] = (char)0xC3;
+            big[i + 1] = (char)0xA9;
+        }
+        big[i] = '\0';
+        rv_err_clear(&e2);
+        rv_fail(&e2, RV_EINPUT, "x%s", big);
+        CHECK("err: a cut message ends at a character (rv_fail)", valid_utf8(e2.msg) &&
+              strlen(e2.msg) >= RV_ERR_MSG - 3, "len %zu", strlen(e2.msg));
+        rv_err_clear(&e2);
+        rv_fail(&e2, RV_EINPUT, "%s", big + 1000);
+        rv_err_prefix(&e2, "y");
+        CHECK("err: ... and after a prefix", valid_utf8(e2.msg), "len %zu", strlen(e2.msg));
+        rv_err_clear(&e2);
+        rv_fail(&e2, RV_EINPUT, "%s", big + 1200);
+        rv_err_suffix(&e2, "%s", big);
+        CHECK("err: ... and after a suffix", valid_utf8(e2.msg), "len %zu", strlen(e2.msg));
     }
     CHECK("case: edit distance", rv_edit_distance("suport", "support") == 1 &&
           rv_edit_distance("", "abc") == 3, "wrong");
