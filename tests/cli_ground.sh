@@ -70,8 +70,9 @@ expect "bad case: Poisson's ratio 0.5" 3 "ground.layers.0.nu: must be <= 0.49" $
 expect "bad case: two from_support layers" 3 "only one layer" $G2 "$ref" --load "$tmp/load.tsv" \
     --set ground.layers.0.E=from_support
 printf 'name: x\n' >"$tmp/bare.yaml"
-expect "bad --set into a default list explains" 3 'ground.layers=\[...\]' $G2 "$tmp/bare.yaml" \
-    --load "$tmp/load.tsv" --set ground.layers.0.nu=0.3
+expect "--set into a default list reaches its item" 3 \
+    '^ground2d: --set ground.layers.0.nu:1:1: ground.layers.0.nu: must be <= 0.49, got 0.5$' \
+    $G2 "$tmp/bare.yaml" --load "$tmp/load.tsv" --set ground.layers.0.nu=0.5
 expect "bad case: unknown ground key" 3 'did you mean "ground.receivers"' $G2 "$ref" --load "$tmp/load.tsv" \
     --set 'ground.recievers=[3]'
 expect "ground2d: coarse mesh warns" 0 "points per shortest shear wavelength" $G2 "$ref" \

@@ -197,7 +197,8 @@ static void case_regressions(void)
         text = NULL;
         CHECK("fuzz: swept path not in the case names the sweep", rc == RV_EINPUT &&
               starts(e.msg, "run 1: " ORIGIN ":2:38: sweep.track.unsupported.sleepers.0.gap: "
-                     "--set track.unsupported.sleepers.0.gap: \"sleepers\" is not in"),
+                     "--set track.unsupported.sleepers.0.gap: track.unsupported.sleepers.0: "
+                     "missing \"index\""),
               "rc=%d %s", rc, e.msg);
         pl_sweep_free(&s);
     } else {
