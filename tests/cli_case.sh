@@ -5,7 +5,9 @@
 # items are addressed by name; nested bases are followed; tags, NULs,
 # leading zeros and decimal commas are refused; range messages show the
 # digits that break the limit.  Each case: exit code, message, and that a
-# refused run writes nothing.  Prints PASS/FAIL lines.
+# refused run writes nothing.  Test names start with the docs/errors.md
+# entry they check (W: the plausibility warnings of its Ranges section).
+# Prints PASS/FAIL lines.
 set -u
 BIN=${BIN:-bin}
 T2="$BIN/track2d"
@@ -133,17 +135,17 @@ for p in "$T2" "$G2" "$G3"; do
     # track2d writes a record; the ground programs read one
     io="--load $tmp/none.tsv"
     [ "$prog" = track2d ] && io=
-    expect "S1 $prog: track.spacing=abc" 3 \
+    expect "K10 $prog: track.spacing=abc" 3 \
         "^$prog: --set track.spacing:1:1: track.spacing: \"abc\" is not a number (expected length (m))$" \
         $p "$ref" --set track.spacing=abc $io -o "$tmp/s1.tsv"
-    nothing "S1 $prog: nothing written" "$tmp/s1.tsv"
-    expect "S2 $prog: '0,6 m' says the decimal separator is a point" 3 \
+    nothing "K10 $prog: nothing written" "$tmp/s1.tsv"
+    expect "T10 $prog: '0,6 m' says the decimal separator is a point" 3 \
         "^$prog: --set track.spacing:1:1: track.spacing: \"0,6 m\" is not a number: the decimal separator is a point, write 0.6 m (expected length (m))$" \
         $p "$ref" --set 'track.spacing=0,6 m' $io -o "$tmp/s2.tsv"
-    expect "S3 $prog: a typo in the track section" 3 \
+    expect "K10 $prog: a typo in the track section" 3 \
         "unknown key \"track.suport\"; did you mean \"track.support\"?" \
         $p "$ref" --set 'track.suport.k=50 MN/m' $io -o "$tmp/s3.tsv"
-    expect "S4 $prog: a ground key that does not parse" 3 \
+    expect "K10 $prog: a ground key that does not parse" 3 \
         "^$prog: --set ground.mesh.order:1:1: ground.mesh.order: expected a whole number$" \
         $p "$ref" --set ground.mesh.order=abc $io -o "$tmp/s4.tsv"
     # 5. an unquoted value split by the shell, for every program
@@ -157,17 +159,17 @@ expect "U14 pipeline: an unquoted --set value split by the shell" 2 \
 nothing "U14 pipeline: no folder made" "$tmp/u14"
 
 # ---- 3. list items by name, and each list's own example ------------------
-expect "N1 --set ground.layers.soyl.E: the names are listed" 3 \
+expect "K9 --set ground.layers.soyl.E: the names are listed" 3 \
     "^ground2d: --set ground.layers.soyl.E: no item of the list is named \"soyl\" (names: ballast, sub-ballast, subgrade, soil; or an index, 0 to 3)$" \
     $G2 "$ref" --set 'ground.layers.soyl.E=30 MPa' --load "$tmp/none.tsv"
 printf 'name: bare\n' >"$tmp/bare.yaml"
-expect "N2 by name, on a case that leaves the layers at their default" 4 "cannot open" \
+expect "K6 by name, on a case that leaves the layers at their default" 4 "cannot open" \
     $G2 "$tmp/bare.yaml" --set 'ground.layers.soil.E=30 MPa' --load "$tmp/none.tsv"
-lacks "N2 ... accepted" "expected a list"
-expect "N3 the layers' example for the layers" 3 \
+lacks "K6 ... accepted" "expected a list"
+expect "T7 the layers' example for the layers" 3 \
     "ground.layers: expected a list of mappings, e.g. \[{name: ballast, thickness: 0.35 m, E: 200 MPa, nu: 0.3, rho: 1800, damping: 0.05}\]" \
     $G2 "$ref" --set 'ground.layers={soil: {E: 30 MPa}}' --load "$tmp/none.tsv"
-expect "N4 the voids' example for the voids" 3 \
+expect "T7 the voids' example for the voids" 3 \
     "track.unsupported.sleepers: expected a list of mappings, e.g. \[{index: 0, gap: 1.5 mm}\]$" \
     $T2 "$ref" --set track.unsupported.sleepers=5 -o "$tmp/n4.tsv"
 cat >"$tmp/named.yaml" <<EOF
@@ -175,65 +177,65 @@ base: $ref
 sweep:
   ground.layers.soil.E: [80 MPa, 30]
 EOF
-expect "N5 a swept path by name: known, and its bare value warned" 0 \
+expect "K9 a swept path by name: known, and its bare value warned" 0 \
     "warning: ground.layers.soil.E: 30, a number without a unit" \
     $PL "$tmp/named.yaml" --emit-jobs -o "$tmp/n5"
 if grep -q '"80 MPa"' "$tmp/n5/runs/0001/case.yaml" 2>/dev/null; then
-    pass "N5 the run's case has the soil's swept E"
+    pass "K9 the run's case has the soil's swept E"
 else
-    fail "N5 the run's case has the soil's swept E" "$(cat "$tmp/n5/runs/0001/case.yaml" 2>&1 | head -c 300)"
+    fail "K9 the run's case has the soil's swept E" "$(cat "$tmp/n5/runs/0001/case.yaml" 2>&1 | head -c 300)"
 fi
 
 # ---- 4. the smaller ones -------------------------------------------------
-expect "R1 a refused value shows the digits that break the limit" 3 \
+expect "R range: a refused value shows the digits that break the limit" 3 \
     "vehicle.speed: must be <= 150 m/s, got 150.0000001 m/s" \
     $T2 "$ref" --set vehicle.speed=150.0000001 -o "$tmp/r1.tsv"
-nothing "R1 nothing written" "$tmp/r1.tsv"
+nothing "R range: nothing written" "$tmp/r1.tsv"
 printf 'base: %s\nname: !!binary aGVsbG8=\n' "$ref" >"$tmp/t1.yaml"
-expect "T1 !!binary refused" 3 \
+expect "S9 !!binary refused" 3 \
     "^track2d: $tmp/t1.yaml:2:7: a value has the YAML tag \"!!binary\", which railvib does not read: remove it and write the plain value (a number with its unit, a word or a list)$" \
     $T2 "$tmp/t1.yaml" -o "$tmp/t1.tsv"
-nothing "T1 nothing written" "$tmp/t1.tsv"
+nothing "S9 nothing written" "$tmp/t1.tsv"
 printf 'base: %s\ntrack: {spacing: !custom 0.6 m}\n' "$ref" >"$tmp/t2.yaml"
-expect "T2 !custom refused" 3 "$tmp/t2.yaml:2:18: a value has the YAML tag \"!custom\"" \
+expect "S9 !custom refused" 3 "$tmp/t2.yaml:2:18: a value has the YAML tag \"!custom\"" \
     $G2 "$tmp/t2.yaml" --load "$tmp/none.tsv"
 printf 'base: %s\nname: !!str tagged\n' "$ref" >"$tmp/t3.yaml"
 # shellcheck disable=SC2086
-expect "T3 !!str (what any text is) accepted" 0 "" $T2 "$tmp/t3.yaml" $QUICK -o "$tmp/t3.tsv"
+expect "S9 !!str (what any text is) accepted" 0 "" $T2 "$tmp/t3.yaml" $QUICK -o "$tmp/t3.tsv"
 printf 'base: %s\nname: "a\\u0000b"\n' "$ref" >"$tmp/z1.yaml"
-expect "Z1 \\u0000 in a name refused" 3 \
+expect "S10 \\u0000 in a name refused" 3 \
     "^track2d: $tmp/z1.yaml:2:7: a value holds a NUL character (\\\\0 or \\\\u0000), which is not allowed in a case file$" \
     $T2 "$tmp/z1.yaml" -o "$tmp/z1.tsv"
-nothing "Z1 nothing written" "$tmp/z1.tsv"
-expect "L1 a leading zero refused (whole number)" 3 \
+nothing "S10 nothing written" "$tmp/z1.tsv"
+expect "T9 a leading zero refused (whole number)" 3 \
     "track.sleepers: \"0145\": a number must not start with 0 (leading zeros read as octal in some YAML tools): write 145 (octal such as 0o145 is not supported)" \
     $T2 "$ref" --set track.sleepers=0145 -o "$tmp/l1.tsv"
-nothing "L1 nothing written" "$tmp/l1.tsv"
-expect "L2 a leading zero refused (with a unit)" 3 \
+nothing "T9 nothing written" "$tmp/l1.tsv"
+expect "T9 a leading zero refused (with a unit)" 3 \
     "vehicle.speed: \"0100 km/h\": a number must not start with 0" \
     $G2 "$ref" --set 'vehicle.speed=0100 km/h' --load "$tmp/none.tsv"
 
 # Bases: a base's own base is followed; a cycle is refused.
 printf 'base: %s\nvehicle: {speed: 200 m/s}\n' "$ref" >"$tmp/b_mid.yaml"
 printf 'base: b_mid.yaml\nname: top\n' >"$tmp/b_top.yaml"
-expect "B1 a base's own base is followed (its value is read)" 3 \
+expect "S11 a base's own base is followed (its value is read)" 3 \
     "^track2d: $tmp/b_mid.yaml:2:18: vehicle.speed: must be <= 150 m/s, got 200 m/s$" \
     $T2 "$tmp/b_top.yaml" -o "$tmp/b1.tsv"
 printf 'base: b_y.yaml\n' >"$tmp/b_x.yaml"
 printf 'base: b_x.yaml\n' >"$tmp/b_y.yaml"
-expect "B2 bases in a cycle refused" 3 \
+expect "S11 bases in a cycle refused" 3 \
     "^track2d: $tmp/b_y.yaml:1:7: base: $tmp/b_x.yaml leads back to a file that names it ($tmp/b_x.yaml -> $tmp/b_y.yaml -> $tmp/b_x.yaml): bases must not form a cycle$" \
     $T2 "$tmp/b_x.yaml" -o "$tmp/b2.tsv"
-nothing "B2 nothing written" "$tmp/b2.tsv"
+nothing "S11 nothing written" "$tmp/b2.tsv"
 # shellcheck disable=SC2086
-expect "B3 track2d on a sweep file: its base followed, the sweep named" 0 \
+expect "S11 track2d on a sweep file: its base followed, the sweep named" 0 \
     "track2d: $tmp/sweep.yaml:3:3: warning: sweep: track2d runs the case once, without its sweep" \
     $T2 "$tmp/sweep.yaml" $QUICK -o "$tmp/b3.tsv"
 printf 'base: %s\ntrack: {sleepers: 77}\n' "$ref" >"$tmp/b_case.yaml"
 printf 'base: b_case.yaml\nsweep:\n  vehicle.speed: [100 km/h]\n' >"$tmp/b_sweep.yaml"
-expect "B4 the pipeline follows a base's base" 0 "" $PL "$tmp/b_sweep.yaml" --emit-jobs -o "$tmp/b4"
+expect "S11 the pipeline follows a base's base" 0 "" $PL "$tmp/b_sweep.yaml" --emit-jobs -o "$tmp/b4"
 if grep -q '"sleepers": "77"' "$tmp/b4/runs/0001/case.yaml" 2>/dev/null; then
-    pass "B4 the run's case has the nested base's value"
+    pass "S11 the run's case has the nested base's value"
 else
-    fail "B4 the run's case has the nested base's value" "$(head -c 300 "$tmp/b4/runs/0001/case.yaml" 2>&1)"
+    fail "S11 the run's case has the nested base's value" "$(head -c 300 "$tmp/b4/runs/0001/case.yaml" 2>&1)"
 fi
