@@ -14,6 +14,8 @@
 #include <unistd.h>
 
 #include "rv_esc.h"
+#include "rv_plausible.h"
+#include "rv_schemas.h"
 #include "rv_units.h"
 
 /* OpenBLAS, when it is the BLAS, would start threads for every tiny solve;
@@ -227,16 +229,40 @@ void rv_cli_free(rv_cli *cli)
     cli->n_sets = 0;
 }
 
+/* rv_plausible's warnings, through rv_cli_warn_at. */
+static void warn_at(void *ctx, const char *where, const char *msg)
+{
+    rv_cli_warn_at(ctx, where, "%s", msg);
+}
+
 int rv_cli_load_case(const rv_cli *cli, const char *path, rv_tree **out,
                      rv_err *e)
 {
     size_t i;
-    int rc = rv_tree_load_file(path, out, e);
+    /* A case on top of `base: FILE` (a sweep file's, or a base's own) reads
+       as the merged case, as the pipeline reads it. */
+    int rc = rv_tree_load_based(path, out, e);
     for (i = 0; rc == RV_OK && i < cli->n_sets; i++)
-        rc = rv_tree_set(*out, cli->sets[i], e);
-    if (rc != RV_OK)
+        rc = rv_schemas_set(*out, cli->sets[i], e);
+    /* Every stage's keys, not only this program's: a typo in a section the
+       next stage reads is found now, with that stage's message. */
+    if (rc == RV_OK)
+        rc = rv_schemas_check(*out, e);
+    if (rc != RV_OK) {
         rv_tree_free(out);
-    return rc;
+        return rc;
+    }
+    if (!cli->quiet) {
+        const rv_node *sw = rv_tree_get(*out, "sweep");
+        rv_plausible_scan(*out, warn_at, (void *)cli);
+        if (sw) {
+            char where[512], msg[600];
+            snprintf(msg, sizeof msg, "sweep: %s runs the case once, without its sweep "
+                     "(the pipeline runs a sweep: pipeline %s -o DIR)", cli->program, path);
+            rv_cli_warn_at(cli, rv_node_where(sw, where, sizeof where), "%s", msg);
+        }
+    }
+    return RV_OK;
 }
 
 int rv_cli_open_output(const rv_cli *cli, rv_out *o, const char *path, rv_err *e)
@@ -263,6 +289,20 @@ void rv_cli_warn(const rv_cli *cli, const char *fmt, ...)
     va_end(ap);
     rv_esc_term(msg, safe, sizeof safe);
     fprintf(stderr, "%s: warning: %s\n", cli->program, safe);
+}
+
+void rv_cli_warn_at(const rv_cli *cli, const char *where, const char *fmt, ...)
+{
+    char msg[RV_ERR_MSG], line[2 * RV_ERR_MSG], safe[8 * RV_ERR_MSG];
+    va_list ap;
+    if (cli->quiet)
+        return;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    snprintf(line, sizeof line, "%s: warning: %s", where, msg);
+    rv_esc_term(line, safe, sizeof safe);
+    fprintf(stderr, "%s: %s\n", cli->program, safe);
 }
 
 /* The source revision the Makefile found (git describe at build time),
