@@ -19,6 +19,36 @@ static int split(double a, double b, double h, double *edges, int *n, int cap)
     return 0;
 }
 
+/* Pieces of split(a, b, h), without building them (in double: a mesh
+   that is being sized may not fit an int). */
+static double pieces_of(double a, double b, double h)
+{
+    double k = ceil((b - a) / h - 1e-9);
+    return k < 1.0 ? 1.0 : k;
+}
+
+void g2_mesh_count(const rv_layer *layers, size_t nl, const g2_mesh_opts *o,
+                   double *nex, double *nez)
+{
+    double top = 0.0;
+    size_t i;
+    if (o->footprint == RV_GROUND_FOOTPRINT_SLEEPER && o->footprint_half < o->width)
+        *nex = pieces_of(0.0, o->footprint_half, o->h) +
+               pieces_of(o->footprint_half, o->width, o->h);
+    else
+        *nex = pieces_of(0.0, o->width, o->h);
+    *nez = 0.0;
+    for (i = 0; i < nl && top < o->depth - 1e-9; i++) {
+        double bottom = (i + 1 == nl || isnan(layers[i].thickness))
+                            ? o->depth
+                            : top + layers[i].thickness;
+        if (bottom > o->depth)
+            bottom = o->depth;
+        *nez += pieces_of(top, bottom, o->h);
+        top = bottom;
+    }
+}
+
 static int make_edges(const rv_layer *layers, size_t nl, const g2_mesh_opts *o,
                       g2_model *m, rv_err *e)
 {

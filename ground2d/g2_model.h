@@ -79,6 +79,11 @@ int g2_model_build(const rv_layer *layers, size_t n_layers,
                    const g2_mesh_opts *o, g2_model *m, rv_err *e);
 void g2_model_free(g2_model *m);
 
+/* The elements along x and z g2_model_build would make (nothing is
+   allocated: for the size estimate that precedes it). */
+void g2_mesh_count(const rv_layer *layers, size_t n_layers, const g2_mesh_opts *o,
+                   double *nex, double *nez);
+
 /* Receivers on the surface: interpolation of the surface nodes. */
 typedef struct g2_receiver {
     double x;

@@ -1,8 +1,12 @@
 #include "g2_run.h"
 
+#include <errno.h>
+#include <limits.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "rv_fft.h"
 
@@ -103,6 +107,170 @@ static double slowest_shear(const rv_layer *l, size_t n)
     return cs;
 }
 
+int g2_memory_limit(double *bytes, const char **what, rv_err *e)
+{
+    const char *v = getenv("RAILVIB_MEMORY_LIMIT");
+    if (v && *v) {
+        char *end;
+        double x;
+        errno = 0;
+        x = strtod(v, &end);
+        switch (*end) {
+        case 'k': x *= 1e3; end++; break;
+        case 'M': x *= 1e6; end++; break;
+        case 'G': x *= 1e9; end++; break;
+        case 'T': x *= 1e12; end++; break;
+        default: break;
+        }
+        if (*end == 'B')
+            end++;
+        if (end == v || *end != '\0' || errno || !(x > 0.0) || !isfinite(x))
+            return rv_fail(e, RV_EUSAGE, "RAILVIB_MEMORY_LIMIT = \"%s\": expected "
+                           "bytes, e.g. 8G or 500M", v);
+        *bytes = x;
+        *what = "RAILVIB_MEMORY_LIMIT";
+        return RV_OK;
+    }
+    {
+        long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+        /* Unknown (sysconf failed): no limit but the DOF count's. */
+        *bytes = pages > 0 && size > 0 ? (double)pages * (double)size : HUGE_VAL;
+        *what = "physical memory";
+    }
+    return RV_OK;
+}
+
+double g2_model_memory(double n_elements, int order, double n_dof, int scheme)
+{
+    /* Per element the dense element matrix of nd = 2(p+1)² DOFs goes into
+       two triplet lists (K, Kβ: 16 bytes an entry) and two compressed
+       matrices (12): 44 bytes per entry, measured.  The implicit scheme's
+       Newmark matrix and Cholesky factor (CHOLMOD, nested dissection) add
+       about 48 bytes per N·log2 N for order 2 and above, 100 for order 1
+       (a sparser matrix fills more for its size).  DOF vectors: 16 of
+       them, 8 bytes each; the program itself ≈ 8 MB. */
+    double nd = 2.0 * (order + 1) * (order + 1);
+    double b = 44.0 * n_elements * nd * nd + 128.0 * n_dof + 8.4e6;
+    if (scheme != G2_SCHEME_EXPLICIT && n_dof > 1.0)
+        b += (order == 1 ? 100.0 : 48.0) * n_dof * log2(n_dof);
+    return b;
+}
+
+static const char *layer_what(const rv_layer *l, size_t i, char *buf, size_t size)
+{
+    if (l->name[0])
+        snprintf(buf, size, "layer %zu \"%s\"", i, l->name);
+    else
+        snprintf(buf, size, "layer %zu", i);
+    return buf;
+}
+
+/* Index of the slowest layer (the one that sets the element size). */
+static size_t slowest_layer(const rv_layer *l, size_t n)
+{
+    size_t i, best = 0;
+    for (i = 1; i < n; i++)
+        if (rv_layer_cs(&l[i]) < rv_layer_cs(&l[best]))
+            best = i;
+    return best;
+}
+
+/*
+ * The mesh's size before it is built: refuse one beyond the int DOF
+ * numbering or the memory limit, naming the key that made it so large —
+ * a user's element size, a user's section, a user's frequency, or else
+ * the slowest layer, whose shear wave sets the element size (a modulus in
+ * the wrong unit makes it absurdly small).
+ */
+static int check_mesh_size(const rv_ground *c, const rv_tree *t, g2_setup *s,
+                           double cs, rv_err *e)
+{
+    double nex, nez, nx, nz, auto_w, gb, lim_gb;
+    size_t slow = slowest_layer(s->layers, s->n_layers);
+    char key[96], lw[RV_CASE_STRING + 32], why[512];
+    int rc;
+    if ((rc = g2_memory_limit(&s->mem_limit, &s->mem_limit_what, e)))
+        return rc;
+    g2_mesh_count(s->layers, s->n_layers, &s->mesh, &nex, &nez);
+    nx = nex * c->order + 1.0;
+    nz = nez * c->order + 1.0;
+    s->n_elements = nex * nez;
+    s->n_dof = 2.0 * nx * nz;
+    s->mem_model = g2_model_memory(s->n_elements, (int)c->order, s->n_dof, c->scheme);
+    if (s->n_dof <= (double)(INT_MAX / 4) && s->mem_model <= s->mem_limit)
+        return RV_OK;
+    layer_what(&s->layers[slow], slow, lw, sizeof lw);
+    auto_w = c->receivers.v[c->receivers.n - 1] + 15.0;
+    if (!isnan(c->mesh_size)) {
+        snprintf(key, sizeof key, "ground.mesh.size");
+        snprintf(why, sizeof why, "elements of %g m are smaller than the %.3g m "
+                 "%s (c_s %.4g m/s) needs at %.4g Hz: give a larger size or auto",
+                 s->h, (double)c->order * cs / (s->f_max * c->points_per_wavelength),
+                 lw, cs, s->f_max);
+    } else if ((!isnan(c->width) || !isnan(c->depth)) &&
+               s->mesh.width * s->mesh.depth > 4.0 * auto_w * auto_w) {
+        snprintf(key, sizeof key, isnan(c->width) ? "ground.depth" : "ground.width");
+        snprintf(why, sizeof why, "a section %g m wide and %g m deep in elements of "
+                 "%.3g m (%s, c_s %.4g m/s, at %.4g Hz): the receivers need "
+                 "%g m (auto: the farthest receiver + 15 m)", s->mesh.width,
+                 s->mesh.depth, s->h, lw, cs, s->f_max, auto_w);
+    } else if (!isnan(c->max_frequency)) {
+        snprintf(key, sizeof key, "ground.mesh.max_frequency");
+        snprintf(why, sizeof why, "resolving %g Hz in %s (c_s %.4g m/s) needs "
+                 "elements of %.3g m: lower the frequency or give auto",
+                 s->f_max, lw, cs, s->h);
+    } else if (s->layers[slow].E == s->subgrade_E && s->subgrade >= 0 &&
+               (size_t)s->subgrade == slow) {
+        snprintf(key, sizeof key, "track.support.k");
+        snprintf(why, sizeof why, "the support stiffness %g N/m gives %s the "
+                 "modulus %.4g Pa, c_s %.4g m/s, and elements of %.3g m at %.4g Hz: "
+                 "is the stiffness in N/m (e.g. 50 MN/m)?", s->support_k, lw,
+                 s->layers[slow].E, cs, s->h, s->f_max);
+    } else {
+        snprintf(key, sizeof key, "ground.layers.%zu.E", slow);
+        snprintf(why, sizeof why, "%s, E = %g Pa, has c_s %.4g m/s, which sets "
+                 "elements of %.3g m at %.4g Hz: is E in Pa (soils have 10 MPa "
+                 "to 1 GPa, e.g. 94.4 MPa)?", lw, s->layers[slow].E, cs, s->h,
+                 s->f_max);
+    }
+    gb = s->mem_model / 1e9;
+    lim_gb = s->mem_limit / 1e9;
+    if (s->n_dof > (double)(INT_MAX / 4))
+        return rv_case_fail_at(t, key, e, "the mesh would have %.3g elements and "
+                               "%.3g DOFs, beyond the %d DOFs ground2d can number; "
+                               "%s", s->n_elements, s->n_dof, INT_MAX / 4, why);
+    return rv_case_fail_at(t, key, e, "the mesh would have %.3g elements and %.3g "
+                           "DOFs, an estimated %.3g GB, more than the %.3g GB of %s; "
+                           "%s", s->n_elements, s->n_dof, gb, lim_gb,
+                           s->mem_limit_what, why);
+}
+
+/* The share of x's spectral energy above f (x sampled at dt). */
+static int share_above(const double *x, size_t n, double dt, double f, double *share,
+                       rv_err *e)
+{
+    size_t m = rv_fft_size(4 * n), k;
+    double *re = calloc(m, sizeof *re), *im = calloc(m, sizeof *im);
+    double total = 0.0, above = 0.0;
+    if (!re || !im) {
+        free(re);
+        free(im);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    memcpy(re, x, n * sizeof *re);
+    rv_fft(re, im, m, 0);
+    for (k = 1; k <= m / 2; k++) {
+        double a = re[k] * re[k] + im[k] * im[k];
+        total += a;
+        if ((double)k / ((double)m * dt) > f)
+            above += a;
+    }
+    *share = total > 0.0 ? above / total : 0.0;
+    free(re);
+    free(im);
+    return RV_OK;
+}
+
 int g2_setup_init(const rv_ground *c, const rv_tree *t, const rv_load *load,
                   void (*warn)(void *, const char *), void *ctx, g2_setup *s,
                   rv_err *e)
@@ -133,8 +301,23 @@ int g2_setup_init(const rv_ground *c, const rv_tree *t, const rv_load *load,
         for (k = 0; k + 1 < load->n; k++)
             q0[k] = scale * (load->force[k + 1] - load->force[k]);
         q0[load->n - 1] = 0.0;
-        rc = rv_spectrum_stats(q0, load->n, (load->t[load->n - 1] - load->t[0]) /
-                               (double)(load->n - 1), c->energy_share, &f_dom, &s->f_max, e);
+        double dt_l = (load->t[load->n - 1] - load->t[0]) / (double)(load->n - 1);
+        rc = rv_spectrum_stats(q0, load->n, dt_l, c->energy_share, &f_dom, &s->f_max, e);
+        /* A cap that cuts what the energy share asks for is said, with
+           the share it cuts (the mesh and time step do not carry it). */
+        if (rc == RV_OK && s->f_max > c->frequency_cap && isnan(c->max_frequency)) {
+            double cut = 0.0;
+            rc = share_above(q0, load->n, dt_l, c->frequency_cap, &cut, e);
+            if (rc == RV_OK) {
+                snprintf(msg, sizeof msg, "%.2g %% of the load's rate energy lies "
+                         "above ground.mesh.frequency_cap %g Hz and is cut (the "
+                         "energy share %g is reached at %.4g Hz): raise the cap or "
+                         "set ground.mesh.max_frequency to resolve it (the cost "
+                         "grows as the frequency cubed)", 100.0 * cut,
+                         c->frequency_cap, c->energy_share, s->f_max);
+                say(warn, ctx, msg);
+            }
+        }
         free(q0);
         if (rc)
             return rc;
@@ -147,9 +330,12 @@ int g2_setup_init(const rv_ground *c, const rv_tree *t, const rv_load *load,
                                : c->mesh_size;
     s->ppw = (double)c->order * cs / (s->f_max * s->h);
     if (s->ppw < c->points_per_wavelength * (1.0 - 1e-9)) {
-        snprintf(msg, sizeof msg, "ground.mesh.size = %g m gives %.1f grid points "
+        /* Rounded down (floor at 0.01), so that a refused value never reads
+           as the one wanted. */
+        snprintf(msg, sizeof msg, "ground.mesh.size = %g m gives %.2f grid points "
                  "per shortest shear wavelength (c_s %.0f m/s at %.0f Hz); %.0f "
-                 "are wanted: use at most %.3g m", s->h, s->ppw, cs, s->f_max,
+                 "are wanted: use at most %.3g m", s->h, floor(100.0 * s->ppw) / 100.0,
+                 cs, s->f_max,
                  c->points_per_wavelength,
                  (double)c->order * cs / (s->f_max * c->points_per_wavelength));
         say(warn, ctx, msg);
@@ -164,7 +350,63 @@ int g2_setup_init(const rv_ground *c, const rv_tree *t, const rv_load *load,
     s->mesh.linear_solver = c->linear_solver;
     dur = load->t[load->n - 1] + xmax / cs + 0.2;
     s->duration = isnan(c->duration) ? dur : c->duration;
-    return RV_OK;
+    /* A user's time step against the frequency the mesh resolves: below
+       two steps per period the sampled load aliases (refused), below
+       ground.steps_per_period the Newmark scheme's period error grows
+       (said). */
+    if (!isnan(c->dt)) {
+        double per = 1.0 / (c->dt * s->f_max), want = 1.0 / (c->steps_per_period * s->f_max);
+        if (per < 2.0)
+            return rv_case_fail_at(t, "ground.dt", e, "%g s gives %.3g steps per "
+                                   "period of ground.mesh.max_frequency %.4g Hz: the "
+                                   "load's frequencies above %.3g Hz alias and the "
+                                   "velocities are wrong; use at most %.3g s (%g "
+                                   "steps per period, as auto gives)", c->dt, per,
+                                   s->f_max, 0.5 / c->dt, want, c->steps_per_period);
+        if (c->dt > want * (1.0 + 1e-9)) {
+            snprintf(msg, sizeof msg, "ground.dt = %g s gives %.2f steps per period "
+                     "of ground.mesh.max_frequency %.4g Hz; %g are wanted (Newmark's "
+                     "period error grows as 1/steps²): use at most %.3g s or auto",
+                     c->dt, floor(100.0 * per) / 100.0, s->f_max, c->steps_per_period,
+                     want);
+            say(warn, ctx, msg);
+        }
+    }
+    return check_mesh_size(c, t, s, cs, e);
+}
+
+/*
+ * The step count and the histories' memory, before they are allocated:
+ * the load, two components per receiver, and with surface_history two per
+ * surface node; with the model's estimate against the limit.  t (may be
+ * NULL: no place in the file) locates the key.
+ */
+static int check_steps(const rv_ground *c, const rv_tree *t, const g2_setup *s,
+                       rv_err *e)
+{
+    double steps = ceil(s->duration / s->dt - 1e-9) + 1.0, nodes, mem;
+    const char *key = !isnan(c->dt) ? "ground.dt"
+                      : !isnan(c->duration) ? "ground.duration"
+                      : c->scheme == G2_SCHEME_EXPLICIT ? "ground.scheme"
+                                                        : "ground.steps_per_period";
+    char msg[RV_ERR_MSG];
+    nodes = (double)c->receivers.n +
+            (s->surface_history ? (double)c->order * sqrt(s->n_elements) + 1.0 : 0.0);
+    mem = (s->mem_model > 0.0 ? s->mem_model : 0.0) + 8.0 * steps * (1.0 + 2.0 * nodes);
+    if (!(steps <= G2_MAX_STEPS))
+        snprintf(msg, sizeof msg, "steps of %.3g s over %.4g s are %.3g steps, more "
+                 "than the %.0e a run may take (a step that small resolves nothing "
+                 "the load has)", s->dt, s->duration, steps, G2_MAX_STEPS);
+    else if (s->mem_limit > 0.0 && mem > s->mem_limit)
+        snprintf(msg, sizeof msg, "%.3g steps of %.3g s over %.4g s need an "
+                 "estimated %.3g GB with the model, more than the %.3g GB of %s",
+                 steps, s->dt, s->duration, mem / 1e9, s->mem_limit / 1e9,
+                 s->mem_limit_what);
+    else
+        return RV_OK;
+    if (t)
+        return rv_case_fail_at(t, key, e, "%s", msg);
+    return rv_fail(e, RV_EINPUT, "%s: %s", key, msg);
 }
 
 /* Sample the load once the time step is known (needs the model). */
@@ -172,7 +414,11 @@ int g2_setup_sample(const rv_ground *c, const rv_load *load, g2_setup *s, rv_err
 {
     size_t k, hint = 0;
     double scale = (double)c->rails / load->h.spacing_m;
-    s->n_steps = (size_t)ceil(s->duration / s->dt - 1e-9) + 1;
+    double steps = ceil(s->duration / s->dt - 1e-9) + 1.0;
+    int rc;
+    if ((rc = check_steps(c, NULL, s, e)))
+        return rc;
+    s->n_steps = (size_t)steps;
     s->q = malloc(s->n_steps * sizeof *s->q);
     if (!s->q)
         return rv_fail(e, RV_EIO, "out of memory");
@@ -195,7 +441,10 @@ int g2_setup_time(const rv_ground *c, const rv_tree *t, const rv_load *load,
         return rv_case_fail_at(t, "ground.dt", e, "%g s exceeds the explicit "
                                "stability limit of this mesh (%.3g s)", c->dt,
                                m->dt_stable);
+    int rc;
     s->dt = isnan(c->dt) ? limit : c->dt;
+    if ((rc = check_steps(c, t, s, e)))
+        return rc;
     return g2_setup_sample(c, load, s, e);
 }
 

@@ -24,6 +24,14 @@ typedef struct g2_setup {
     size_t n_steps;
     double *q;                 /* line load at each step, N/m */
     double q_peak;
+    /* the size estimate made before anything large is allocated */
+    double n_elements, n_dof;  /* of the mesh g2_model_build will make */
+    double mem_model;          /* bytes: matrices, factorization, vectors */
+    double mem_limit;          /* bytes: RAILVIB_MEMORY_LIMIT or the machine's */
+    const char *mem_limit_what;    /* "physical memory" or the variable */
+    int surface_history;       /* 1: every surface node's history is kept
+                                  (--unit-response): counted in the steps'
+                                  memory */
 } g2_setup;
 
 typedef struct g2_result {
@@ -48,6 +56,23 @@ typedef struct g2_result {
 int g2_load_shape(const rv_ground *c, rv_load *l, rv_err *e);
 
 /*
+ * The memory a run may use: RAILVIB_MEMORY_LIMIT (bytes, or with a suffix
+ * k, M, G, T: powers of 1000) if set, else the machine's physical memory.
+ * *what names the source for messages.  An unreadable value is RV_EUSAGE.
+ */
+int g2_memory_limit(double *bytes, const char **what, rv_err *e);
+
+/*
+ * The peak memory of a model of n_elements elements of the given order and
+ * n_dof DOFs, for the scheme (G2_SCHEME_*): the element triplets and the
+ * assembled K and Kβ, and for the implicit scheme the Newmark matrix and
+ * its Cholesky factor (fill ≈ N·log2 N of a 2D nested dissection), and the
+ * DOF vectors.  Fitted to peak RSS measured with GNU time on orders 1, 2, 4
+ * from 10⁴ to 3·10⁵ DOFs (docs/ground2d.md): within −1 % … +22 % of it.
+ */
+double g2_model_memory(double n_elements, int order, double n_dof, int scheme);
+
+/*
  * Resolve everything a run needs.  warn (may be NULL) is called with each
  * warning.  The load is F(t) − F(0) of the record: the ground is in
  * equilibrium under the track's weight at t = 0.
@@ -57,7 +82,11 @@ int g2_setup_init(const rv_ground *c, const rv_tree *t, const rv_load *load,
                   g2_setup *s, rv_err *e);
 void g2_setup_free(g2_setup *s);
 
-/* Choose dt from the built model's stability limit and sample the load. */
+/* Choose dt from the built model's stability limit and sample the load.
+   A step count beyond G2_MAX_STEPS, or histories that with the model
+   exceed the memory limit, are refused (RV_EINPUT naming ground.dt or
+   ground.duration) before they are allocated. */
+#define G2_MAX_STEPS 1e7
 int g2_setup_time(const rv_ground *c, const rv_tree *t, const rv_load *load,
                   const g2_model *m, g2_setup *s, rv_err *e);
 
