@@ -219,6 +219,15 @@ static int check_mesh_size(const rv_ground *c, const rv_tree *t, g2_setup *s,
         snprintf(why, sizeof why, "resolving %g Hz in %s (c_s %.4g m/s) needs "
                  "elements of %.3g m: lower the frequency or give auto",
                  s->f_max, lw, cs, s->h);
+    } else if (cs >= 30.0) {
+        /* Plausible soils and an automatic section: the run is simply
+           larger than the machine (or the stated limit). */
+        snprintf(key, sizeof key, "ground.receivers");
+        snprintf(why, sizeof why, "the section (%g m: the farthest receiver + 15 m) "
+                 "in elements of %.3g m (%s, c_s %.4g m/s, at %.4g Hz) is too large "
+                 "here: lower ground.mesh.frequency_cap or the farthest receiver, or "
+                 "set RAILVIB_MEMORY_LIMIT if the machine has more", s->mesh.width,
+                 s->h, lw, cs, s->f_max);
     } else if (s->layers[slow].E == s->subgrade_E && s->subgrade >= 0 &&
                (size_t)s->subgrade == slow) {
         snprintf(key, sizeof key, "track.support.k");

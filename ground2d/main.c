@@ -272,8 +272,11 @@ static int unit_response(rv_cli *cli, const opts *o, session *x, rv_err *e)
         return rc;
     x->c.max_frequency = f_max;
     x->c.duration = duration;
-    if ((rc = g2_setup_init(&x->c, x->tree, &x->loads[0], warn_cb, cli, &x->s, e)) ||
-        (rc = g2_model_build(x->s.layers, x->s.n_layers, &x->s.mesh, &x->m, e)) ||
+    if ((rc = g2_setup_init(&x->c, x->tree, &x->loads[0], warn_cb, cli, &x->s, e)))
+        return rc;
+    /* every surface node's history is kept: counted before it is made */
+    x->s.surface_history = 1;
+    if ((rc = g2_model_build(x->s.layers, x->s.n_layers, &x->s.mesh, &x->m, e)) ||
         (rc = g2_setup_time(&x->c, x->tree, &x->loads[0], &x->m, &x->s, e)) ||
         (rc = g2_response_compute(&x->c, &x->s, &x->m, cli->progress, &x->resp, e)))
         return rc;
@@ -356,9 +359,12 @@ done:
     if (rc == RV_OK && o->stats) {
         double wall = rv_time_wall() - t0;
         fprintf(stderr, "ground2d: %d DOFs, %zu steps of %.3g s, %.3f s wall, "
-                "%.3g DOF*steps/s%s\n", x.m.n_dof, x.s.n_steps, x.s.dt, wall,
+                "%.3g DOF*steps/s%s, estimated peak memory %.0f MB\n", x.m.n_dof,
+                x.s.n_steps, x.s.dt, wall,
                 (double)x.m.n_dof * (double)x.s.n_steps / wall,
-                o->response ? " (by convolution)" : "");
+                o->response ? " (by convolution)" : "",
+                (x.s.mem_model + 8.0 * (double)x.s.n_steps *
+                 (1.0 + 2.0 * (double)x.c.receivers.n)) / 1e6);
     }
     if (rc != RV_OK)
         for (i = 0; i < N_OUT; i++)

@@ -45,7 +45,7 @@ list=$logs/list
 if [ "$what" = valgrind ]; then
     echo "valgrind sh tests/valgrind.sh" >>"$list"
 else
-    for t in cli_security cli_pipeline cli_ground cli_ground3d; do
+    for t in cli_security cli_pipeline cli_ground cli_ground3d cli_ground2d_limits; do
         echo "$t sh tests/$t.sh" >>"$list"
     done
     if [ "$what" = all ]; then

@@ -125,10 +125,12 @@ static void check_time_step(const rv_cli *cli, const t2_model *m)
 {
     const t2_case *c = m->c;
     double per_element = m->Le / (c->speed * c->dt);
+    /* The counts are shown rounded down (to 0.01): 9.96 must not read as
+       the 10 wanted. */
     if (per_element < 10.0)
         rv_cli_warn(cli, "solver.dt = %g s: a wheel crosses a rail element in "
-                    "%.1f steps (want >= 10); reduce solver.dt below %.3g s",
-                    c->dt, per_element, m->Le / (10.0 * c->speed));
+                    "%.2f steps (want >= 10); reduce solver.dt below %.3g s",
+                    c->dt, floor(100.0 * per_element) / 100.0, m->Le / (10.0 * c->speed));
     if (c->vehicle_model == T2_VEHICLE_TEN_DOF) {
         /* Wheel on its contact spring against a rigid rail: the fastest
            motion the vehicle–track coupling has. */
@@ -138,9 +140,10 @@ static void check_time_step(const rv_cli *cli, const t2_model *m)
         double period = 2.0 * M_PI * sqrt(0.5 * c->wheelset_mass / k);
         if (c->dt > period / 20.0)
             rv_cli_warn(cli, "solver.dt = %g s resolves the wheel–rail contact "
-                        "resonance (%.4g Hz) with %.3g steps per period (want "
+                        "resonance (%.4g Hz) with %.2f steps per period (want "
                         ">= 20); reduce solver.dt below %.3g s", c->dt,
-                        1.0 / period, period / c->dt, period / 20.0);
+                        1.0 / period, floor(100.0 * period / c->dt) / 100.0,
+                        period / 20.0);
     }
 }
 
