@@ -45,7 +45,7 @@ list=$logs/list
 if [ "$what" = valgrind ]; then
     echo "valgrind sh tests/valgrind.sh" >>"$list"
 else
-    for t in cli_security cli_pipeline cli_ground cli_ground3d cli_ground2d_limits; do
+    for t in cli_security cli_pipeline cli_ground cli_ground3d; do
         echo "$t sh tests/$t.sh" >>"$list"
     done
     if [ "$what" = all ]; then
@@ -55,6 +55,7 @@ else
     fi
     echo "cli_errors sh tests/cli_errors.sh" >>"$list"
     echo "cli sh tests/cli.sh" >>"$list"
+    echo "cli_ground2d_limits sh tests/cli_ground2d_limits.sh" >>"$list"
     if [ "$what" = all ]; then
         for t in "$BUILD"/tests/test_*; do
             [ -x "$t" ] || continue
