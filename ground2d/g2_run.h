@@ -68,7 +68,7 @@ int g2_memory_limit(double *bytes, const char **what, rv_err *e);
  * assembled K and Kβ, and for the implicit scheme the Newmark matrix and
  * its Cholesky factor (fill ≈ N·log2 N of a 2D nested dissection), and the
  * DOF vectors.  Fitted to peak RSS measured with GNU time on orders 1, 2, 4
- * from 10⁴ to 3·10⁵ DOFs (docs/ground2d.md): within −1 % … +22 % of it.
+ * from 10⁴ to 3·10⁵ DOFs (docs/ground2d.md): within −5 % … +22 % of it.
  */
 double g2_model_memory(double n_elements, int order, double n_dof, int scheme);
 

@@ -84,9 +84,12 @@ static const rv_key keys[] = {
         "peak (46 Hz at 100 km/h) by 1.1 % of PPV; 0.995 is within 0.05 % of "
         "50 Hz"),
     NUM("ground.mesh.frequency_cap", frequency_cap, RV_D_FREQUENCY, 1, 1e4, 0,
-        "50 Hz", "Hz", "upper bound of the automatic max_frequency (cost grows "
-        "as its cube)", "two voids at 200 km/h: PPV changes < 0.5 % from 45 "
-        "to 60 Hz"),
+        "80 Hz", "Hz", "upper bound of the automatic max_frequency (cost grows "
+        "as its cube); a warning gives the share of the load rate's energy a "
+        "binding cap cuts", "the 1–80 Hz of ground-borne vibration assessment "
+        "(ISO 14837-1); the reference case at 100 km/h needs 34.9 Hz (no cost); "
+        "at 200 km/h 50 Hz cut 5.7 % of the rate's energy, 80 Hz resolves "
+        "69.6 Hz with 1.9 times the DOFs and 1.4 times the steps"),
     {"ground.load.rails", RV_KEY_INT, OFF(rails), {0, 0, 0}, 1, 4, 0, NULL, 0,
      "2", NULL, "rails in the section: the line load is force × rails / "
      "spacing", "one rail per track2d run, two rails a track", NULL},

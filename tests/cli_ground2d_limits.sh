@@ -110,4 +110,36 @@ expect "limits: ground2d's points per wavelength are not rounded up to the 6 wan
     --set "ground.layers=[{name: soil, thickness: auto, E: 94.4 MPa, nu: 0.3, rho: 1800}]" \
     --set ground.mesh.size=$(awk 'BEGIN {cs = sqrt(94.4e6 / 2.6 / 1800); printf "%.6g", 4 * cs / (10 * 5.995)}') \
     -o "$tmp/ppw.tsv"
+# The figures docs/ground2d.md quotes for the trends of Zakeri et al. (PPV
+# at 3 m for 0, 1 and 2 unsupported sleepers, voids of 3 mm, and the rises)
+# against a run of today's defaults: one unit response for the three loads
+# (the same ground), then a convolution each (equal to time stepping to
+# 1e-9).  Tolerance: the doc's rounding (0.05 mm/s, 0.5 %) and no more.
+doc=docs/ground2d.md
+figs=$(sed -n 's/.*PPV at 3 m is \([0-9.]*\) \/ \([0-9.]*\) \/ \([0-9.]*\) mm\/s.*/\1 \2 \3/p' "$doc" | head -1)
+rises=$(tr '\n' ' ' <"$doc" | sed -n 's/.*unsupported sleepers, +\([0-9]*\) % and +\([0-9]*\) %.*/\1 \2/p')
+ok=1
+for n in 0 1 2; do
+    "$T2" "$ref" --set track.unsupported.count=$n --set 'track.unsupported.gap=3 mm' -q \
+        -o "$tmp/void$n.tsv" || ok=0
+done
+if [ $ok -eq 1 ] && [ -n "$figs" ] && [ -n "$rises" ] &&
+   "$G2" "$ref" --unit-response "$tmp/void.rvr" "$tmp/void0.tsv" "$tmp/void1.tsv" "$tmp/void2.tsv" -q &&
+   "$G2" "$ref" --load "$tmp/void0.tsv" --response "$tmp/void.rvr" -q -o "$tmp/pv0.tsv" &&
+   "$G2" "$ref" --load "$tmp/void1.tsv" --response "$tmp/void.rvr" -q -o "$tmp/pv1.tsv" &&
+   "$G2" "$ref" --load "$tmp/void2.tsv" --response "$tmp/void.rvr" -q -o "$tmp/pv2.tsv"; then
+    run=$(for n in 0 1 2; do awk -F'\t' '$1 == 3 {print $2}' "$tmp/pv$n.tsv"; done | tr '\n' ' ')
+    # shellcheck disable=SC2086
+    if echo "$figs $rises $run" | awk '{
+            bad = 0
+            for (i = 1; i <= 3; i++) { d = $i - $(i + 5); if (d < 0) d = -d; if (d > 0.0501) bad = 1 }
+            for (i = 1; i <= 2; i++) { r = 100 * ($(i + 6) / $6 - 1); d = $(i + 3) - r; if (d < 0) d = -d; if (d > 0.501) bad = 1 }
+            exit bad }'; then
+        pass "docs/ground2d.md: the quoted PPV at 3 m ($figs mm/s, +$rises %) are today's run's"
+    else
+        fail "docs/ground2d.md figures are stale" "the doc says $figs mm/s and +$rises %, the run gives $run mm/s"
+    fi
+else
+    fail "docs/ground2d.md figures" "could not parse the doc ('$figs', '$rises') or run the cases"
+fi
 exit 0

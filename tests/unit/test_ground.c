@@ -8,7 +8,10 @@
 
 #include "check.h"
 #include "g2_model.h"
+#include "g2_run.h"
+#include "lamb2d.h"
 #include "rv_fft.h"
+#include "rv_tree.h"
 
 /* A Ricker pulse line load (N/m), f0 peak frequency, t0 delay. */
 static void ricker(double *q, size_t n, double dt, double f0, double t0, double amp)
@@ -374,8 +377,266 @@ static void matrix_free(void)
     }
 }
 
-int main(void)
+
+/*
+ * ground2d at its defaults, through the program's own set-up (g2_setup_init,
+ * g2_setup_time: the automatic frequency, element size, domain and time
+ * step), under a Ricker line load given as a load record: the velocities
+ * at the receivers over 0..dur.  yaml is the case (its ground section);
+ * sets are further "PATH=VALUE" overrides (NULL-terminated, may be NULL).
+ * Returns 0, or prints FAIL and returns -1.
+ */
+typedef struct defaults_run {
+    size_t n, n_rec;
+    double dt, f_max, h, width, depth;
+    int dofs;
+    double *vz, *vx;
+} defaults_run;
+
+static int run_defaults(const char *yaml, const char *const *sets, double f0, double t0,
+                        double dur, defaults_run *out)
 {
+    rv_tree *t = NULL;
+    rv_ground c;
+    rv_load l;
+    g2_setup s;
+    g2_model m;
+    g2_result r;
+    rv_err e;
+    const double dt_rec = 1e-4;
+    size_t k, n_rec = (size_t)(dur / dt_rec) + 1;
+    int rc, i;
+    lamb2d_problem p;
+    memset(out, 0, sizeof *out);
+    memset(&l, 0, sizeof l);
+    memset(&c, 0, sizeof c);
+    memset(&m, 0, sizeof m);
+    memset(&r, 0, sizeof r);
+    memset(&s, 0, sizeof s);
+    rv_err_clear(&e);
+    rc = rv_tree_load_string(yaml, "defaults", &t, &e);
+    for (i = 0; rc == RV_OK && sets && sets[i]; i++)
+        rc = rv_tree_set(t, sets[i], &e);
+    if (rc == RV_OK)
+        rc = rv_ground_load(t, &c, &e);
+    if (rc != RV_OK) {
+        printf("FAIL defaults case: %s\n", e.msg);
+        rv_tree_free(&t);
+        return -1;
+    }
+    /* The record: F(t) of a Ricker, spacing = rails so that the line load
+       is F − F(0) N/m (F(0) is 1.8e-5 of the peak at f0·t0 >= 1.2). */
+    l.n = n_rec;
+    l.t = malloc(n_rec * sizeof *l.t);
+    l.force = malloc(n_rec * sizeof *l.force);
+    l.h.spacing_m = (double)c.rails;
+    l.h.support_k_N_m = c.support_k;
+    p.rho = 1800.0;
+    p.cs = 142.0;
+    p.cp = 265.0;
+    p.f0 = f0;
+    p.t0 = t0;
+    p.F0 = 1.0;
+    for (k = 0; k < n_rec; k++) {
+        l.t[k] = (double)k * dt_rec;
+        lamb2d_source(&p, l.t[k], &l.force[k], NULL);
+    }
+    l.h.rows = (long)n_rec;
+    rc = g2_setup_init(&c, t, &l, NULL, NULL, &s, &e);
+    if (rc == RV_OK)
+        rc = g2_model_build(s.layers, s.n_layers, &s.mesh, &m, &e);
+    if (rc == RV_OK)
+        rc = g2_setup_time(&c, t, &l, &m, &s, &e);
+    if (rc == RV_OK)
+        rc = g2_run(&c, &s, &m, 0, 0, &r, &e);
+    if (rc == RV_OK) {
+        out->n = r.n;
+        out->n_rec = r.n_rec;
+        out->dt = s.dt;
+        out->f_max = s.f_max;
+        out->h = s.h;
+        out->width = s.mesh.width;
+        out->depth = s.mesh.depth;
+        out->dofs = m.n_dof;
+        out->vz = r.vz;
+        out->vx = r.vx;
+        r.vz = r.vx = NULL;
+    } else {
+        printf("FAIL defaults run: %s\n", e.msg);
+    }
+    g2_result_free(&r);
+    g2_model_free(&m);
+    g2_setup_free(&s);
+    rv_ground_free(&c);
+    rv_load_free(&l);
+    rv_tree_free(&t);
+    return rc == RV_OK ? 0 : -1;
+}
+
+static void defaults_free(defaults_run *d)
+{
+    free(d->vz);
+    free(d->vx);
+    memset(d, 0, sizeof *d);
+}
+
+static const char lamb_case[] =
+    "name: lamb\n"
+    "ground:\n"
+    "  layers: [{name: half-space, thickness: auto, E: 94.4 MPa, nu: 0.3, rho: 1800,"
+    " damping: 0}]\n"
+    "  receivers: [3 m, 6 m, 10 m]\n"
+    "  duration: 0.3 s\n";
+
+/*
+ * Lamb's problem at the defaults: the 20 Hz Ricker line load of test_lamb
+ * on the half-space, with only the layers, receivers and window given —
+ * domain, element size and time step are ground2d's own.  Against the
+ * closed form (lamb2d.c).  worst: the largest relative L2 error of vz and
+ * vx at 3, 6, 10 m.
+ */
+static int lamb_at(const char *const *sets, double *worst, defaults_run *d)
+{
+    const double rho = 1800.0, E = 94.4e6, nu = 0.3;
+    const double mu = E / (2 * (1 + nu)), lam = E * nu / ((1 + nu) * (1 - 2 * nu));
+    lamb2d_problem p;
+    double *rz, *rx;
+    size_t j;
+    if (run_defaults(lamb_case, sets, 20.0, 0.06, 0.3, d))
+        return -1;
+    p.rho = rho;
+    p.cs = sqrt(mu / rho);
+    p.cp = sqrt((lam + 2 * mu) / rho);
+    p.f0 = 20.0;
+    p.t0 = 0.06;
+    p.F0 = 1.0;
+    rz = malloc(d->n * sizeof *rz);
+    rx = malloc(d->n * sizeof *rx);
+    *worst = 0.0;
+    for (j = 0; j < d->n_rec; j++) {
+        static const double xs[3] = {3.0, 6.0, 10.0};
+        double ez, ex;
+        lamb2d_surface_velocity(&p, xs[j], d->dt, d->n, rz, rx);
+        ez = check_rel_l2(d->vz + j * d->n, rz, d->n);
+        ex = check_rel_l2(d->vx + j * d->n, rx, d->n);
+        NOTE("  Lamb at %g m: L2 vz %.4f vx %.4f", xs[j], ez, ex);
+        *worst = fmax(*worst, fmax(ez, ex));
+    }
+    free(rz);
+    free(rx);
+    return 0;
+}
+
+/* `test_ground survey`: the Lamb error of candidate defaults. */
+static void defaults_survey(void)
+{
+    static const char *const v[][4] = {
+        {NULL},
+        {"ground.steps_per_period=80", NULL},
+        {"ground.width=40", NULL},
+        {"ground.width=40", "ground.steps_per_period=80", NULL},
+        {"ground.scheme=explicit", NULL},
+        {"ground.scheme=explicit", "ground.width=40", NULL},
+        {"ground.width=40", "ground.depth=25", "ground.steps_per_period=80", NULL},
+        {"ground.width=25", "ground.depth=40", "ground.steps_per_period=80", NULL},
+    };
+    size_t i;
+    for (i = 0; i < sizeof v / sizeof v[0]; i++) {
+        defaults_run d;
+        double w;
+        printf("variant %zu: %s %s %s\n", i, v[i][0] ? v[i][0] : "defaults",
+               v[i][0] && v[i][1] ? v[i][1] : "", v[i][0] && v[i][1] && v[i][2] ? v[i][2] : "");
+        if (lamb_at(v[i], &w, &d) == 0)
+            printf("  worst %.4f  (dt %.3g s, f_max %.4g Hz, h %.3g m, %g x %g m, %d DOFs)\n",
+                   w, d.dt, d.f_max, d.h, d.width, d.depth, d.dofs);
+        defaults_free(&d);
+    }
+}
+
+
+/* The reference section's layers, undamped (as the spectral-element peer
+   they were compared with), the subgrade's E as from_support gives for
+   50 MN/m; a 30 Hz Ricker; the five default receivers over 0..0.35 s. */
+static const char layered_case[] =
+    "name: layered\n"
+    "ground:\n"
+    "  layers: [{name: ballast, thickness: 0.35 m, E: 200 MPa, nu: 0.3, rho: 1800, damping: 0},"
+    " {name: sub-ballast, thickness: 0.15 m, E: 150 MPa, nu: 0.3, rho: 1900, damping: 0},"
+    " {name: subgrade, thickness: 1 m, E: 67.26 MPa, nu: 0.35, rho: 1900, damping: 0},"
+    " {name: soil, thickness: auto, E: 94.4 MPa, nu: 0.3, rho: 1800, damping: 0}]\n"
+    "  duration: 0.35 s\n";
+
+/* The worst relative L2 difference of a against b over the receivers at
+   b's time step (a's step a multiple k of it... or equal). */
+static double worst_against(const defaults_run *a, const defaults_run *b)
+{
+    size_t j, k, step = (size_t)floor(a->dt / b->dt + 0.5);
+    double worst = 0.0;
+    if (fabs((double)step * b->dt - a->dt) > 1e-9 * a->dt) {
+        /* not commensurate: interpolate b linearly at a's times */
+        step = 0;
+    }
+    for (j = 0; j < a->n_rec; j++) {
+        double nz = 0.0, dz = 0.0, nx = 0.0, dx = 0.0;
+        for (k = 0; k < a->n; k++) {
+            double t = (double)k * a->dt, bz, bx;
+            size_t i = (size_t)(t / b->dt);
+            double w = t / b->dt - (double)i;
+            if (i + 1 >= b->n)
+                break;
+            bz = (1.0 - w) * b->vz[j * b->n + i] + w * b->vz[j * b->n + i + 1];
+            bx = (1.0 - w) * b->vx[j * b->n + i] + w * b->vx[j * b->n + i + 1];
+            nz += (a->vz[j * a->n + k] - bz) * (a->vz[j * a->n + k] - bz);
+            dz += bz * bz;
+            nx += (a->vx[j * a->n + k] - bx) * (a->vx[j * a->n + k] - bx);
+            dx += bx * bx;
+        }
+        NOTE("  receiver %zu: L2 vz %.4f vx %.4f", j, sqrt(nz / dz), sqrt(nx / dx));
+        worst = fmax(worst, fmax(sqrt(nz / dz), sqrt(nx / dx)));
+    }
+    return worst;
+}
+
+static void layered_survey(void)
+{
+    static const char *const ref[] = {"ground.width=60", "ground.depth=50",
+                                      "ground.mesh.max_frequency=80", "ground.steps_per_period=160",
+                                      NULL};
+    static const char *const v[][5] = {
+        {NULL},
+        {"ground.steps_per_period=80", NULL},
+        {"ground.width=50", "ground.depth=35", "ground.steps_per_period=80", NULL},
+        {"ground.width=50", "ground.depth=35", "ground.steps_per_period=80",
+         "ground.mesh.frequency_cap=80", NULL},
+    };
+    defaults_run r;
+    size_t i;
+    if (run_defaults(layered_case, ref, 30.0, 0.05, 0.35, &r))
+        return;
+    printf("layered reference: dt %.3g s, h %.3g m, %d DOFs\n", r.dt, r.h, r.dofs);
+    for (i = 0; i < sizeof v / sizeof v[0]; i++) {
+        defaults_run d;
+        printf("layered variant %zu: %s %s %s %s\n", i, v[i][0] ? v[i][0] : "defaults",
+               v[i][0] && v[i][1] ? v[i][1] : "", v[i][0] && v[i][1] && v[i][2] ? v[i][2] : "",
+               v[i][0] && v[i][1] && v[i][2] && v[i][3] ? v[i][3] : "");
+        if (run_defaults(layered_case, v[i], 30.0, 0.05, 0.35, &d) == 0)
+            printf("  worst %.4f (dt %.3g s, f_max %.4g Hz, h %.3g m, %g x %g m, %d DOFs)\n",
+                   worst_against(&d, &r), d.dt, d.f_max, d.h, d.width, d.depth, d.dofs);
+        defaults_free(&d);
+    }
+    defaults_free(&r);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc > 1 && strcmp(argv[1], "layered") == 0) {
+        layered_survey();
+        return 0;
+    }
+    if (argc > 1 && strcmp(argv[1], "survey") == 0) {
+        defaults_survey();
+        return 0;
+    }
     matrix_free();
     subgrade_formula();
     footprint();
