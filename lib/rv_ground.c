@@ -89,7 +89,8 @@ static const rv_key keys[] = {
         "binding cap cuts", "the 1–80 Hz of ground-borne vibration assessment "
         "(ISO 14837-1); the reference case at 100 km/h needs 34.9 Hz (no cost); "
         "at 200 km/h 50 Hz cut 5.7 % of the rate's energy, 80 Hz resolves "
-        "69.6 Hz with 1.9 times the DOFs and 1.4 times the steps"),
+        "69.6 Hz with 1.9 times the DOFs and 1.4 times the steps (3.2 times "
+        "the time, 1.8 times the memory)"),
     {"ground.load.rails", RV_KEY_INT, OFF(rails), {0, 0, 0}, 1, 4, 0, NULL, 0,
      "2", NULL, "rails in the section: the line load is force × rails / "
      "spacing", "one rail per track2d run, two rails a track", NULL},
