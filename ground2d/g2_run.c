@@ -200,7 +200,7 @@ static int check_mesh_size(const rv_ground *c, const rv_tree *t, g2_setup *s,
     if (s->n_dof <= (double)(INT_MAX / 4) && s->mem_model <= s->mem_limit)
         return RV_OK;
     layer_what(&s->layers[slow], slow, lw, sizeof lw);
-    auto_w = c->receivers.v[c->receivers.n - 1] + 15.0;
+    auto_w = c->receivers.v[c->receivers.n - 1] + G2_AUTO_SIDE;
     if (!isnan(c->mesh_size)) {
         snprintf(key, sizeof key, "ground.mesh.size");
         snprintf(why, sizeof why, "elements of %g m are smaller than the %.3g m "
@@ -212,7 +212,7 @@ static int check_mesh_size(const rv_ground *c, const rv_tree *t, g2_setup *s,
         snprintf(key, sizeof key, isnan(c->width) ? "ground.depth" : "ground.width");
         snprintf(why, sizeof why, "a section %g m wide and %g m deep in elements of "
                  "%.3g m (%s, c_s %.4g m/s, at %.4g Hz): the receivers need "
-                 "%g m (auto: the farthest receiver + 15 m)", s->mesh.width,
+                 "%g m (auto: the farthest receiver + 30 m)", s->mesh.width,
                  s->mesh.depth, s->h, lw, cs, s->f_max, auto_w);
     } else if (!isnan(c->max_frequency)) {
         snprintf(key, sizeof key, "ground.mesh.max_frequency");
@@ -223,7 +223,7 @@ static int check_mesh_size(const rv_ground *c, const rv_tree *t, g2_setup *s,
         /* Plausible soils and an automatic section: the run is simply
            larger than the machine (or the stated limit). */
         snprintf(key, sizeof key, "ground.receivers");
-        snprintf(why, sizeof why, "the section (%g m: the farthest receiver + 15 m) "
+        snprintf(why, sizeof why, "the section (%g m: the farthest receiver + 30 m) "
                  "in elements of %.3g m (%s, c_s %.4g m/s, at %.4g Hz) is too large "
                  "here: lower ground.mesh.frequency_cap or the farthest receiver, or "
                  "set RAILVIB_MEMORY_LIMIT if the machine has more", s->mesh.width,
@@ -289,8 +289,12 @@ int g2_setup_init(const rv_ground *c, const rv_tree *t, const rv_load *load,
     size_t k;
     int rc;
     memset(s, 0, sizeof *s);
-    s->mesh.width = isnan(c->width) ? xmax + 15.0 : c->width;
-    s->mesh.depth = isnan(c->depth) ? s->mesh.width : c->depth;
+    /* 30 m beyond the farthest receiver: the side's dashpots reflect part
+       of the Rayleigh wave, which at 15 m came back to a receiver at 10 m
+       within 0.3 s (3.3 % L2 on Lamb's problem); the bottom reflects body
+       waves only, weaker at the surface, so 15 m below suffices there. */
+    s->mesh.width = isnan(c->width) ? xmax + G2_AUTO_SIDE : c->width;
+    s->mesh.depth = isnan(c->depth) ? xmax + G2_AUTO_BOTTOM : c->depth;
     /* On the edge, a receiver would sit on the absorbing dashpots. */
     if (xmax >= s->mesh.width)
         return rv_case_fail_at(t, "ground.receivers", e, "a receiver at %g m "

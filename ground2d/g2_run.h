@@ -11,6 +11,11 @@
 #include "g2_model.h"
 #include "rv_record.h"
 
+/* The automatic section: this far beyond the farthest receiver across,
+   and below it (m). */
+#define G2_AUTO_SIDE 30.0
+#define G2_AUTO_BOTTOM 15.0
+
 typedef struct g2_setup {
     rv_layer *layers;          /* resolved copy (E of the subgrade set) */
     size_t n_layers;

@@ -59,10 +59,13 @@ static const rv_key keys[] = {
     NUM("ground.dt", dt, RV_D_TIME, 0, 1, POS | RV_KEY_AUTO, "auto", "s",
         "time step (auto: ground.cfl of the explicit stability limit)", "—"),
     NUM("ground.width", width, RV_D_LENGTH, 0, 1e4, POS | RV_KEY_AUTO, "auto", "m",
-        "model width from the centreline (auto: the farthest receiver + 15 m)",
-        "boundary test: reflections < 2 % at the receivers"),
+        "model width from the centreline (auto: the farthest receiver + 30 m)",
+        "Lamb's problem at the defaults (3, 6, 10 m, 0.3 s): + 15 m let the "
+        "Rayleigh wave's reflection from the side back, 3.3 % L2 at 10 m; + 30 m "
+        "0.76 % at worst"),
     NUM("ground.depth", depth, RV_D_LENGTH, 0, 1e4, POS | RV_KEY_AUTO, "auto", "m",
-        "model depth (auto: the width)", "—"),
+        "model depth (auto: the farthest receiver + 15 m)", "Lamb's problem at the "
+        "defaults: 25 m and 40 m deep agree within 0.03 % L2"),
     {"ground.mesh.order", RV_KEY_INT, OFF(order), {0, 0, 0}, 1, 8, 0, NULL, 0, "4",
      NULL, "element order: GLL points per element edge minus 1 (1 bilinear, "
      "4 spectral)", "measured at equal accuracy (docs/ground2d.md)", NULL},
@@ -145,9 +148,11 @@ static const rv_key keys[] = {
      "implicit scheme: the direct solver of the Newmark matrix (UMFPACK LU or "
      "CHOLMOD Cholesky; the same results to round-off)", "docs/performance.md: "
      "measured", NULL},
-    NUM("ground.steps_per_period", steps_per_period, RV_D_NONE, 4, 1e4, 0, "40",
+    NUM("ground.steps_per_period", steps_per_period, RV_D_NONE, 4, 1e4, 0, "80",
         "—", "implicit scheme: time steps per period of ground.mesh.max_frequency",
-        "Lamb test"),
+        "Newmark's period error: Lamb's problem at the defaults 0.76 % L2 at "
+        "worst with 80, 1.06 % with 40; the reference layers under a 30 Hz "
+        "Ricker 0.8 % with 80, 1.3–4.5 % with 40 (against SPECFEM2D)"),
     {"ground.model", RV_KEY_ENUM, OFF(model), {0, 0, 0}, 0, 0, 0,
      "plane_strain|layered_3d", 0, "plane_strain", NULL,
      "the ground stage a sweep runs: plane_strain (ground2d, the method of "

@@ -627,6 +627,27 @@ static void layered_survey(void)
     defaults_free(&r);
 }
 
+
+/*
+ * The accuracy the defaults give (docs/ground2d.md states it): Lamb's
+ * problem with only the half-space, the receivers and the window given,
+ * against the closed form, within 1 % relative L2 at 3, 6 and 10 m, both
+ * components.  Measured 0.76 % at worst (vx at 3 m); the former defaults
+ * (15 m beyond the receivers, 40 steps per period) gave 3.3 %.
+ */
+static void defaults_accuracy(void)
+{
+    defaults_run d;
+    double worst;
+    if (lamb_at(NULL, &worst, &d))
+        return;
+    NOTE("Lamb's problem at the defaults: worst relative L2 %.4f (dt %.3g s, f_max %.4g Hz, "
+         "h %.3g m, %g x %g m, %d DOFs)", worst, d.dt, d.f_max, d.h, d.width, d.depth, d.dofs);
+    CHECK("Lamb's problem at ground2d's defaults: vz and vx within 1 % (L2) at 3, 6, 10 m",
+          worst <= 0.01, "worst %.4f", worst);
+    defaults_free(&d);
+}
+
 int main(int argc, char **argv)
 {
     if (argc > 1 && strcmp(argv[1], "layered") == 0) {
@@ -642,5 +663,6 @@ int main(int argc, char **argv)
     footprint();
     boundaries();
     linearity_and_convergence();
+    defaults_accuracy();
     return check_exit();
 }
