@@ -39,6 +39,8 @@ int rv_record_write_load(FILE *f, const rv_load_header *h, const double *t,
                          h->peak_sleeper_displacement_m);
     rv_record_header_num(f, "support_k_N_m", h->support_k_N_m);
     rv_record_header_num(f, "speed_m_s", h->speed_m_s);
+    if (h->voids >= 0)
+        fprintf(f, "# voids_closed: %ld/%ld\n", h->voids_closed, h->voids);
     fprintf(f, "# rows: %zu\n", n);
     fputs("t_s\tforce_N\n", f);
     for (i = 0; i < n; i++) {

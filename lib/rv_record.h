@@ -22,6 +22,10 @@ typedef struct rv_load_header {
     double peak_force_N, peak_time_s, peak_sleeper_displacement_m;
     double support_k_N_m;     /* the support stiffness of the run */
     double speed_m_s;
+    long voids, voids_closed; /* unsupported sleepers and those whose gap
+                                 closed in the passage (written as
+                                 "# voids_closed: k/n" when voids >= 0; -1:
+                                 not said) */
     long rows;                /* the rows that follow (0: not said; a record
                                  that says is checked against it, so a cut
                                  at a line boundary is caught) */

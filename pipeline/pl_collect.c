@@ -27,6 +27,8 @@ void pl_results_free(pl_results *r)
     free(r->rec);
     free(r->peak_force);
     free(r->peak_disp);
+    free(r->voids);
+    free(r->voids_closed);
     free(r->ppv);
     free(r->ppv_comp);
     free(r->f_dom);
@@ -122,6 +124,30 @@ static int read_ppv(pl_folder *fo, size_t r, double **dist, double **ppv, double
     return RV_OK;
 }
 
+/* "# voids_closed: k/n" of run r's load record, read from its header
+   lines here (the record reader ignores a key it does not know); -1 when
+   the record does not say (made by an earlier track2d). */
+static void read_voids_closed(pl_folder *fo, size_t r, long *voids, long *closed)
+{
+    char line[256];
+    FILE *f;
+    rv_err ignored;
+    *voids = *closed = -1;
+    if (pl_folder_read_run(fo, r, "load.tsv", &f, &ignored) != RV_OK)
+        return;
+    while (fgets(line, sizeof line, f) && line[0] == '#') {
+        long k, n;
+        char end;
+        if (sscanf(line, "# voids_closed: %ld/%ld%c", &k, &n, &end) == 3 && end == '\n' &&
+            k >= 0 && n >= k) {
+            *voids = n;
+            *closed = k;
+            break;
+        }
+    }
+    fclose(f);
+}
+
 int pl_collect(const pl_sweep *s, pl_folder *fo, const pl_run_status *st,
                pl_results *res, rv_err *e)
 {
@@ -132,9 +158,12 @@ int pl_collect(const pl_sweep *s, pl_folder *fo, const pl_run_status *st,
     res->peak_force = malloc(s->n_runs * sizeof *res->peak_force);
     res->peak_disp = malloc(s->n_runs * sizeof *res->peak_disp);
     res->stage = calloc(s->n_runs + 1, sizeof *res->stage);
+    res->voids = malloc((s->n_runs + 1) * sizeof *res->voids);
+    res->voids_closed = malloc((s->n_runs + 1) * sizeof *res->voids_closed);
     res->hist = calloc(s->n_runs + 1, sizeof *res->hist);
     res->metrics = calloc(s->n_runs + 1, sizeof *res->metrics);
-    if (!res->peak_force || !res->peak_disp || !res->stage || !res->hist || !res->metrics)
+    if (!res->peak_force || !res->peak_disp || !res->stage || !res->hist || !res->metrics ||
+        !res->voids || !res->voids_closed)
         return rv_fail(e, RV_EIO, "out of memory");
     if ((rc = pl_assess_cfg_read(s, &res->assess, e)))
         return rc;
@@ -145,8 +174,10 @@ int pl_collect(const pl_sweep *s, pl_folder *fo, const pl_run_status *st,
         rv_load l;
         FILE *f;
         res->peak_force[r] = res->peak_disp[r] = NAN;
+        res->voids[r] = res->voids_closed[r] = -1;
         if (st[r].state == PL_RUN_FAILED)
             continue;
+        read_voids_closed(fo, r, &res->voids[r], &res->voids_closed[r]);
         pl_folder_run_path(fo, r, "load.tsv", path, sizeof path);
         if ((rc = pl_folder_read_run(fo, r, "load.tsv", &f, e)))
             break;
@@ -242,17 +273,27 @@ static void put_swept(FILE *f, const pl_sweep *s, size_t r)
 static int write_runs(const pl_sweep *s, const pl_results *res, FILE *f)
 {
     size_t a, r, j;
+    /* run first, as in metrics.tsv and levels.tsv: the folder runs/NNNN;
+       PPV last, where the checks of reuse find it. */
+    fputs("run\t", f);
     for (a = 0; a < s->n_axes; a++)
         fprintf(f, "%s\t", s->axes[a].path);
-    fputs("peak_force_N\tpeak_sleeper_displacement_m", f);
+    fputs("peak_force_N\tpeak_sleeper_displacement_m\tvoids_closed", f);
     for (j = 0; j < res->n_rec; j++)
         fprintf(f, "\tppv_%g_mm_s", res->rec[j]);
     fputc('\n', f);
     for (r = 0; r < s->n_runs; r++) {
+        fprintf(f, "%04zu\t", r + 1);
         put_swept(f, s, r);
         put_num(f, res->peak_force[r]);
         fputc('\t', f);
         put_num(f, res->peak_disp[r]);
+        /* k/n: a void that never closed carried nothing, so its depth did
+           not matter to this run. */
+        if (res->voids[r] >= 0)
+            fprintf(f, "\t%ld/%ld", res->voids_closed[r], res->voids[r]);
+        else
+            fputs("\tNA", f);
         for (j = 0; j < res->n_rec; j++) {
             fputc('\t', f);
             put_num(f, res->ppv ? res->ppv[r * res->n_rec + j] : NAN);

@@ -13,6 +13,8 @@ typedef struct pl_results {
     size_t n_runs, n_rec;
     double *rec;             /* receiver distances, m */
     double *peak_force, *peak_disp;   /* per run, NaN if it failed */
+    long *voids, *voids_closed;       /* per run, from the load record's
+                                         "# voids_closed: k/n" (-1: not said) */
     double *ppv;             /* n_runs × n_rec, mm/s (vector PPV) */
     double *ppv_comp;        /* the larger of the vertical and horizontal PPV */
     double *f_dom;           /* dominant frequency, Hz */

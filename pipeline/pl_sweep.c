@@ -6,6 +6,7 @@
 
 #include "pl_fit.h"
 #include "rv_case.h"
+#include "rv_fmt.h"
 #include "rv_ground.h"
 #include "t2_case.h"
 
@@ -75,6 +76,35 @@ static const char *nearest_key(const char *path)
     return best_d <= 3 && best_d * 4 <= strlen(path) ? best : NULL;
 }
 
+/* Whether two values of an axis are the same value however written (50
+   MN/m and 5e7): the relative tolerance of rows' matching (axis_value). */
+static int same_value(const pl_axis *ax, size_t i, size_t j)
+{
+    if (ax->numeric)
+        return fabs(ax->si[i] - ax->si[j]) <= 1e-12 * fabs(ax->si[j]);
+    return strcmp(ax->flow[i], ax->flow[j]) == 0;
+}
+
+/* A value listed twice makes every run it is in twice: the sweep costs
+   more and the regression counts those points double.  Refused, naming
+   both places. */
+static int distinct_values(const pl_axis *ax, rv_err *e)
+{
+    size_t i, j;
+    for (j = 1; j < ax->n; j++)
+        for (i = 0; i < j; i++)
+            if (same_value(ax, i, j)) {
+                char si[64] = "", num[RV_FMT_NUM];
+                if (ax->numeric)
+                    snprintf(si, sizeof si, ", %s in SI", rv_fmt_num(ax->si[j], num));
+                return rv_fail(e, RV_EINPUT, "%s: sweep.%s: \"%s\" is the same value as "
+                               "\"%s\" (%s%s): both would make the same runs; list each "
+                               "value once", ax->at[j], ax->path, ax->label[j], ax->label[i],
+                               ax->at[i], si);
+            }
+    return RV_OK;
+}
+
 static int read_axis(const rv_node *list, const char *path, pl_axis *ax, rv_err *e)
 {
     const rv_key *k = find_key(path);
@@ -124,7 +154,7 @@ static int read_axis(const rv_node *list, const char *path, pl_axis *ax, rv_err 
             return rv_fail(e, RV_EINPUT, "%s: sweep.%s: %s",
                            rv_node_where(v, where, sizeof where), path, why);
     }
-    return RV_OK;
+    return distinct_values(ax, e);
 }
 
 /* Resolve `base:` and merge the sweep file's own sections over it. */

@@ -160,6 +160,8 @@ static int write_record(rv_out *out, const t2_case *c, const t2_result *res,
     h.peak_sleeper_displacement_m = res->peak_sleeper_displacement;
     h.support_k_N_m = c->support_k;
     h.speed_m_s = c->speed;
+    h.voids = (long)res->voids;
+    h.voids_closed = (long)res->voids_closed;
     rc = rv_record_write_load(out->f, &h, res->t, res->force, res->n, e);
     return rc ? rc : rv_out_finish(out, e);
 }

@@ -48,6 +48,7 @@ typedef struct collect {
     long *adj;
     double *hist;          /* n_adj × rows */
     double peak_disp;
+    unsigned char *closed; /* per void: its gap has closed */
 } collect;
 
 static void observe(collect *co, const t2_model *m, const t2_state *st,
@@ -68,6 +69,9 @@ static void observe(collect *co, const t2_model *m, const t2_state *st,
         double y = st->u[t2_dof_sleeper(m, (int)c->voids[i].index)];
         if (y > co->peak_disp)
             co->peak_disp = y;
+        /* The support law's contact condition (t2_sim.h): y > g. */
+        if (y > c->voids[i].gap)
+            co->closed[i] = 1;
     }
     if (row > 0) {
         for (k = 0; k < m->n_wheels; k++) {
@@ -100,6 +104,15 @@ static void choose(collect *co, size_t rows, t2_result *res)
             res->peak_time = res->t[r];
         }
     res->peak_sleeper_displacement = co->peak_disp;
+}
+
+/* How many voids closed during the passage. */
+static size_t count_closed(const collect *co, size_t n_voids)
+{
+    size_t i, k = 0;
+    for (i = 0; i < n_voids; i++)
+        k += co->closed[i];
+    return k;
 }
 
 /*
@@ -174,12 +187,13 @@ int t2_run(t2_model *m, t2_observer obs, void *ctx, int progress,
         return rv_fail(e, RV_EIO, "out of memory");
     }
     co.n_adj = t2_adjacent_sleepers(c, co.adj, (size_t)c->sleepers + 1);
+    co.closed = calloc(c->n_voids + 1, 1);
     co.hist = malloc(co.n_adj * rows * sizeof *co.hist);
     res->t = malloc(rows * sizeof *res->t);
     res->force = malloc(rows * sizeof *res->force);
     res->mean_wheel_force = calloc((size_t)m->n_wheels, sizeof(double));
     res->min_wheel_force = malloc((size_t)m->n_wheels * sizeof(double));
-    if (!co.hist || !res->t || !res->force || !res->mean_wheel_force ||
+    if (!co.hist || !co.closed || !res->t || !res->force || !res->mean_wheel_force ||
         !res->min_wheel_force) {
         rc = rv_fail(e, RV_EIO, "out of memory");
         goto done;
@@ -210,12 +224,15 @@ int t2_run(t2_model *m, t2_observer obs, void *ctx, int progress,
     for (k = 0; k < m->n_wheels; k++)
         res->mean_wheel_force[k] /= (double)(steps > 0 ? steps : 1);
     choose(&co, rows, res);
+    res->voids = c->n_voids;
+    res->voids_closed = count_closed(&co, c->n_voids);
 done:
     if (rc != RV_OK && progress)
         fputc('\n', stderr);
     t2_sim_free(&sim);
     free(co.adj);
     free(co.hist);
+    free(co.closed);
     if (rc != RV_OK)
         t2_result_free(res);
     return rc;

@@ -20,6 +20,10 @@ typedef struct t2_result {
     long sleeper;          /* the adjacent sleeper that peaked higher */
     double peak_force, peak_time;
     double peak_sleeper_displacement; /* voided sleepers (or `first`) */
+    size_t voids, voids_closed;  /* unsupported sleepers, and those whose
+                                    gap closed (y > g) at some step: a void
+                                    that never closes makes its depth
+                                    irrelevant to the passage */
     double *mean_wheel_force;  /* per wheel, over the steps */
     double *min_wheel_force;   /* per wheel */
     long steps;
