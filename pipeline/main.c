@@ -132,23 +132,52 @@ static int finish(const pl_sweep *s, pl_folder *f, const pl_run_status *st, rv_e
     return rc;
 }
 
+/* Run r's swept values, "path=value, ...". */
+static void run_values(const pl_sweep *s, size_t r, char *buf, size_t size)
+{
+    size_t a, used = 0;
+    buf[0] = '\0';
+    for (a = 0; a < s->n_axes && used < size; a++)
+        used += (size_t)snprintf(buf + used, size - used, "%s%s=%s", a ? ", " : "",
+                                 s->axes[a].path, s->axes[a].label[pl_sweep_index(s, r, a)]);
+}
+
+/* A run whose physics an earlier run has: which, and why they are the
+   same (pl_sweep_check). */
+static void warn_same(const rv_cli *cli, const pl_sweep *s, size_t r)
+{
+    char a[1024], b[1024];
+    size_t q = s->same_as[r];
+    run_values(s, r, a, sizeof a);
+    run_values(s, q, b, sizeof b);
+    rv_cli_warn(cli, "run %zu (%s) is the same physics as run %zu (%s): %s; it is "
+                "computed once and run %zu's outputs are copied into runs/%04zu", r + 1, a,
+                q + 1, b, s->same_case[r] ? "their cases are the same"
+                : "no sleeper is unsupported, so track.unsupported.gap and "
+                  "track.unsupported.first have no effect", q + 1, r + 1);
+}
+
 /* Read the sweep and check the criteria and every run's case: all before
    anything is written. */
-static int load_sweep(const rv_cli *cli, const char *path, pl_sweep *s, rv_err *e)
+static int load_sweep(const rv_cli *cli, const char *path, int warn, pl_sweep *s, rv_err *e)
 {
     pl_assess_cfg c;
-    size_t r;
+    size_t r, shown;
     int rc = pl_sweep_load(path, cli->sets, cli->n_sets, s, e);
     if (rc)
         return rc;
     rc = pl_assess_cfg_read(s, &c, e);
-    for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
-        char *text = NULL;
-        rc = pl_sweep_case(s, r, &text, e);
-        free(text);
-    }
+    if (rc == RV_OK)
+        rc = pl_sweep_check(s, e);
     if (rc)
         pl_sweep_free(s);
+    /* Only a local run computes them once (emitted jobs run every run). */
+    for (r = 0, shown = 0; rc == RV_OK && warn && r < s->n_runs && s->n_same; r++)
+        if (s->same_as[r] != r && shown++ < 5)
+            warn_same(cli, s, r);
+    if (rc == RV_OK && warn && s->n_same > 5)
+        rv_cli_warn(cli, "%zu more runs repeat an earlier run's physics likewise (%zu in "
+                    "all): each is computed once", s->n_same - 5, s->n_same);
     return rc;
 }
 
@@ -184,9 +213,9 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
         else
             fclose(in);
         if (rc == RV_OK)
-            rc = load_sweep(cli, spec, &s, e);
+            rc = load_sweep(cli, spec, 0, &s, e);
     } else {
-        if ((rc = load_sweep(cli, path, &s, e)) == RV_OK) {
+        if ((rc = load_sweep(cli, path, mode == 0, &s, e)) == RV_OK) {
             loaded = 1;
             rc = pl_folder_open(&f, dir, PL_FOLDER_WRITE, e);
         }

@@ -662,6 +662,80 @@ static int run_responses(pl_folder *f, const char *bindir, int jobs, int progres
     return rc;
 }
 
+/* Whether run r is computed by an earlier run of the same physics
+   (pl_sweep_check) and gets a copy of its outputs. */
+static int is_copy(const pl_sweep *s, size_t r)
+{
+    return s->same_as && s->same_as[r] != r;
+}
+
+/* Copy file name of run q's folder into run r's (dfd), replaced whole. */
+static int copy_output(pl_folder *f, size_t q, int dfd, const char *name, rv_err *e)
+{
+    char buf[65536];
+    size_t got;
+    FILE *in;
+    rv_out o;
+    int rc;
+    if ((rc = pl_folder_read_run(f, q, name, &in, e)))
+        return rc;
+    if ((rc = rv_out_openat(&o, dfd, name, e))) {
+        fclose(in);
+        return rc;
+    }
+    while ((got = fread(buf, 1, sizeof buf, in)) > 0)
+        fwrite(buf, 1, got, o.f);
+    if (ferror(in)) {
+        fclose(in);
+        rv_out_abort(&o);
+        return rv_fail(e, RV_EIO, "runs/%04zu/%s: read error", q + 1, name);
+    }
+    fclose(in);
+    return rv_out_commit(&o, e);
+}
+
+/*
+ * The runs that repeat an earlier run's physics get its outputs: the same
+ * bytes the stages would have written (their case differs only in
+ * settings nothing reads), and its state; a note in their log says so.
+ */
+static int copy_same(const pl_sweep *s, pl_folder *f, pl_run_status *st, rv_err *e)
+{
+    size_t r, i;
+    int rc = RV_OK;
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
+        size_t q;
+        int dfd;
+        FILE *log;
+        if (!is_copy(s, r))
+            continue;
+        q = s->same_as[r];
+        st[r] = st[q];
+        if (st[q].state == PL_RUN_FAILED)
+            continue;
+        if ((rc = pl_folder_run(f, r, 0, &dfd, e)))
+            break;
+        for (i = 0; i < N_RUN_RESULTS && rc == RV_OK; i++)
+            if (pl_folder_run_has(f, q, run_outputs[i]))
+                rc = copy_output(f, q, dfd, run_outputs[i], e);
+            else
+                unlinkat(dfd, run_outputs[i], 0);
+        if (rc == RV_OK) {
+            int lfd = openat(dfd, "log.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW |
+                             O_CLOEXEC, 0666);
+            if (lfd >= 0 && (log = fdopen(lfd, "w"))) {
+                fprintf(log, "pipeline: the same physics as run %zu: its outputs are "
+                        "copied from runs/%04zu\n", q + 1, q + 1);
+                fclose(log);
+            } else if (lfd >= 0) {
+                close(lfd);
+            }
+        }
+        close(dfd);
+    }
+    return rc;
+}
+
 /* The ground stages: with reuse, group the runs by ground, compute the
    responses the runs need, then convolve; else time-step every run. */
 static int run_grounds(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
@@ -686,7 +760,8 @@ static int run_grounds(const pl_sweep *s, pl_folder *f, const char *bindir, int 
     /* Only the stages that reuse a unit response are grouped by ground. */
     for (r = 0; r < s->n_runs && rc == RV_OK; r++)
         if ((rc = pl_stage_of_run(s, r, &stage[r], e)) == RV_OK)
-            has_record[r] = st[r].state != PL_RUN_FAILED && stage[r]->reuse;
+            has_record[r] = st[r].state != PL_RUN_FAILED && stage[r]->reuse &&
+                            !is_copy(s, r);
     if (rc)
         goto done;
     if (reuse && ((rc = pl_grounds_find(s, f, stage, has_record, why, &gr, e)) ||
@@ -694,7 +769,7 @@ static int run_grounds(const pl_sweep *s, pl_folder *f, const char *bindir, int 
         goto done;
     for (r = 0; r < s->n_runs; r++) {
         const pl_ground *G;
-        if (st[r].state == PL_RUN_FAILED)
+        if (st[r].state == PL_RUN_FAILED || is_copy(s, r))
             continue;
         if (reuse && has_record[r] && gr.of_run[r] == (size_t)-1) {
             st[r].state = PL_RUN_FAILED;
@@ -759,6 +834,8 @@ int pl_exec_runs(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
         int unchanged = 0;
         if ((rc = pl_stage_of_run(s, r, &g, e)) || (rc = prepare(s, f, r, &unchanged, e)))
             break;
+        if (is_copy(s, r))
+            continue;
         if (unchanged && pl_folder_run_has(f, r, "load.tsv") &&
             pl_folder_run_has(f, r, g->record))
             continue;
@@ -770,6 +847,8 @@ int pl_exec_runs(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
     note_failures(f, js, n, st);
     if (rc == RV_OK)
         rc = run_grounds(s, f, bindir, jobs, reuse, progress, tracked, st, e);
+    if (rc == RV_OK)
+        rc = copy_same(s, f, st, e);
 done:
     jobs_free(js, s->n_runs + 1);
     free(tracked);

@@ -1,6 +1,7 @@
 #include "pl_sweep.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -29,6 +30,8 @@ void pl_sweep_free(pl_sweep *s)
     rv_tree_free(&s->base);
     rv_tree_free(&s->spec);
     free(s->row_index);
+    free(s->same_as);
+    free(s->same_case);
     memset(s, 0, sizeof *s);
 }
 
@@ -496,16 +499,64 @@ static void note_swept(rv_err *e, const pl_axis *ax, size_t v)
     rv_err_prefix(e, "%s: sweep.%s: ", ax->at[v], ax->path);
 }
 
+/* Write a tree as YAML text (malloc'd). */
+static int tree_text(const rv_tree *t, char **text, rv_err *e)
+{
+    size_t len = 0;
+    FILE *f = open_memstream(text, &len);
+    int rc;
+    *text = NULL;
+    if (!f)
+        return rv_fail(e, RV_EIO, "out of memory");
+    rc = rv_tree_write(t, f);
+    if (fclose(f) != 0 && rc == RV_OK)
+        rc = RV_EIO;
+    if (rc != RV_OK) {
+        free(*text);
+        *text = NULL;
+        return rv_fail(e, rc, "out of memory writing the case");
+    }
+    return RV_OK;
+}
+
+/* Two 64-bit FNV-1a hashes of a text (different offsets): 128 bits, so
+   that runs taken for the same physics are, short of a 2^-100 chance. */
+static void text_hash(const char *t, uint64_t h[2])
+{
+    h[0] = 14695981039346656037ull;
+    h[1] = 1099511628211ull * 31ull + 7ull;
+    for (; *t; t++) {
+        h[0] = (h[0] ^ (unsigned char)*t) * 1099511628211ull;
+        h[1] = (h[1] ^ (unsigned char)*t) * 1099511628211ull + 0x9e3779b97f4a7c15ull;
+    }
+}
+
+/*
+ * Run r's case (*out, may be NULL when only the hashes are wanted), and
+ * when phys is given the hashes of its text (raw) and of its physics: the
+ * text with the settings that have no effect made the same (a void's
+ * depth and place when there is no void).
+ */
+static int run_case(const pl_sweep *s, size_t r, char **out, uint64_t raw[2],
+                    uint64_t phys[2], rv_err *e);
+
 int pl_sweep_case(const pl_sweep *s, size_t r, char **out, rv_err *e)
 {
+    return run_case(s, r, out, NULL, NULL, e);
+}
+
+static int run_case(const pl_sweep *s, size_t r, char **out, uint64_t raw[2],
+                    uint64_t phys[2], rv_err *e)
+{
     rv_tree *t = NULL;
+    size_t n_voids = 0;
     t2_case tc;
     rv_ground gc;
     char *text = NULL;
-    size_t len = 0, a;
-    FILE *f;
+    size_t a;
     int rc;
-    *out = NULL;
+    if (out)
+        *out = NULL;
     if ((rc = rv_tree_load_string("{}", "sweep", &t, e)) ||
         (rc = rv_tree_merge(t, s->base->root, e)) ||
         (rc = rv_tree_adopt_origins(t, s->base, e))) {
@@ -523,22 +574,26 @@ int pl_sweep_case(const pl_sweep *s, size_t r, char **out, rv_err *e)
        fails may have read some lists already: free in either case. */
     if (rc == RV_OK) {
         rc = t2_case_load(t, &tc, e);
+        n_voids = tc.n_voids;
         t2_case_free(&tc);
     }
     if (rc == RV_OK) {
         rc = rv_ground_load(t, &gc, e);
         rv_ground_free(&gc);
     }
-    if (rc == RV_OK) {
-        f = open_memstream(&text, &len);
-        if (!f)
-            rc = rv_fail(e, RV_EIO, "out of memory");
-        else {
-            rc = rv_tree_write(t, f);
-            if (fclose(f) != 0 && rc == RV_OK)
-                rc = RV_EIO;
-            if (rc != RV_OK)
-                rc = rv_fail(e, rc, "out of memory writing the case");
+    if (rc == RV_OK)
+        rc = tree_text(t, &text, e);
+    if (rc == RV_OK && phys) {
+        text_hash(text, raw);
+        memcpy(phys, raw, 2 * sizeof *phys);
+        /* No void: its depth and first sleeper are read by nothing. */
+        if (n_voids == 0) {
+            char *canon = NULL;
+            if ((rc = rv_tree_set(t, "track.unsupported.gap=0 m", e)) == RV_OK &&
+                (rc = rv_tree_set(t, "track.unsupported.first=auto", e)) == RV_OK &&
+                (rc = tree_text(t, &canon, e)) == RV_OK)
+                text_hash(canon, phys);
+            free(canon);
         }
     }
     rv_tree_free(&t);
@@ -557,6 +612,61 @@ int pl_sweep_case(const pl_sweep *s, size_t r, char **out, rv_err *e)
         rv_err_prefix(e, "run %zu: ", r + 1);
         return rc;
     }
-    *out = text;
+    if (out)
+        *out = text;
+    else
+        free(text);
     return RV_OK;
+}
+
+typedef struct run_hash {
+    uint64_t phys[2], raw[2];
+    size_t run;
+} run_hash;
+
+static int by_physics(const void *a, const void *b)
+{
+    const run_hash *x = a, *y = b;
+    int k;
+    for (k = 0; k < 2; k++)
+        if (x->phys[k] != y->phys[k])
+            return x->phys[k] < y->phys[k] ? -1 : 1;
+    return x->run < y->run ? -1 : x->run > y->run;
+}
+
+int pl_sweep_check(pl_sweep *s, rv_err *e)
+{
+    run_hash *h = malloc((s->n_runs + 1) * sizeof *h);
+    size_t r, i;
+    int rc = RV_OK;
+    free(s->same_as);
+    free(s->same_case);
+    s->same_as = malloc((s->n_runs + 1) * sizeof *s->same_as);
+    s->same_case = calloc(s->n_runs + 1, 1);
+    s->n_same = 0;
+    if (!h || !s->same_as || !s->same_case) {
+        free(h);
+        return rv_fail(e, RV_EIO, "out of memory");
+    }
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
+        h[r].run = r;
+        s->same_as[r] = r;
+        rc = run_case(s, r, NULL, h[r].raw, h[r].phys, e);
+    }
+    if (rc == RV_OK) {
+        /* Sorted by physics, then run: each group's first is its earliest. */
+        qsort(h, s->n_runs, sizeof *h, by_physics);
+        for (i = 1; i < s->n_runs; i++) {
+            size_t k = i;
+            while (k > 0 && memcmp(h[k - 1].phys, h[i].phys, sizeof h[i].phys) == 0)
+                k--;
+            if (k == i)
+                continue;
+            s->same_as[h[i].run] = h[k].run;
+            s->same_case[h[i].run] = memcmp(h[k].raw, h[i].raw, sizeof h[i].raw) == 0;
+            s->n_same++;
+        }
+    }
+    free(h);
+    return rc;
 }

@@ -40,6 +40,11 @@ typedef struct pl_sweep {
     int group_by[PL_MAX_PATHS];
     size_t n_group_by;
     int model;         /* regression.model (PL_LINEAR ...), or −1: pooled */
+    size_t *same_as;   /* per run (after pl_sweep_check, else NULL): the first
+                          run of the same physics, r itself when none before */
+    unsigned char *same_case; /* per run: its case is that run's, word for word
+                                 (else only settings without effect differ) */
+    size_t n_same;     /* runs with an earlier run of the same physics */
 } pl_sweep;
 
 /* Read a sweep file (after its --set overrides in `sets`). */
@@ -62,5 +67,15 @@ size_t pl_sweep_index(const pl_sweep *s, size_t r, size_t a);
  * both stages' schemas so a typo fails before any run starts.
  */
 int pl_sweep_case(const pl_sweep *s, size_t r, char **out, rv_err *e);
+
+/*
+ * Check every run's case (pl_sweep_case) and find the runs whose physics
+ * an earlier run already has (same_as, same_case, n_same): the same
+ * resolved case once the settings that have no effect are set aside — the
+ * depth and place of a void when no sleeper is unsupported
+ * (track.unsupported.count 0 crossed with track.unsupported.gap), or a row
+ * that repeats a product run.  Such a run need not be computed again.
+ */
+int pl_sweep_check(pl_sweep *s, rv_err *e);
 
 #endif

@@ -446,7 +446,7 @@ expect "P7 a run fails: reported with its values and message" 5 \
     "^pipeline: run 2 (solver.max_iterations=1) failed with exit code 5: track2d: step 87 (t = 0.0087 s): the support gap iteration did not converge" \
     $PL "$tmp/tiny.yaml" -o "$tmp/tiny" -j 2
 grep -q "^pipeline: 1 of 2 runs failed (see above and their log.txt)$" "$tmp/err" &&
-    [ "$(sed -n 3p "$tmp/tiny/runs.tsv" | cut -f2)" = NA ] && [ "$(sed -n 2p "$tmp/tiny/runs.tsv" | cut -f2)" != NA ] &&
+    [ "$(sed -n 3p "$tmp/tiny/runs.tsv" | cut -f3)" = NA ] && [ "$(sed -n 2p "$tmp/tiny/runs.tsv" | cut -f3)" != NA ] &&
     pass "P7: the other run finishes, the failed one is NA" || fail "P7 rows" "$(cat "$tmp/err" "$tmp/tiny/runs.tsv")"
 no_output "P7 failed run" "$tmp/tiny/runs/0002/load.tsv" "$tmp/tiny/runs/0002/ppv.tsv"
 touch "$tmp/marker"
@@ -465,10 +465,10 @@ sed -n 1p "$tmp/jobs.sh" | sh
 mkdir -p "$tmp/jobs/responses" && : >"$tmp/jobs/responses/ground-001.rvr.tmp.Ab12Cd"
 expect "P9 merge: a run that never finished" 4 "^pipeline: run 2 (track.support.k=100 MN/m) failed with exit code 4: $tmp/jobs/runs/0002/load.tsv is missing (the run's job did not run, or was killed)$" \
     $PL merge "$tmp/jobs"
-[ "$(sed -n 2p "$tmp/jobs/runs.tsv" | cut -f2)" != NA ] && [ "$(sed -n 3p "$tmp/jobs/runs.tsv" | cut -f2)" = NA ] &&
+[ "$(sed -n 2p "$tmp/jobs/runs.tsv" | cut -f3)" != NA ] && [ "$(sed -n 3p "$tmp/jobs/runs.tsv" | cut -f3)" = NA ] &&
     pass "P9: the finished run is in the table, the killed one is NA" || fail "P9 rows" "$(cat "$tmp/jobs/runs.tsv")"
 expect "P13 a killed run is run again, never counted as done" 0 "" $PL "$tmp/jobs.yaml" -o "$tmp/jobs"
-[ -s "$tmp/jobs/runs/0002/ppv.tsv" ] && [ "$(sed -n 3p "$tmp/jobs/runs.tsv" | cut -f2)" != NA ] &&
+[ -s "$tmp/jobs/runs/0002/ppv.tsv" ] && [ "$(sed -n 3p "$tmp/jobs/runs.tsv" | cut -f3)" != NA ] &&
     [ ! -e "$tmp/jobs/runs/0002/load.tsv.tmp.Xy12Zw" ] && [ ! -e "$tmp/jobs/responses/ground-001.rvr.tmp.Ab12Cd" ] &&
     pass "P13: the resumed sweep completes the killed run" || fail "P13" "$(cat "$tmp/jobs/runs.tsv")"
 printf 'garbage\n' >"$tmp/jobs/runs/0002/ppv.tsv"

@@ -70,15 +70,15 @@ if $PL "$tmp/sweep.yaml" -o "$out1" -j 1 2>"$tmp/err"; then
 else
     fail "pipeline SWEEP runs" "$(cat "$tmp/err")"
 fi
-head -1 "$out1/runs.tsv" | grep -q "^track.support.k	track.unsupported.count	peak_force_N	peak_sleeper_displacement_m	ppv_3_mm_s	ppv_6_mm_s$" &&
-    [ "$(sed -n 2p "$out1/runs.tsv" | cut -f1-2)" = "50000000	0" ] &&
-    [ "$(sed -n 5p "$out1/runs.tsv" | cut -f1-2)" = "200000000	1" ] &&
+head -1 "$out1/runs.tsv" | grep -q "^run	track.support.k	track.unsupported.count	peak_force_N	peak_sleeper_displacement_m	voids_closed	ppv_3_mm_s	ppv_6_mm_s$" &&
+    [ "$(sed -n 2p "$out1/runs.tsv" | cut -f1-3)" = "0001	50000000	0" ] &&
+    [ "$(sed -n 5p "$out1/runs.tsv" | cut -f1-3)" = "0004	200000000	1" ] &&
     [ "$(wc -l <"$out1/runs.tsv")" -eq 5 ] &&
     pass "runs.tsv: a column per swept path (SI), runs in the sweep's order" ||
     fail "runs.tsv" "$(cat "$out1/runs.tsv")"
 # a run's table row equals its own outputs
 p=$(sed -n 's/^# peak_force_N: //p' "$out1/runs/0002/load.tsv")
-[ "$(sed -n 3p "$out1/runs.tsv" | cut -f3)" = "$p" ] &&
+[ "$(sed -n 3p "$out1/runs.tsv" | cut -f4)" = "$p" ] &&
     pass "runs.tsv: peak force is the run's load record's" || fail "runs.tsv peak" "$p"
 grep -q "^track.unsupported.count=1;distance_m=3	power	" "$out1/regression.tsv" &&
     [ "$(awk -F'\t' '$12 == 1' "$out1/regression.tsv" | wc -l)" -eq 4 ] &&
@@ -209,7 +209,7 @@ YAML
 expect "pipeline: a failed run is reported with its values and message" 3 \
     "run 2 (track.sleepers=40) failed with exit code 3: track2d: .*too short" \
     $PL "$tmp/fails.yaml" -o "$tmp/fails"
-[ "$(sed -n 2p "$tmp/fails/runs.tsv" | cut -f2)" != "NA" ] && [ "$(sed -n 3p "$tmp/fails/runs.tsv" | cut -f2)" = "NA" ] &&
+[ "$(sed -n 2p "$tmp/fails/runs.tsv" | cut -f3)" != "NA" ] && [ "$(sed -n 3p "$tmp/fails/runs.tsv" | cut -f3)" = "NA" ] &&
     pass "pipeline: the other runs finish; the failed one is NA" || fail "failed run rows" "$(cat "$tmp/fails/runs.tsv")"
 # a typo is refused before any run starts
 printf 'base: %s/cases/reference.yaml\nsweep:\n  track.suport.k: [1]\n' "$(pwd)" >"$tmp/typo.yaml"
@@ -365,8 +365,8 @@ fi
 sed 's/^name: test sweep$/name: test sweep\nrows:\n  - {track.support.k: 100 MN\/m, track.unsupported.count: 2}\n  - {track.support.k: 50 MN\/m, track.unsupported.count: 1}/' \
     "$tmp/sweep.yaml" >"$tmp/rows.yaml"
 if $PL "$tmp/rows.yaml" -o "$out2" -j 2 2>"$tmp/err"; then
-    [ "$(wc -l <"$out2/runs.tsv")" -eq 7 ] && [ "$(sed -n 6p "$out2/runs.tsv" | cut -f1-2)" = "100000000	2" ] &&
-        [ "$(sed -n 7p "$out2/runs.tsv" | cut -f3)" = "$(sed -n 3p "$out2/runs.tsv" | cut -f3)" ] &&
+    [ "$(wc -l <"$out2/runs.tsv")" -eq 7 ] && [ "$(sed -n 6p "$out2/runs.tsv" | cut -f2-3)" = "100000000	2" ] &&
+        [ "$(sed -n 7p "$out2/runs.tsv" | cut -f4)" = "$(sed -n 3p "$out2/runs.tsv" | cut -f4)" ] &&
         pass "rows: extra runs after the product; a row equal to a product run gives its numbers" ||
         fail "rows" "$(cat "$out2/runs.tsv")"
 else
@@ -464,7 +464,7 @@ ground:
 YAML
 if $PL "$tmp/stages.yaml" -o "$tmp/stages" -j 2 2>"$tmp/err"; then
     r2="$tmp/stages/runs/0001" r3="$tmp/stages/runs/0002"
-    [ "$(cut -f1 "$tmp/stages/runs.tsv" | tr '\n' ' ')" = "ground.model plane_strain layered_3d " ] &&
+    [ "$(cut -f2 "$tmp/stages/runs.tsv" | tr '\n' ' ')" = "ground.model plane_strain layered_3d " ] &&
         grep -q '^# method: layered half-space (3D)' "$r3/ppv.tsv" &&
         grep -q '^# method: time stepping\|^# method: convolution' "$r2/ppv.tsv" &&
         [ -f "$r3/forces.tsv" ] && [ ! -e "$r2/forces.tsv" ] &&
@@ -480,7 +480,7 @@ if $PL "$tmp/stages.yaml" -o "$tmp/stages" -j 2 2>"$tmp/err"; then
         fail "ground3d in the sweep" "$(diff "$tmp/direct3d.tsv" "$r3/ppv.tsv" | head -5)"
     # Plane strain overstates the 3D level at 3 m (the reason ground3d exists):
     # on the reference layers by an order of magnitude; a factor 4 is asserted.
-    awk -F'\t' 'NR == 2 { p = $5 } NR == 3 { q = $5 } END { exit !(q > 0 && p > 4 * q) }' \
+    awk -F'\t' 'NR == 2 { p = $7 } NR == 3 { q = $7 } END { exit !(q > 0 && p > 4 * q) }' \
         "$tmp/stages/runs.tsv" &&
         pass "pipeline: plane strain gives more than 4 times the 3D PPV at 3 m" ||
         fail "2D over 3D" "$(cat "$tmp/stages/runs.tsv")"
