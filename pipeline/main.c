@@ -224,7 +224,13 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
     if (rc == RV_OK && !(st = calloc(s.n_runs, sizeof *st)))
         rc = rv_fail(e, RV_EIO, "out of memory");
     if (rc == RV_OK && mode == 0) {
+        size_t r;
         rc = pl_exec_runs(&s, &f, bindir, jobs, reuse, cli->progress, st, e);
+        for (r = 0; r < s.n_runs; r++)
+            if (st[r].edited[0])
+                rv_cli_warn(cli, "%s/runs/%04zu/%s was changed after its run wrote it (its "
+                            "checksum is not the one recorded in %s): run %zu was made "
+                            "again", dir, r + 1, st[r].edited, PL_RUN_SUMS, r + 1);
         if (rc == RV_OK)
             rc = finish(&s, &f, st, e);
     } else if (rc == RV_OK && mode == 1) {

@@ -156,12 +156,93 @@ static void tidy_run_folder(int dfd)
         unlinkat(dfd, "case.yaml", 0);
 }
 
+/* FNV-1a 64 of a file's bytes and its size; 0 if it cannot be read. */
+static int file_sum(int dfd, const char *name, unsigned long long *sum, long long *size)
+{
+    unsigned char buf[65536];
+    size_t got, i;
+    FILE *in = pl_fopen_regular(dfd, name);
+    unsigned long long h = 14695981039346656037ull;
+    long long n = 0;
+    int ok;
+    if (!in)
+        return 0;
+    while ((got = fread(buf, 1, sizeof buf, in)) > 0) {
+        for (i = 0; i < got; i++)
+            h = (h ^ buf[i]) * 1099511628211ull;
+        n += (long long)got;
+    }
+    ok = !ferror(in);
+    fclose(in);
+    *sum = h;
+    *size = n;
+    return ok;
+}
+
+/*
+ * The first output of run folder dfd whose checksum is not the one its
+ * run recorded (PL_RUN_SUMS), or NULL: every output listed is as written
+ * (or gone: a missing output is run again anyway).  A folder without the
+ * file (a run killed before the pipeline recorded it) is trusted as
+ * before.
+ */
+static const char *edited_output(int dfd)
+{
+    FILE *in = pl_fopen_regular(dfd, PL_RUN_SUMS);
+    char line[256], name[64];
+    const char *edited = NULL;
+    if (!in)
+        return NULL;
+    while (!edited && fgets(line, sizeof line, in)) {
+        unsigned long long want, got;
+        long long want_n, got_n;
+        size_t i;
+        if (sscanf(line, "%63[^\t]\t%llx\t%lld", name, &want, &want_n) != 3)
+            continue;
+        for (i = 0; i < N_RUN_RESULTS; i++)
+            if (strcmp(name, run_outputs[i]) == 0 && is_regular(dfd, name) &&
+                (!file_sum(dfd, name, &got, &got_n) || got != want || got_n != want_n))
+                edited = run_outputs[i];
+    }
+    fclose(in);
+    return edited;
+}
+
+/* Record the checksums of run r's outputs (after its stages); rewritten
+   only when they changed. */
+static int write_sums(pl_folder *f, size_t r, rv_err *e)
+{
+    char text[1024];
+    size_t i, used = 0;
+    int dfd, rc;
+    rv_out o;
+    if ((rc = pl_folder_run(f, r, 0, &dfd, e)))
+        return rc;
+    text[0] = '\0';
+    for (i = 0; i < N_RUN_RESULTS; i++) {
+        unsigned long long sum;
+        long long n;
+        if (file_sum(dfd, run_outputs[i], &sum, &n))
+            used += (size_t)snprintf(text + used, sizeof text - used, "%s\t%016llx\t%lld\n",
+                                     run_outputs[i], sum, n);
+    }
+    if (!file_equals(dfd, PL_RUN_SUMS, text) &&
+        (rc = rv_out_openat(&o, dfd, PL_RUN_SUMS, e)) == RV_OK) {
+        fputs(text, o.f);
+        rc = rv_out_commit(&o, e);
+    }
+    close(dfd);
+    return rc;
+}
+
 /*
  * Write run r's case.yaml.  *unchanged: the folder already held this very
  * case, so its outputs (those present) belong to it; otherwise they are
- * removed, so old outputs cannot pass for new ones.
+ * removed, so old outputs cannot pass for new ones.  An output changed
+ * since its run wrote it counts as a changed case (its name in edited).
  */
-static int prepare(const pl_sweep *s, pl_folder *f, size_t r, int *unchanged, rv_err *e)
+static int prepare(const pl_sweep *s, pl_folder *f, size_t r, int *unchanged,
+                   char *edited, size_t edited_size, rv_err *e)
 {
     char *text = NULL;
     rv_out o;
@@ -175,9 +256,17 @@ static int prepare(const pl_sweep *s, pl_folder *f, size_t r, int *unchanged, rv
     }
     tidy_run_folder(dfd);
     *unchanged = file_equals(dfd, "case.yaml", text);
+    if (*unchanged) {
+        const char *changed = edited_output(dfd);
+        if (changed) {
+            snprintf(edited, edited_size, "%s", changed);
+            *unchanged = 0;
+        }
+    }
     if (!*unchanged) {
         for (i = 0; i < N_RUN_OUTPUTS; i++)
             unlinkat(dfd, run_outputs[i], 0);
+        unlinkat(dfd, PL_RUN_SUMS, 0);
         rc = rv_out_openat(&o, dfd, "case.yaml", e);
         if (rc == RV_OK) {
             fputs(text, o.f);
@@ -242,7 +331,7 @@ int pl_prepare_all(const pl_sweep *s, pl_folder *f, int *reuse, rv_err *e)
         const pl_stage *g = NULL;
         int unchanged = 0;
         if ((rc = pl_stage_of_run(s, r, &g, e)) == RV_OK)
-            rc = prepare(s, f, r, &unchanged, e);
+            rc = prepare(s, f, r, &unchanged, NULL, 0, e);
         if (reuse && rc == RV_OK)
             reuse[r] = unchanged && !missing_output(f, r, g);
     }
@@ -832,7 +921,8 @@ int pl_exec_runs(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
     for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
         const pl_stage *g;
         int unchanged = 0;
-        if ((rc = pl_stage_of_run(s, r, &g, e)) || (rc = prepare(s, f, r, &unchanged, e)))
+        if ((rc = pl_stage_of_run(s, r, &g, e)) ||
+            (rc = prepare(s, f, r, &unchanged, st[r].edited, sizeof st[r].edited, e)))
             break;
         if (is_copy(s, r))
             continue;
@@ -849,6 +939,9 @@ int pl_exec_runs(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
         rc = run_grounds(s, f, bindir, jobs, reuse, progress, tracked, st, e);
     if (rc == RV_OK)
         rc = copy_same(s, f, st, e);
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++)
+        if (st[r].state != PL_RUN_FAILED)
+            rc = write_sums(f, r, e);
 done:
     jobs_free(js, s->n_runs + 1);
     free(tracked);

@@ -25,7 +25,14 @@ typedef struct pl_run_status {
     int state;          /* PL_RUN_* */
     int exit_code;      /* of the stage that failed */
     char message[512];  /* its last message */
+    char edited[32];    /* an output changed since its run wrote it (its
+                           checksum differs): the run was made again */
 } pl_run_status;
+
+/* Each complete run's folder holds the checksums of its outputs (this
+   file, "name<TAB>FNV-1a 64<TAB>bytes" a line), so that a resume notices an
+   output changed by hand and makes the run again instead of trusting it. */
+#define PL_RUN_SUMS ".railvib-sums"
 
 /* The folder of the programs (that of the running executable, or
    RAILVIB_BIN), absolute. */
