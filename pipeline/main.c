@@ -171,13 +171,26 @@ static int load_sweep(const rv_cli *cli, const char *path, int warn, pl_sweep *s
         rc = pl_sweep_check(s, e);
     if (rc)
         pl_sweep_free(s);
-    /* Only a local run computes them once (emitted jobs run every run). */
-    for (r = 0, shown = 0; rc == RV_OK && warn && r < s->n_runs && s->n_same; r++)
-        if (s->same_as[r] != r && shown++ < 5)
-            warn_same(cli, s, r);
-    if (rc == RV_OK && warn && s->n_same > 5)
-        rv_cli_warn(cli, "%zu more runs repeat an earlier run's physics likewise (%zu in "
-                    "all): each is computed once", s->n_same - 5, s->n_same);
+    /* Only a local run computes them once (emitted jobs run every run).
+       The first said in full, the others as pairs. */
+    if (rc == RV_OK && warn && s->n_same) {
+        char list[1024];
+        size_t used = 0;
+        list[0] = '\0';
+        for (r = 0, shown = 0; r < s->n_runs; r++) {
+            if (s->same_as[r] == r)
+                continue;
+            if (shown++ == 0)
+                warn_same(cli, s, r);
+            else if (shown <= 21 && used < sizeof list)
+                used += (size_t)snprintf(list + used, sizeof list - used, "%s%zu as %zu",
+                                         shown > 2 ? ", " : "", r + 1, s->same_as[r] + 1);
+        }
+        if (s->n_same > 1)
+            rv_cli_warn(cli, "likewise runs %s%s (%zu runs in all repeat an earlier run's "
+                        "physics: each is computed once)", list, s->n_same > 21 ? ", ..." : "",
+                        s->n_same);
+    }
     return rc;
 }
 
@@ -307,6 +320,15 @@ static int fit_file(const rv_cli *cli, const char *path, const char *model_s, rv
         if (rc) {
             rv_err_prefix(e, "group \"%s\": ", gs.g[i].name);
             break;
+        }
+        {
+            size_t k;
+            for (k = 1; k < gs.g[i].n && gs.g[i].y[k] == gs.g[i].y[0]; k++)
+                ;
+            if (k == gs.g[i].n)
+                rv_cli_warn(cli, "group \"%s\": y is %g at every point: there is no "
+                            "variation to explain, so R^2 is undefined (NA), not 1",
+                            gs.g[i].name, gs.g[i].y[0]);
         }
         /* One line per distinct reason: degenerate data fail every model
            for the same one. */

@@ -189,7 +189,9 @@ static void statistics(pl_fit *f, const double *x, const double *y, size_t n)
     mean /= (double)n;
     for (i = 0; i < n; i++)
         tss += (y[i] - mean) * (y[i] - mean);
-    f->r2 = tss > 0.0 ? 1.0 - rss / tss : (rss == 0.0 ? 1.0 : 0.0);
+    /* Constant y leaves nothing to explain: R² = 1 − RSS/TSS is 0/0 there,
+       undefined (NA), not a perfect fit. */
+    f->r2 = tss > 0.0 ? 1.0 - rss / tss : NAN;
     f->adj_r2 = (double)n - k > 0 ? 1.0 - (1.0 - f->r2) * ((double)n - 1.0) / ((double)n - k)
                                    : NAN;
     f->rmse = sqrt(rss / (double)n);
@@ -304,6 +306,21 @@ static int fit_one(int model, const double *x, const double *y, size_t n, pl_fit
     if (f->n_par == 2)
         f->par[2] = NAN;
     statistics(f, x, y, n);
+    /* Data near the end of double's range (1e200) square to infinity:
+       such a fit has no numbers to give, and none may be written. */
+    {
+        int k, finite = isfinite(f->rmse) && isfinite(f->rss);
+        for (k = 0; k < f->n_par; k++)
+            finite &= isfinite(f->par[k]);
+        if (!finite) {
+            double xm = fabs(f->x_min) > fabs(f->x_max) ? f->x_min : f->x_max;
+            f->par[0] = f->par[1] = f->par[2] = NAN;
+            f->r2 = f->adj_r2 = f->rmse = f->rss = f->press = NAN;
+            snprintf(f->why, sizeof f->why, "%s: the fit overflows double precision "
+                     "(x up to %g): rescale x or y (another unit)", names[model], xm);
+            return 0;
+        }
+    }
     f->ok = 1;
     return 1;
 }

@@ -29,10 +29,16 @@ int pl_groups_add(pl_groups *gs, const char *group, double x, double y, rv_err *
     size_t i;
     pl_group *g = NULL;
     /* Written back to a table and to the terminal: a control character
-       there would be a command, not a name. */
-    if (rv_esc_has_control(group))
-        return rv_fail(e, RV_EINPUT, "a group name holds a control character (an "
-                       "escape, a carriage return): use plain text");
+       there would be a command, not a name, and so would a C1 control
+       byte (0x9b opens an escape sequence on an 8-bit terminal) or a
+       bidirectional override; shown here escaped. */
+    if (!rv_esc_is_plain(group)) {
+        char shown[512];
+        rv_esc_term(group, shown, sizeof shown);
+        return rv_fail(e, RV_EINPUT, "group name \"%s\" holds a control character (an "
+                       "escape, a carriage return), a bidirectional override or bytes "
+                       "that are not UTF-8: use plain text", shown);
+    }
     /* A longer name would be cut when stored and then never match itself,
        making a group per point. */
     if (strlen(group) >= sizeof gs->g->name)
@@ -140,14 +146,20 @@ int pl_groups_read(FILE *f, const char *name, pl_groups *out, rv_err *e)
             break;
         }
         if (ix < 0) {
-            for (k = 0; k < nf; k++) {
-                if (strcmp(fields[k], "x") == 0)
-                    ix = k;
-                else if (strcmp(fields[k], "y") == 0)
-                    iy = k;
-                else if (strcmp(fields[k], "group") == 0)
-                    ig = k;
+            for (k = 0; k < nf && rc == RV_OK; k++) {
+                long *col = strcmp(fields[k], "x") == 0 ? &ix : strcmp(fields[k], "y") == 0
+                            ? &iy : strcmp(fields[k], "group") == 0 ? &ig : NULL;
+                /* Two columns x: which one is meant cannot be known, and
+                   taking the last would fit other data without a word. */
+                if (col && *col >= 0)
+                    rc = rv_fail(e, RV_EINPUT, "%s:%ld: the header names column \"%s\" "
+                                 "twice (fields %ld and %ld): name each of x, y and group "
+                                 "once", name, lineno, fields[k], *col + 1, k + 1);
+                else if (col)
+                    *col = k;
             }
+            if (rc)
+                break;
             if (ix < 0 || iy < 0) {
                 rc = rv_fail(e, RV_EINPUT, "%s:%ld: the header must name the "
                              "columns x and y (tab-separated; group optional)",
@@ -198,7 +210,8 @@ static void put(FILE *f, double v)
 {
     char buf[RV_FMT_NUM];
     fputc('\t', f);
-    fputs(isnan(v) ? "NA" : rv_fmt_num(v, buf), f);
+    /* Never inf: a spreadsheet reads it as text, R as infinity. */
+    fputs(!isfinite(v) ? "NA" : rv_fmt_num(v, buf), f);
 }
 
 void pl_table_rows(FILE *f, const char *group, const pl_fit *fits)

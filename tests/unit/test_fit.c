@@ -10,6 +10,7 @@
 
 #include "check.h"
 #include "pl_fit.h"
+#include "pl_table.h"
 
 static double truth(int model, const double *p, double x)
 {
@@ -337,6 +338,75 @@ static void test_attenuation(void)
     }
 }
 
+/* pl_groups_read on a table given as text. */
+static int read_text(const char *text, pl_groups *gs, rv_err *e)
+{
+    FILE *f = fmemopen((void *)text, strlen(text), "r");
+    int rc;
+    if (!f)
+        return RV_EIO;
+    rc = pl_groups_read(f, "t.tsv", gs, e);
+    fclose(f);
+    return rc;
+}
+
+/* What pipeline fit must never accept or write: a column named twice,
+   R² = 1 for constant y, infinities, a name that is a terminal command. */
+static void test_fit_inputs(void)
+{
+    pl_groups gs;
+    pl_fit fits[PL_N_MODELS];
+    rv_err e;
+    int m, any_inf = 0, ok = 0;
+    rv_err_clear(&e);
+    CHECK("fit input: a column x named twice is refused with both fields",
+          read_text("x\tx\ty\n1\t2\t3\n", &gs, &e) == RV_EINPUT &&
+          strcmp(e.msg, "t.tsv:1: the header names column \"x\" twice (fields 1 and 2): "
+                 "name each of x, y and group once") == 0, "%s", e.msg);
+    rv_err_clear(&e);
+    CHECK("fit input: a column group named twice is refused",
+          read_text("group\tx\ty\tgroup\na\t1\t2\tb\n", &gs, &e) == RV_EINPUT &&
+          strstr(e.msg, "\"group\" twice (fields 1 and 4)"), "%s", e.msg);
+    rv_err_clear(&e);
+    CHECK("fit input: an escape sequence in a group name is refused, shown escaped",
+          read_text("group\tx\ty\n\033[2Jname\t1\t2\n", &gs, &e) == RV_EINPUT &&
+          strstr(e.msg, "group name \"\\x1B[2Jname\"") && !strchr(e.msg, '\033'),
+          "%s", e.msg);
+    rv_err_clear(&e);
+    CHECK("fit input: a C1 control (0x9b, CSI) in a group name is refused",
+          read_text("group\tx\ty\na\xc2\x9b" "31m\t1\t2\n", &gs, &e) == RV_EINPUT &&
+          strstr(e.msg, "holds a control character"), "%s", e.msg);
+    rv_err_clear(&e);
+    CHECK("fit input: inf is refused with its line",
+          read_text("x\ty\n1\t2\n2\tinf\n", &gs, &e) == RV_EINPUT &&
+          strstr(e.msg, "t.tsv:3: x and y must be finite numbers"), "%s", e.msg);
+    {
+        /* y = 3 everywhere: every model fits exactly, but there is nothing
+           to explain: 1 − 0/0 is no number. */
+        double x[4] = {50, 100, 150, 200}, y[4] = {3, 3, 3, 3};
+        rv_err_clear(&e);
+        pl_fit_all(x, y, 4, fits, &e);
+        for (m = 0; m < PL_N_MODELS; m++)
+            ok += fits[m].ok && isnan(fits[m].r2) && isnan(fits[m].adj_r2);
+        CHECK("fit: constant y gives R^2 and adjusted R^2 NaN (NA), never 1",
+              ok == PL_N_MODELS && fabs(fits[PL_LINEAR].par[0] - 3.0) < 1e-12,
+              "%d models with NaN R^2, linear a = %g, r2 %g", ok, fits[PL_LINEAR].par[0],
+              fits[PL_LINEAR].r2);
+    }
+    {
+        /* Values whose squares overflow: no model may report inf. */
+        double x[3] = {1e200, 2e200, 3e200}, y[3] = {1e200, 3e200, 4e200};
+        rv_err_clear(&e);
+        CHECK("fit: data whose squares overflow are refused, not fitted to inf",
+              pl_fit_all(x, y, 3, fits, &e) == RV_EINPUT &&
+              strstr(e.msg, "linear: the fit overflows double precision"), "%s", e.msg);
+        for (m = 0; m < PL_N_MODELS; m++)
+            any_inf |= isinf(fits[m].par[0]) || isinf(fits[m].par[1]) ||
+                       isinf(fits[m].rmse) || isinf(fits[m].r2);
+        CHECK("fit: an overflowed model holds no infinity", !any_inf, "inf kept");
+    }
+}
+
 int main(void)
 {
     /* Coefficients in the units the sweeps use (x in MN/m, y in mm/s). */
@@ -434,6 +504,7 @@ int main(void)
         CHECK("fit: repeated x do not make an exact quadratic best",
               !fits[PL_QUADRATIC].best, "quadratic chosen with 3 distinct x");
     }
+    test_fit_inputs();
     test_t_quantile();
     test_interval_closed_form();
     test_coverage();
