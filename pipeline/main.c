@@ -21,7 +21,7 @@
 #include "rv_out.h"
 
 static const char usage[] =
-    "usage: pipeline SWEEP -o DIR [-j N] [--no-reuse] [--set PATH=VALUE ...]\n"
+    "usage: pipeline SWEEP -o DIR [-j N] [--no-reuse] [--yes] [--set PATH=VALUE ...]\n"
     "       pipeline --emit-jobs SWEEP -o DIR\n"
     "       pipeline merge DIR\n"
     "       pipeline fit FILE [--model NAME] [-o OUT]\n"
@@ -38,7 +38,11 @@ static const char usage[] =
     "DIR/plots/.  Runs whose case is unchanged are reused, so a sweep\n"
     "resumes; failed runs are reported and the others go on.  DIR must be\n"
     "new, empty or a folder the pipeline made (DIR/.railvib-sweep lists the\n"
-    "files it may replace); one pipeline at a time holds it.\n"
+    "files it may replace); one pipeline at a time holds it.  It first says\n"
+    "how many runs and roughly how long and how much disk (from the sweep of\n"
+    "Zakeri et al.: about 1 s of a core and 0.57 MB a run); more than 1000\n"
+    "runs start only with --yes.  Runs of the same physics as an earlier run\n"
+    "(no void, so its depth has no effect) are computed once and copied.\n"
     "\n"
     "The ground is linear: runs on the same ground (the subgrade follows the\n"
     "support stiffness) share one response to a unit load, computed once in\n"
@@ -61,7 +65,7 @@ static const char usage[] =
     "R^2; pi95_* the 95 % prediction half-widths at x_min, the middle, x_max.\n"
     "FILE - reads stdin.\n"
     "\n"
-    "options: -o/--output FILE or DIR, -j/--jobs N, --no-reuse, --set, --progress,\n"
+    "options: -o/--output FILE or DIR, -j/--jobs N, --no-reuse, --yes, --set, --progress,\n"
     "         --no-progress, -q, --help, --version\n"
     "exit codes: 0 ok (every run), 2 usage, 3 invalid input, 4 I/O,\n"
     "            5 numerical failure (of a run: the first failed run's code)\n";
@@ -157,16 +161,77 @@ static void warn_same(const rv_cli *cli, const pl_sweep *s, size_t r)
                   "track.unsupported.first have no effect", q + 1, r + 1);
 }
 
+/*
+ * Before a sweep starts: its size, and a rough cost.  The figures are the
+ * sweep of Zakeri et al.'s (cases/seed-sweep.yaml, docs/performance.md):
+ * 35 s for 72 runs with -j 2 on an idle machine — about 1 s of one core a
+ * run, track2d and the ground stage with response reuse — and 0.57 MB of
+ * outputs a run (measured: 41 MB in runs/ for 72 runs).  A case with a
+ * longer passage or a finer mesh costs more, so it is said to be rough.
+ * Above PL_YES_RUNS runs a sweep needs --yes: hours of computing and GBs
+ * should not start from a typo in a list.
+ */
+#define PL_RUN_CPU_S 1.0
+#define PL_RUN_BYTES 0.57e6
+#define PL_YES_RUNS 1000
+
+static void say_duration(double s, char *buf, size_t size)
+{
+    if (s < 90.0)
+        snprintf(buf, size, "%.0f s", s < 1.0 ? 1.0 : s);
+    else if (s < 5400.0)
+        snprintf(buf, size, "%.0f min", s / 60.0);
+    else if (s < 2.0 * 86400.0)
+        snprintf(buf, size, "%.1f h", s / 3600.0);
+    else
+        snprintf(buf, size, "%.1f days", s / 86400.0);
+}
+
+static void say_bytes(double b, char *buf, size_t size)
+{
+    if (b < 1e9)
+        snprintf(buf, size, "%.0f MB", b / 1e6 < 1.0 ? 1.0 : b / 1e6);
+    else
+        snprintf(buf, size, "%.1f GB", b / 1e9);
+}
+
+/* The size and rough cost of a sweep (line); above PL_YES_RUNS without
+   --yes a usage error, said before any run's case is checked (a sweep of
+   10^5 runs takes a minute to check). */
+static int announce(const rv_cli *cli, const pl_sweep *s, int jobs, int yes, int say,
+                    rv_err *e)
+{
+    size_t computed = s->n_runs - s->n_same;
+    char t[64], d[64], c[64] = "", line[512];
+    say_duration((double)computed * PL_RUN_CPU_S / (double)jobs, t, sizeof t);
+    say_bytes((double)s->n_runs * PL_RUN_BYTES, d, sizeof d);
+    if (s->n_same)
+        snprintf(c, sizeof c, " (%zu to compute)", computed);
+    snprintf(line, sizeof line, "%zu runs%s: roughly %s with -j %d and %s of outputs (at "
+             "about %.0f s of one core and %.2f MB a run, as the sweep of Zakeri et al. "
+             "takes; a longer passage or finer mesh costs more)", s->n_runs, c, t, jobs, d,
+             PL_RUN_CPU_S, PL_RUN_BYTES / 1e6);
+    if (s->n_runs > PL_YES_RUNS && !yes)
+        return rv_fail(e, RV_EUSAGE, "the sweep has %s; more than %d runs start only with "
+                       "--yes (check the sweep's lists, then pass --yes)", line, PL_YES_RUNS);
+    if (say && !cli->quiet)
+        fprintf(stderr, "pipeline: %s\n", line);
+    return RV_OK;
+}
+
 /* Read the sweep and check the criteria and every run's case: all before
    anything is written. */
-static int load_sweep(const rv_cli *cli, const char *path, int warn, pl_sweep *s, rv_err *e)
+static int load_sweep(const rv_cli *cli, const char *path, int warn, int jobs, int yes,
+                      pl_sweep *s, rv_err *e)
 {
     pl_assess_cfg c;
     size_t r, shown;
     int rc = pl_sweep_load(path, cli->sets, cli->n_sets, s, e);
     if (rc)
         return rc;
-    rc = pl_assess_cfg_read(s, &c, e);
+    rc = warn ? announce(cli, s, jobs, yes, 0, e) : RV_OK;
+    if (rc == RV_OK)
+        rc = pl_assess_cfg_read(s, &c, e);
     if (rc == RV_OK)
         rc = pl_sweep_check(s, e);
     if (rc)
@@ -196,7 +261,7 @@ static int load_sweep(const rv_cli *cli, const char *path, int warn, pl_sweep *s
 
 /* mode 0: run; 1: emit jobs; 2: merge (path is the output folder). */
 static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
-                     int reuse, rv_err *e)
+                     int reuse, int yes, rv_err *e)
 {
     pl_sweep s;
     pl_folder f;
@@ -226,11 +291,14 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
         else
             fclose(in);
         if (rc == RV_OK)
-            rc = load_sweep(cli, spec, 0, &s, e);
+            rc = load_sweep(cli, spec, 0, jobs, 1, &s, e);
     } else {
-        if ((rc = load_sweep(cli, path, mode == 0, &s, e)) == RV_OK) {
+        if ((rc = load_sweep(cli, path, mode == 0, jobs, yes, &s, e)) == RV_OK) {
             loaded = 1;
-            rc = pl_folder_open(&f, dir, PL_FOLDER_WRITE, e);
+            if (mode == 0)
+                rc = announce(cli, &s, jobs, yes, 1, e);
+            if (rc == RV_OK)
+                rc = pl_folder_open(&f, dir, PL_FOLDER_WRITE, e);
         }
     }
     loaded = rc == RV_OK || loaded;
@@ -419,9 +487,9 @@ int main(int argc, char **argv)
     const char *jobs_s = NULL, *ref_s = NULL, *bands_s = NULL, *model_s = NULL;
     long jobs = 1;
     int rc;
-    int emit = 0, no_reuse = 0;
+    int emit = 0, no_reuse = 0, yes = 0;
     const rv_cli_opt extra[] = {{"jobs", 1, &jobs_s, NULL}, {"emit-jobs", 0, NULL, &emit},
-                                {"no-reuse", 0, NULL, &no_reuse},
+                                {"no-reuse", 0, NULL, &no_reuse}, {"yes", 0, NULL, &yes},
                                 {"ref", 1, &ref_s, NULL}, {"bands", 1, &bands_s, NULL},
                                 {"model", 1, &model_s, NULL}, {NULL, 0, NULL, NULL}};
     char **args = malloc(((size_t)argc + 1) * sizeof *args);
@@ -465,10 +533,10 @@ int main(int argc, char **argv)
         rc = rv_fail(&e, RV_EUSAGE, "pipeline merge needs one DIR (the -o of the sweep)");
     } else if (rc == RV_OK && cli.n_positional == 2 &&
                strcmp(cli.positional[0], "merge") == 0) {
-        rc = run_sweep(&cli, cli.positional[1], (int)jobs, 2, 0, &e);
+        rc = run_sweep(&cli, cli.positional[1], (int)jobs, 2, 0, 1, &e);
     } else if (rc == RV_OK && cli.n_positional == 1 &&
                strcmp(cli.positional[0], "fit") != 0) {
-        rc = run_sweep(&cli, cli.positional[0], (int)jobs, emit ? 1 : 0, !no_reuse, &e);
+        rc = run_sweep(&cli, cli.positional[0], (int)jobs, emit ? 1 : 0, !no_reuse, yes, &e);
     } else if (rc == RV_OK) {
         rc = rv_fail(&e, RV_EUSAGE, "expected: pipeline SWEEP -o DIR, or pipeline fit "
                      "FILE (see --help)");
