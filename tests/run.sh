@@ -54,6 +54,7 @@ else
         done
     fi
     echo "cli_errors sh tests/cli_errors.sh" >>"$list"
+    echo "cli_pipemisc sh tests/cli_pipemisc.sh" >>"$list"
     echo "cli sh tests/cli.sh" >>"$list"
     if [ "$what" = all ]; then
         for t in "$BUILD"/tests/test_*; do
