@@ -588,10 +588,13 @@ static int run_case(const pl_sweep *s, size_t r, char **out, uint64_t raw[2],
         memcpy(phys, raw, 2 * sizeof *phys);
         /* No void: its depth and first sleeper are read by nothing. */
         if (n_voids == 0) {
+            /* A tree these cannot be set in keeps its own hash: the run is
+               then only taken for another when its case is the same. */
             char *canon = NULL;
-            if ((rc = rv_tree_set(t, "track.unsupported.gap=0 m", e)) == RV_OK &&
-                (rc = rv_tree_set(t, "track.unsupported.first=auto", e)) == RV_OK &&
-                (rc = tree_text(t, &canon, e)) == RV_OK)
+            rv_err ignored;
+            if (rv_tree_set(t, "track.unsupported.gap=0 m", &ignored) == RV_OK &&
+                rv_tree_set(t, "track.unsupported.first=auto", &ignored) == RV_OK &&
+                tree_text(t, &canon, &ignored) == RV_OK)
                 text_hash(canon, phys);
             free(canon);
         }

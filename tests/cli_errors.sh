@@ -351,9 +351,9 @@ expect "L4 truncated in a line" 3 "cut.tsv:16: the record is cut off in the midd
     $G2 "$ref" --load "$tmp/cut.tsv"
 head -n 5 "$tmp/load.tsv" >"$tmp/cut5.tsv"
 expect "L5 truncated in the header" 3 "cut5.tsv:5: the record ends before its column names (truncated?)$" $G2 "$ref" --load "$tmp/cut5.tsv"
-head -n 12 "$tmp/load.tsv" >"$tmp/cut12.tsv"
-expect "L6 fewer than two rows" 3 "cut12.tsv:12: the record has 1 rows; at least two are needed (truncated?)$" \
-    $G2 "$ref" --load "$tmp/cut12.tsv"
+head -n 13 "$tmp/load.tsv" >"$tmp/cut13.tsv"
+expect "L6 fewer than two rows" 3 "cut13.tsv:13: the record has 1 rows; at least two are needed (truncated?)$" \
+    $G2 "$ref" --load "$tmp/cut13.tsv"
 head -n 500 "$tmp/load.tsv" >"$tmp/cut500.tsv"
 expect "L7 a record cut at a line boundary is refused" 3 "cut500.tsv:500: the record has [0-9]* rows; its header says [0-9]* (truncated?)$" \
     $G2 "$ref" $SMALL --load "$tmp/cut500.tsv"
@@ -361,11 +361,11 @@ awk 'NR == 15 {print "0.0004\tnan"; next} {print}' "$tmp/load.tsv" >"$tmp/nan.ts
 expect "L8 NaN in a row" 3 'nan.tsv:15: "0.0004", "nan" are not two finite numbers$' $G2 "$ref" --load "$tmp/nan.tsv"
 awk 'NR == 15 {print "0.0004\t-inf"; next} {print}' "$tmp/load.tsv" >"$tmp/inf.tsv"
 expect "L8 Inf in a row" 3 'inf.tsv:15: "0.0004", "-inf" are not two finite numbers$' $G2 "$ref" --load "$tmp/inf.tsv"
-awk 'NR == 17 {print "0.0001\t2558"; next} {print}' "$tmp/load.tsv" >"$tmp/time.tsv"
-expect "L9 time not increasing" 3 "time.tsv:17: time 0.0001 does not increase (previous 0.00040000000000000002)$" \
+awk 'NR == 18 {print "0.0001\t2558"; next} {print}' "$tmp/load.tsv" >"$tmp/time.tsv"
+expect "L9 time not increasing" 3 "time.tsv:18: time 0.0001 does not increase (previous 0.00040000000000000002)$" \
     $G2 "$ref" --load "$tmp/time.tsv"
 sed 's/^t_s	force_N$/t_s	F_N/' "$tmp/load.tsv" >"$tmp/col.tsv"
-expect "L10 wrong column names" 3 'col.tsv:11: expected the columns "t_s<TAB>force_N", got "t_s<TAB>F_N"$' $G2 "$ref" --load "$tmp/col.tsv"
+expect "L10 wrong column names" 3 'col.tsv:12: expected the columns "t_s<TAB>force_N", got "t_s<TAB>F_N"$' $G2 "$ref" --load "$tmp/col.tsv"
 awk 'NR == 20 {print "1\t2\t3"; next} {print}' "$tmp/load.tsv" >"$tmp/fields.tsv"
 expect "L11 three fields in a row" 3 "fields.tsv:20: expected two tab-separated numbers (t_s, force_N)$" $G2 "$ref" --load "$tmp/fields.tsv"
 sed 's/^# spacing_m: .*/# spacing_m: abc/' "$tmp/load.tsv" >"$tmp/hdr.tsv"
@@ -490,7 +490,7 @@ printf 'x\ty\n1\t1\n1\t2\n1\t3\n' >"$tmp/fit6.tsv"
 expect "P11 fit: no model can be fitted" 3 'group "all": no model can be fitted: x is the same (1) at every point' $PL fit "$tmp/fit6.tsv"
 printf 'group\tx\ty\n\033[31mred\t1\t2\n' >"$tmp/esc.tsv"
 expect "P11 fit: a control character in a group name" 3 \
-    "esc.tsv:2: a group name holds a control character (an escape, a carriage return): use plain text$" \
+    "esc.tsv:2: group name \"\\\\x1B\[31mred\" holds a control character (an escape, a carriage return), a bidirectional override or bytes that are not UTF-8: use plain text$" \
     $PL fit "$tmp/esc.tsv"
 
 # U8 (more): one file under two spellings, an output on an input
