@@ -189,3 +189,14 @@ no_output "fit escape" "$tmp/esc.out"
 printf 'group\tx\ty\nb\302\23331m\t1\t2\n' >"$tmp/c1.tsv"
 expect "fit: a C1 control (CSI, 0x9b) in a group name is refused" 3 'holds a control character' \
     $PL fit "$tmp/c1.tsv"
+
+# --- a row repeating a product run: the same case, said so (the folder
+# is refused afterwards, so nothing runs)
+sed -e 's|^regression: .*|rows: [{track.unsupported.count: 1, track.unsupported.gap: 3 mm, name: "pipe\|name"}]|' \
+    -e 's|^  track.unsupported.gap: .*|  track.unsupported.gap: [3 mm]|' "$tmp/tiny.yaml" >"$tmp/row.yaml"
+mkdir -p "$tmp/user" && : >"$tmp/user/notes.txt"
+expect "same physics: a row repeating a product run is named, its case the same" 2 \
+    "^pipeline: warning: run 3 (track.unsupported.count=1, track.unsupported.gap=3 mm, name=pipe|name) is the same physics as run 2 (track.unsupported.count=1, track.unsupported.gap=3 mm, name=pipe|name): their cases are the same; it is computed once and run 2's outputs are copied into runs/0003$" \
+    $PL "$tmp/row.yaml" -o "$tmp/user"
+[ "$(cat "$tmp/user/notes.txt")" = "" ] && [ "$(ls -A "$tmp/user")" = notes.txt ] &&
+    pass "same physics: a folder that is not a sweep's is left as it was" || fail "user folder" "$(ls -A "$tmp/user")"
