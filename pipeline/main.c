@@ -21,10 +21,10 @@
 #include "rv_out.h"
 
 static const char usage[] =
-    "usage: pipeline SWEEP -o DIR [-j N] [--no-reuse] [--set PATH=VALUE ...]\n"
+    "usage: pipeline SWEEP -o DIR [-j N] [--no-reuse] [--yes] [--set PATH=VALUE ...]\n"
     "       pipeline --emit-jobs SWEEP -o DIR\n"
     "       pipeline merge DIR\n"
-    "       pipeline job plan DIR | job response DIR R | job ground DIR R\n"
+    "       pipeline job plan DIR | job {response|ground|copy} DIR R\n"
     "       pipeline fit FILE [--model NAME] [-o OUT]\n"
     "       pipeline metrics HISTORY [--ref V] [--bands FILE] [-o OUT]\n"
     "\n"
@@ -39,7 +39,11 @@ static const char usage[] =
     "DIR/plots/.  Runs whose case is unchanged are reused, so a sweep\n"
     "resumes; failed runs are reported and the others go on.  DIR must be\n"
     "new, empty or a folder the pipeline made (DIR/.railvib-sweep lists the\n"
-    "files it may replace); one pipeline at a time holds it.\n"
+    "files it may replace); one pipeline at a time holds it.  It first says\n"
+    "how many runs and roughly how long and how much disk (from the sweep of\n"
+    "Zakeri et al.: about 1 s of a core and 0.57 MB a run); more than 1000\n"
+    "runs start only with --yes.  Runs of the same physics as an earlier run\n"
+    "(no void, so its depth has no effect) are computed once and copied.\n"
     "\n"
     "The ground is linear: runs on the same ground (the subgrade follows the\n"
     "support stiffness) share one response to a unit load, computed once in\n"
@@ -49,7 +53,8 @@ static const char usage[] =
     "\n"
     "--emit-jobs prepares DIR the same way and writes the sweep as jobs in\n"
     "dependency phases, DIR/jobs/phase-1.txt ... (track stages; the plan of\n"
-    "which runs share a ground; the unit responses; the ground stages), one\n"
+    "which runs share a ground; the unit responses; the ground stages; the\n"
+    "copies of runs of the same physics as an earlier one), one\n"
     "independent shell command a line, and prints their paths in order: run\n"
     "every line of a phase (GNU Parallel, a Slurm array with\n"
     "--dependency=afterok on the phase before), phase after phase, then\n"
@@ -67,7 +72,7 @@ static const char usage[] =
     "R^2; pi95_* the 95 % prediction half-widths at x_min, the middle, x_max.\n"
     "FILE - reads stdin.\n"
     "\n"
-    "options: -o/--output FILE or DIR, -j/--jobs N, --no-reuse, --set, --progress,\n"
+    "options: -o/--output FILE or DIR, -j/--jobs N, --no-reuse, --yes, --set, --progress,\n"
     "         --no-progress, -q, --help, --version\n"
     "exit codes: 0 ok (every run), 2 usage, 3 invalid input, 4 I/O,\n"
     "            5 numerical failure (of a run: the first failed run's code)\n";
@@ -144,32 +149,135 @@ static void warn_at(void *ctx, const char *where, const char *msg)
     rv_cli_warn_at(ctx, where, "%s", msg);
 }
 
+/* Run r's swept values, "path=value, ...". */
+static void run_values(const pl_sweep *s, size_t r, char *buf, size_t size)
+{
+    size_t a, used = 0;
+    buf[0] = '\0';
+    for (a = 0; a < s->n_axes && used < size; a++)
+        used += (size_t)snprintf(buf + used, size - used, "%s%s=%s", a ? ", " : "",
+                                 s->axes[a].path, s->axes[a].label[pl_sweep_index(s, r, a)]);
+}
+
+/* A run whose physics an earlier run has: which, and why they are the
+   same (pl_sweep_check). */
+static void warn_same(const rv_cli *cli, const pl_sweep *s, size_t r)
+{
+    char a[1024], b[1024];
+    size_t q = s->same_as[r];
+    run_values(s, r, a, sizeof a);
+    run_values(s, q, b, sizeof b);
+    rv_cli_warn(cli, "run %zu (%s) is the same physics as run %zu (%s): %s; it is "
+                "computed once and run %zu's outputs are copied into runs/%04zu", r + 1, a,
+                q + 1, b, s->same_case[r] ? "their cases are the same"
+                : "no sleeper is unsupported, so track.unsupported.gap and "
+                  "track.unsupported.first have no effect", q + 1, r + 1);
+}
+
+/*
+ * Before a sweep starts: its size, and a rough cost.  The figures are the
+ * sweep of Zakeri et al.'s (cases/seed-sweep.yaml, docs/performance.md):
+ * 35 s for 72 runs with -j 2 on an idle machine — about 1 s of one core a
+ * run, track2d and the ground stage with response reuse — and 0.57 MB of
+ * outputs a run (measured: 41 MB in runs/ for 72 runs).  A case with a
+ * longer passage or a finer mesh costs more, so it is said to be rough.
+ * Above PL_YES_RUNS runs a sweep needs --yes: hours of computing and GBs
+ * should not start from a typo in a list.
+ */
+#define PL_RUN_CPU_S 1.0
+#define PL_RUN_BYTES 0.57e6
+#define PL_YES_RUNS 1000
+
+static void say_duration(double s, char *buf, size_t size)
+{
+    if (s < 90.0)
+        snprintf(buf, size, "%.0f s", s < 1.0 ? 1.0 : s);
+    else if (s < 5400.0)
+        snprintf(buf, size, "%.0f min", s / 60.0);
+    else if (s < 2.0 * 86400.0)
+        snprintf(buf, size, "%.1f h", s / 3600.0);
+    else
+        snprintf(buf, size, "%.1f days", s / 86400.0);
+}
+
+static void say_bytes(double b, char *buf, size_t size)
+{
+    if (b < 1e9)
+        snprintf(buf, size, "%.0f MB", b / 1e6 < 1.0 ? 1.0 : b / 1e6);
+    else
+        snprintf(buf, size, "%.1f GB", b / 1e9);
+}
+
+/* The size and rough cost of a sweep (line); above PL_YES_RUNS without
+   --yes a usage error, said before any run's case is checked (a sweep of
+   10^5 runs takes a minute to check). */
+static int announce(const rv_cli *cli, const pl_sweep *s, int jobs, int yes, int say,
+                    rv_err *e)
+{
+    size_t computed = s->n_runs - s->n_same;
+    char t[64], d[64], c[64] = "", line[512];
+    say_duration((double)computed * PL_RUN_CPU_S / (double)jobs, t, sizeof t);
+    say_bytes((double)s->n_runs * PL_RUN_BYTES, d, sizeof d);
+    if (s->n_same)
+        snprintf(c, sizeof c, " (%zu to compute)", computed);
+    snprintf(line, sizeof line, "%zu runs%s: roughly %s with -j %d and %s of outputs (at "
+             "about %.0f s of one core and %.2f MB a run, as the sweep of Zakeri et al. "
+             "takes; a longer passage or finer mesh costs more)", s->n_runs, c, t, jobs, d,
+             PL_RUN_CPU_S, PL_RUN_BYTES / 1e6);
+    if (s->n_runs > PL_YES_RUNS && !yes)
+        return rv_fail(e, RV_EUSAGE, "the sweep has %s; more than %d runs start only with "
+                       "--yes (check the sweep's lists, then pass --yes)", line, PL_YES_RUNS);
+    if (say && !cli->quiet)
+        fprintf(stderr, "pipeline: %s\n", line);
+    return RV_OK;
+}
+
 /* Read the sweep and check the criteria and every run's case: all before
    anything is written. */
-static int load_sweep(const rv_cli *cli, const char *path, pl_sweep *s, rv_err *e)
+static int load_sweep(const rv_cli *cli, const char *path, int warn, int jobs, int yes,
+                      pl_sweep *s, rv_err *e)
 {
     pl_assess_cfg c;
-    size_t r;
+    size_t r, shown;
     int rc = pl_sweep_load(path, cli->sets, cli->n_sets, s, e);
     if (rc)
         return rc;
-    if (!cli->quiet)
+    if (warn && !cli->quiet)
         pl_sweep_plausible(s, warn_at, (void *)cli);
-    rc = pl_assess_cfg_read(s, &c, e);
-    for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
-        char *text = NULL;
-        rc = pl_sweep_case(s, r, &text, e);
-        free(text);
-    }
+    rc = warn ? announce(cli, s, jobs, yes, 0, e) : RV_OK;
+    if (rc == RV_OK)
+        rc = pl_assess_cfg_read(s, &c, e);
+    if (rc == RV_OK)
+        rc = pl_sweep_check(s, e);
     if (rc)
         pl_sweep_free(s);
+    /* A sweep and its emitted jobs compute them once.  The first said in
+       full, the others as pairs. */
+    if (rc == RV_OK && warn && s->n_same) {
+        char list[1024];
+        size_t used = 0;
+        list[0] = '\0';
+        for (r = 0, shown = 0; r < s->n_runs; r++) {
+            if (s->same_as[r] == r)
+                continue;
+            if (shown++ == 0)
+                warn_same(cli, s, r);
+            else if (shown <= 21 && used < sizeof list)
+                used += (size_t)snprintf(list + used, sizeof list - used, "%s%zu as %zu",
+                                         shown > 2 ? ", " : "", r + 1, s->same_as[r] + 1);
+        }
+        if (s->n_same > 1)
+            rv_cli_warn(cli, "likewise runs %s%s (%zu runs in all repeat an earlier run's "
+                        "physics: each is computed once)", list, s->n_same > 21 ? ", ..." : "",
+                        s->n_same);
+    }
     return rc;
 }
 
 /* mode 0: run; 1: emit jobs; 2: merge; 3: an emitted job of step `step`
    and run `run` (for 2 and 3 path is the output folder). */
 static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
-                     int reuse, const char *step, size_t run, rv_err *e)
+                     int reuse, int yes, const char *step, size_t run, rv_err *e)
 {
     pl_sweep s;
     pl_folder f;
@@ -199,18 +307,27 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
         else
             fclose(in);
         if (rc == RV_OK)
-            rc = load_sweep(cli, spec, &s, e);
+            rc = load_sweep(cli, spec, 0, jobs, 1, &s, e);
     } else {
-        if ((rc = load_sweep(cli, path, &s, e)) == RV_OK) {
+        if ((rc = load_sweep(cli, path, 1, jobs, yes, &s, e)) == RV_OK) {
             loaded = 1;
-            rc = pl_folder_open(&f, dir, PL_FOLDER_WRITE, e);
+            if (mode == 0)
+                rc = announce(cli, &s, jobs, yes, 1, e);
+            if (rc == RV_OK)
+                rc = pl_folder_open(&f, dir, PL_FOLDER_WRITE, e);
         }
     }
     loaded = rc == RV_OK || loaded;
     if (rc == RV_OK && !(st = calloc(s.n_runs, sizeof *st)))
         rc = rv_fail(e, RV_EIO, "out of memory");
     if (rc == RV_OK && mode == 0) {
+        size_t r;
         rc = pl_exec_runs(&s, &f, bindir, jobs, reuse, cli->progress, st, e);
+        for (r = 0; r < s.n_runs; r++)
+            if (st[r].edited[0])
+                rv_cli_warn(cli, "%s/runs/%04zu/%s was changed after its run wrote it (its "
+                            "checksum is not the one recorded in %s): run %zu was made "
+                            "again", dir, r + 1, st[r].edited, PL_RUN_SUMS, r + 1);
         if (rc == RV_OK)
             rc = finish(&s, &f, st, e);
     } else if (rc == RV_OK && mode == 1) {
@@ -236,9 +353,10 @@ static int job_command(const rv_cli *cli, rv_err *e)
     const char *step = cli->n_positional > 1 ? cli->positional[1] : "";
     int plan = strcmp(step, "plan") == 0;
     size_t run = 0;
-    if (!plan && strcmp(step, "response") != 0 && strcmp(step, "ground") != 0)
-        return rv_fail(e, RV_EUSAGE, "job: \"%s\" is no step (plan, response or "
-                       "ground: the lines pipeline --emit-jobs writes)", step);
+    if (!plan && strcmp(step, "response") != 0 && strcmp(step, "ground") != 0 &&
+        strcmp(step, "copy") != 0)
+        return rv_fail(e, RV_EUSAGE, "job: \"%s\" is no step (plan, response, ground or "
+                       "copy: the lines pipeline --emit-jobs writes)", step);
     if (cli->n_positional != (plan ? 3u : 4u))
         return rv_fail(e, RV_EUSAGE, "job %s needs DIR%s (as pipeline --emit-jobs "
                        "writes it)", step, plan ? "" : " and a run number");
@@ -253,7 +371,7 @@ static int job_command(const rv_cli *cli, rv_err *e)
                            "(1, 2, ...)", step, w);
         run = v;
     }
-    return run_sweep(cli, cli->positional[2], 1, 3, 1, step, run, e);
+    return run_sweep(cli, cli->positional[2], 1, 3, 1, 1, step, run, e);
 }
 
 /* --model NAME of pipeline fit: a model, or a usage error with the nearest
@@ -313,6 +431,15 @@ static int fit_file(const rv_cli *cli, const char *path, const char *model_s, rv
         if (rc) {
             rv_err_prefix(e, "group \"%s\": ", gs.g[i].name);
             break;
+        }
+        {
+            size_t k;
+            for (k = 1; k < gs.g[i].n && gs.g[i].y[k] == gs.g[i].y[0]; k++)
+                ;
+            if (k == gs.g[i].n)
+                rv_cli_warn(cli, "group \"%s\": y is %g at every point: there is no "
+                            "variation to explain, so R^2 is undefined (NA), not 1",
+                            gs.g[i].name, gs.g[i].y[0]);
         }
         /* One line per distinct reason: degenerate data fail every model
            for the same one. */
@@ -403,9 +530,9 @@ int main(int argc, char **argv)
     const char *jobs_s = NULL, *ref_s = NULL, *bands_s = NULL, *model_s = NULL;
     long jobs = 1;
     int rc;
-    int emit = 0, no_reuse = 0;
+    int emit = 0, no_reuse = 0, yes = 0;
     const rv_cli_opt extra[] = {{"jobs", 1, &jobs_s, NULL}, {"emit-jobs", 0, NULL, &emit},
-                                {"no-reuse", 0, NULL, &no_reuse},
+                                {"no-reuse", 0, NULL, &no_reuse}, {"yes", 0, NULL, &yes},
                                 {"ref", 1, &ref_s, NULL}, {"bands", 1, &bands_s, NULL},
                                 {"model", 1, &model_s, NULL}, {NULL, 0, NULL, NULL}};
     char **args = malloc(((size_t)argc + 1) * sizeof *args);
@@ -444,13 +571,13 @@ int main(int argc, char **argv)
         rc = rv_fail(&e, RV_EUSAGE, "pipeline merge needs one DIR (the -o of the sweep)");
     } else if (rc == RV_OK && cli.n_positional == 2 &&
                strcmp(cli.positional[0], "merge") == 0) {
-        rc = run_sweep(&cli, cli.positional[1], (int)jobs, 2, 0, NULL, 0, &e);
+        rc = run_sweep(&cli, cli.positional[1], (int)jobs, 2, 0, 1, NULL, 0, &e);
     } else if (rc == RV_OK && cli.n_positional >= 1 && strcmp(cli.positional[0], "job") == 0) {
         rc = job_command(&cli, &e);
     } else if (rc == RV_OK && cli.n_positional == 1 &&
                strcmp(cli.positional[0], "fit") != 0) {
-        rc = run_sweep(&cli, cli.positional[0], (int)jobs, emit ? 1 : 0, !no_reuse, NULL, 0,
-                       &e);
+        rc = run_sweep(&cli, cli.positional[0], (int)jobs, emit ? 1 : 0, !no_reuse, yes, NULL,
+                       0, &e);
     } else if (rc == RV_OK) {
         rc = rv_fail(&e, RV_EUSAGE, "expected: pipeline SWEEP -o DIR, or pipeline fit "
                      "FILE (see --help)");

@@ -156,12 +156,93 @@ static void tidy_run_folder(int dfd)
         unlinkat(dfd, "case.yaml", 0);
 }
 
+/* FNV-1a 64 of a file's bytes and its size; 0 if it cannot be read. */
+static int file_sum(int dfd, const char *name, unsigned long long *sum, long long *size)
+{
+    unsigned char buf[65536];
+    size_t got, i;
+    FILE *in = pl_fopen_regular(dfd, name);
+    unsigned long long h = 14695981039346656037ull;
+    long long n = 0;
+    int ok;
+    if (!in)
+        return 0;
+    while ((got = fread(buf, 1, sizeof buf, in)) > 0) {
+        for (i = 0; i < got; i++)
+            h = (h ^ buf[i]) * 1099511628211ull;
+        n += (long long)got;
+    }
+    ok = !ferror(in);
+    fclose(in);
+    *sum = h;
+    *size = n;
+    return ok;
+}
+
+/*
+ * The first output of run folder dfd whose checksum is not the one its
+ * run recorded (PL_RUN_SUMS), or NULL: every output listed is as written
+ * (or gone: a missing output is run again anyway).  A folder without the
+ * file (a run killed before the pipeline recorded it) is trusted as
+ * before.
+ */
+static const char *edited_output(int dfd)
+{
+    FILE *in = pl_fopen_regular(dfd, PL_RUN_SUMS);
+    char line[256], name[64];
+    const char *edited = NULL;
+    if (!in)
+        return NULL;
+    while (!edited && fgets(line, sizeof line, in)) {
+        unsigned long long want, got;
+        long long want_n, got_n;
+        size_t i;
+        if (sscanf(line, "%63[^\t]\t%llx\t%lld", name, &want, &want_n) != 3)
+            continue;
+        for (i = 0; i < N_RUN_RESULTS; i++)
+            if (strcmp(name, run_outputs[i]) == 0 && is_regular(dfd, name) &&
+                (!file_sum(dfd, name, &got, &got_n) || got != want || got_n != want_n))
+                edited = run_outputs[i];
+    }
+    fclose(in);
+    return edited;
+}
+
+/* Record the checksums of run r's outputs (after its stages); rewritten
+   only when they changed. */
+static int write_sums(pl_folder *f, size_t r, rv_err *e)
+{
+    char text[1024];
+    size_t i, used = 0;
+    int dfd, rc;
+    rv_out o;
+    if ((rc = pl_folder_run(f, r, 0, &dfd, e)))
+        return rc;
+    text[0] = '\0';
+    for (i = 0; i < N_RUN_RESULTS; i++) {
+        unsigned long long sum;
+        long long n;
+        if (file_sum(dfd, run_outputs[i], &sum, &n))
+            used += (size_t)snprintf(text + used, sizeof text - used, "%s\t%016llx\t%lld\n",
+                                     run_outputs[i], sum, n);
+    }
+    if (!file_equals(dfd, PL_RUN_SUMS, text) &&
+        (rc = rv_out_openat(&o, dfd, PL_RUN_SUMS, e)) == RV_OK) {
+        fputs(text, o.f);
+        rc = rv_out_commit(&o, e);
+    }
+    close(dfd);
+    return rc;
+}
+
 /*
  * Write run r's case.yaml.  *unchanged: the folder already held this very
  * case, so its outputs (those present) belong to it; otherwise they are
- * removed, so old outputs cannot pass for new ones.
+ * removed, so old outputs cannot pass for new ones.  An output changed
+ * since its run wrote it counts as a changed case (its name in edited).
  */
-static int prepare(const pl_sweep *s, pl_folder *f, size_t r, int *unchanged, rv_err *e)
+static int prepare(const pl_sweep *s, pl_folder *f, size_t r, int *unchanged,
+                   char *edited, size_t edited_size, rv_err *e)
 {
     char *text = NULL;
     rv_out o;
@@ -175,9 +256,17 @@ static int prepare(const pl_sweep *s, pl_folder *f, size_t r, int *unchanged, rv
     }
     tidy_run_folder(dfd);
     *unchanged = file_equals(dfd, "case.yaml", text);
+    if (*unchanged) {
+        const char *changed = edited_output(dfd);
+        if (changed) {
+            snprintf(edited, edited_size, "%s", changed);
+            *unchanged = 0;
+        }
+    }
     if (!*unchanged) {
         for (i = 0; i < N_RUN_OUTPUTS; i++)
             unlinkat(dfd, run_outputs[i], 0);
+        unlinkat(dfd, PL_RUN_SUMS, 0);
         rc = rv_out_openat(&o, dfd, "case.yaml", e);
         if (rc == RV_OK) {
             fputs(text, o.f);
@@ -544,6 +633,13 @@ static int check_responses(pl_folder *f, pl_grounds *gr, const int *tracked, int
     return RV_OK;
 }
 
+/* Whether run r is computed by an earlier run of the same physics
+   (pl_sweep_check) and gets a copy of its outputs. */
+static int is_copy(const pl_sweep *s, size_t r)
+{
+    return s->same_as && s->same_as[r] != r;
+}
+
 /*
  * What the ground stages are to do, decided once their records are there:
  * the grounds (with reuse), whether run r shares its ground's response
@@ -589,7 +685,8 @@ static int plan_grounds(const pl_sweep *s, pl_folder *f, int reuse, const int *t
     /* Only the stages that reuse a unit response are grouped by ground. */
     for (r = 0; r < s->n_runs && rc == RV_OK; r++)
         if ((rc = pl_stage_of_run(s, r, &p->stage[r], e)) == RV_OK)
-            has_record[r] = st[r].state != PL_RUN_FAILED && p->stage[r]->reuse;
+            has_record[r] = st[r].state != PL_RUN_FAILED && p->stage[r]->reuse &&
+                            !is_copy(s, r);
     if (rc)
         goto done;
     if (reuse && ((rc = pl_grounds_find(s, f, p->stage, has_record, why, &p->gr, e)) ||
@@ -597,7 +694,7 @@ static int plan_grounds(const pl_sweep *s, pl_folder *f, int reuse, const int *t
         goto done;
     for (r = 0; r < s->n_runs; r++) {
         const pl_ground *G;
-        if (st[r].state == PL_RUN_FAILED)
+        if (st[r].state == PL_RUN_FAILED || is_copy(s, r))
             continue;
         if (reuse && has_record[r] && p->gr.of_run[r] == (size_t)-1) {
             st[r].state = PL_RUN_FAILED;
@@ -711,6 +808,79 @@ static int run_responses(pl_folder *f, const char *bindir, int jobs, int progres
     return rc;
 }
 
+/* Copy file name of run q's folder into run r's (dfd), replaced whole. */
+static int copy_output(pl_folder *f, size_t q, int dfd, const char *name, rv_err *e)
+{
+    char buf[65536];
+    size_t got;
+    FILE *in;
+    rv_out o;
+    int rc;
+    if ((rc = pl_folder_read_run(f, q, name, &in, e)))
+        return rc;
+    if ((rc = rv_out_openat(&o, dfd, name, e))) {
+        fclose(in);
+        return rc;
+    }
+    while ((got = fread(buf, 1, sizeof buf, in)) > 0)
+        fwrite(buf, 1, got, o.f);
+    if (ferror(in)) {
+        fclose(in);
+        rv_out_abort(&o);
+        return rv_fail(e, RV_EIO, "runs/%04zu/%s: read error", q + 1, name);
+    }
+    fclose(in);
+    return rv_out_commit(&o, e);
+}
+
+/* Run r gets run q's outputs (replaced whole; one q lacks is removed) and
+   a log that says so. */
+static int copy_run(pl_folder *f, size_t q, size_t r, rv_err *e)
+{
+    size_t i;
+    int dfd, rc;
+    FILE *log;
+    if ((rc = pl_folder_run(f, r, 0, &dfd, e)))
+        return rc;
+    for (i = 0; i < N_RUN_RESULTS && rc == RV_OK; i++)
+        if (pl_folder_run_has(f, q, run_outputs[i]))
+            rc = copy_output(f, q, dfd, run_outputs[i], e);
+        else
+            unlinkat(dfd, run_outputs[i], 0);
+    if (rc == RV_OK) {
+        int lfd = openat(dfd, "log.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW |
+                         O_CLOEXEC, 0666);
+        if (lfd >= 0 && (log = fdopen(lfd, "w"))) {
+            fprintf(log, "pipeline: the same physics as run %zu: its outputs are "
+                    "copied from runs/%04zu\n", q + 1, q + 1);
+            fclose(log);
+        } else if (lfd >= 0) {
+            close(lfd);
+        }
+    }
+    close(dfd);
+    return rc;
+}
+
+/*
+ * The runs that repeat an earlier run's physics get its outputs: the same
+ * bytes the stages would have written (their case differs only in
+ * settings nothing reads), and its state; a note in their log says so.
+ */
+static int copy_same(const pl_sweep *s, pl_folder *f, pl_run_status *st, rv_err *e)
+{
+    size_t r;
+    int rc = RV_OK;
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
+        if (!is_copy(s, r))
+            continue;
+        st[r] = st[s->same_as[r]];
+        if (st[r].state != PL_RUN_FAILED)
+            rc = copy_run(f, s->same_as[r], r, e);
+    }
+    return rc;
+}
+
 /* Run r's ground stage as planned: with its ground's response or its own. */
 static void planned_ground_job(pl_job *j, const char *bindir, const ground_plan *p, size_t r)
 {
@@ -772,8 +942,11 @@ int pl_exec_runs(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
     for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
         const pl_stage *g;
         int unchanged = 0;
-        if ((rc = pl_stage_of_run(s, r, &g, e)) || (rc = prepare(s, f, r, &unchanged, e)))
+        if ((rc = pl_stage_of_run(s, r, &g, e)) ||
+            (rc = prepare(s, f, r, &unchanged, st[r].edited, sizeof st[r].edited, e)))
             break;
+        if (is_copy(s, r))
+            continue;
         if (unchanged && pl_folder_run_has(f, r, "load.tsv") &&
             pl_folder_run_has(f, r, g->record))
             continue;
@@ -785,6 +958,11 @@ int pl_exec_runs(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
     note_failures(f, js, n, st);
     if (rc == RV_OK)
         rc = run_grounds(s, f, bindir, jobs, reuse, progress, tracked, st, e);
+    if (rc == RV_OK)
+        rc = copy_same(s, f, st, e);
+    for (r = 0; r < s->n_runs && rc == RV_OK; r++)
+        if (st[r].state != PL_RUN_FAILED)
+            rc = write_sums(f, r, e);
 done:
     jobs_free(js, s->n_runs + 1);
     free(tracked);
@@ -868,10 +1046,15 @@ int pl_emit_jobs(const pl_sweep *s, pl_folder *f, const char *bindir, int reuse,
     /* The track stage of every run whose case changed or lacks its load,
        as a local sweep decides. */
     for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
+        char edited[64] = "";
         int unchanged = 0;
-        if ((rc = pl_stage_of_run(s, r, &stage[r], e)) || (rc = prepare(s, f, r, &unchanged, e)))
+        if ((rc = pl_stage_of_run(s, r, &stage[r], e)) ||
+            (rc = prepare(s, f, r, &unchanged, edited, sizeof edited, e)))
             break;
-        tracked[r] = !(unchanged && pl_folder_run_has(f, r, "load.tsv") &&
+        /* A run of the same physics as an earlier one is copied from it
+           in the last phase. */
+        tracked[r] = !is_copy(s, r) &&
+                     !(unchanged && pl_folder_run_has(f, r, "load.tsv") &&
                        pl_folder_run_has(f, r, stage[r]->record));
     }
     if (rc || (rc = jobs_folder(f, 1, &jfd, e)))
@@ -889,10 +1072,11 @@ int pl_emit_jobs(const pl_sweep *s, pl_folder *f, const char *bindir, int reuse,
     if ((rc = rv_out_commit(&o, e)))
         goto done;
     /* 1: track stages; 2: the plan; 3: the unit responses (with reuse);
-       4: the ground stages. */
-    for (k = 1; k <= 4 && rc == RV_OK; k++) {
+       4: the ground stages; 5: the copies of runs of the same physics as
+       an earlier one (when there are any). */
+    for (k = 1; k <= 5 && rc == RV_OK; k++) {
         char name[32];
-        if (k == 3 && !reuse)
+        if ((k == 3 && !reuse) || (k == 5 && !s->n_same))
             continue;
         snprintf(name, sizeof name, "phase-%zu.txt", ++n_phases);
         if ((rc = rv_out_openat(&o, jfd, name, e)))
@@ -902,8 +1086,10 @@ int pl_emit_jobs(const pl_sweep *s, pl_folder *f, const char *bindir, int reuse,
                 emit_track(o.f, bindir, f, lock, r, stage[r]);
             else if (k == 3 && stage[r]->reuse)
                 emit_pipeline_job(o.f, bindir, f, "response", r + 1);
-            else if (k == 4)
+            else if (k == 4 && !is_copy(s, r))
                 emit_pipeline_job(o.f, bindir, f, "ground", r + 1);
+            else if (k == 5 && is_copy(s, r))
+                emit_pipeline_job(o.f, bindir, f, "copy", r + 1);
         }
         if (k == 2)
             emit_pipeline_job(o.f, bindir, f, "plan", 0);
@@ -1165,6 +1351,30 @@ static int read_plan(const pl_sweep *s, pl_folder *f, int jfd, ground_plan *p, i
     return rc;
 }
 
+/* The last phase's: run r repeats an earlier run's physics and gets its
+   outputs, as a local sweep copies them (nothing when r is no copy). */
+static int job_copy(const pl_sweep *s, pl_folder *f, size_t r, rv_err *e)
+{
+    const pl_stage *g;
+    size_t q;
+    int rc;
+    if (!is_copy(s, r))
+        return RV_OK;
+    q = s->same_as[r];
+    if ((rc = pl_stage_of_run(s, q, &g, e)))
+        return rc;
+    if (missing_output(f, q, g)) {
+        char msg[600];
+        snprintf(msg, sizeof msg, "the same physics as run %zu, which did not complete",
+                 q + 1);
+        log_append(f, r, msg);
+        return rv_fail(e, RV_EIO, "run %zu: %s", r + 1, msg);
+    }
+    if ((rc = copy_run(f, q, r, e)) == RV_OK)
+        rc = write_sums(f, r, e);
+    return rc;
+}
+
 /* One job of ours, run to its end: its exit code as ours, with message. */
 static int run_one(pl_folder *f, pl_job *j, const char *what, rv_err *e)
 {
@@ -1197,6 +1407,10 @@ int pl_job_run(const pl_sweep *s, pl_folder *f, const char *bindir, const char *
         close(jfd);
         return rc;
     }
+    if (strcmp(step, "copy") == 0) {
+        close(jfd);
+        return job_copy(s, f, run - 1, e);
+    }
     code = calloc(s->n_runs + 1, sizeof *code);
     msg = calloc(s->n_runs + 1, sizeof *msg);
     j = calloc(1, sizeof *j);
@@ -1227,8 +1441,10 @@ int pl_job_run(const pl_sweep *s, pl_folder *f, const char *bindir, const char *
                          run, msg[r]);
             goto done;
         }
-        if (!p.need[r])
+        if (!p.need[r]) {
+            rc = write_sums(f, r, e);
             goto done;
+        }
         if (p.shares[r]) {
             g = p.gr.of_run[r];
             response_name(g, &p.gr.g[g], name, sizeof name);
@@ -1244,7 +1460,8 @@ int pl_job_run(const pl_sweep *s, pl_folder *f, const char *bindir, const char *
             }
         }
         planned_ground_job(j, bindir, &p, r);
-        rc = run_one(f, j, what, e);
+        if ((rc = run_one(f, j, what, e)) == RV_OK)
+            rc = write_sums(f, r, e);
     }
 done:
     if (resp_fd >= 0)

@@ -25,7 +25,14 @@ typedef struct pl_run_status {
     int state;          /* PL_RUN_* */
     int exit_code;      /* of the stage that failed */
     char message[512];  /* its last message */
+    char edited[32];    /* an output changed since its run wrote it (its
+                           checksum differs): the run was made again */
 } pl_run_status;
+
+/* Each complete run's folder holds the checksums of its outputs (this
+   file, "name<TAB>FNV-1a 64<TAB>bytes" a line), so that a resume notices an
+   output changed by hand and makes the run again instead of trusting it. */
+#define PL_RUN_SUMS ".railvib-sums"
 
 /* The folder of the programs (that of the running executable, or
    RAILVIB_BIN), absolute. */
@@ -40,7 +47,10 @@ int pl_bindir(char *buf, size_t size, rv_err *e);
  * into DIR/jobs/plan.tsv), with reuse phase-3.txt one `pipeline job
  * response DIR R` per run (the first run of a ground makes its unit
  * response; the others do nothing), and last `pipeline job ground DIR R`
- * per run (its ground stage, with the response, as planned).  One shell
+ * per run (its ground stage, with the response, as planned), and when the
+ * sweep has runs of the same physics as an earlier one (pl_sweep_check)
+ * `pipeline job copy DIR R` for each, which gets that run's outputs.  One
+ * shell
  * command a line, absolute names each a single-quoted word (the folder's
  * name has no control character); the phase files' paths are printed to
  * out, in order.  The commands of one phase are independent.
@@ -48,8 +58,8 @@ int pl_bindir(char *buf, size_t size, rv_err *e);
 int pl_emit_jobs(const pl_sweep *s, pl_folder *f, const char *bindir, int reuse, FILE *out,
                  rv_err *e);
 
-/* One emitted job of phase 2 and after: step "plan", "response" or
-   "ground", of run `run` (1-based; unused by "plan").  Its exit code is
+/* One emitted job of phase 2 and after: step "plan", "response",
+   "ground" or "copy", of run `run` (1-based; unused by "plan").  Its exit code is
    that of the stage it ran. */
 int pl_job_run(const pl_sweep *s, pl_folder *f, const char *bindir, const char *step,
                size_t run, rv_err *e);

@@ -87,7 +87,7 @@ expect "pipeline job: a ground job before its plan names the missing plan" 4 \
     $PL job ground "$tmp/jobs3" 1
 expect "pipeline job: a run number beyond the sweep" 2 "job ground: run 3 is not one of the sweep's 1 to 2" \
     $PL job ground "$tmp/jobs3" 3
-expect "pipeline job: not a step" 2 '"grund" is no step (plan, response or ground' \
+expect "pipeline job: not a step" 2 '"grund" is no step (plan, response, ground or copy' \
     $PL job grund "$tmp/jobs3" 1
 expect "pipeline job: a folder without jobs" 4 "has no jobs (no jobs/ folder): emit them first" \
     $PL job plan "$tmp/local2"
