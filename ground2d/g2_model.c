@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rv_progress.h"
+
 /* Append edges splitting [a, b] into pieces no longer than h. */
 static int split(double a, double b, double h, double *edges, int *n, int cap)
 {
@@ -463,15 +465,6 @@ static int check_field(const double *v, int nd, size_t k, double dt, rv_err *e)
     return RV_OK;
 }
 
-static void progress_line(int progress, size_t k, size_t n, int *last)
-{
-    int pct = (int)(100.0 * (double)k / (double)n);
-    if (progress && pct != *last) {
-        fprintf(stderr, "\rground2d: %3d%%", pct);
-        *last = pct;
-    }
-}
-
 static int effective_matrix(const g2_model *m, double a0, double a1, rv_csc *A,
                             rv_err *e);
 
@@ -523,8 +516,10 @@ static int run_implicit(const g2_model *m, double dt, size_t n, const double *q,
     double *acc = calloc((size_t)nd, sizeof *acc), *f = malloc((size_t)nd * sizeof *f);
     double *w = malloc((size_t)nd * sizeof *w), *un = malloc((size_t)nd * sizeof *un);
     size_t k;
-    int i, rc, last = -1;
+    int i, rc;
+    rv_progress pr;
     memset(&A, 0, sizeof A);
+    rv_progress_start(&pr, "ground2d", "time stepping", "steps", (double)n, progress);
     if (!u || !v || !acc || !f || !w || !un) {
         rc = rv_fail(e, RV_EIO, "out of memory");
         goto done;
@@ -562,13 +557,13 @@ static int run_implicit(const g2_model *m, double dt, size_t n, const double *q,
         if (k % 64 == 0) {
             if ((rc = check_field(v, nd, k, dt, e)))
                 goto done;
-            progress_line(progress, k, n, &last);
+            rv_progress_update(&pr, (double)k);
         }
     }
+    rv_progress_update(&pr, (double)n);
     rc = check_field(v, nd, n, dt, e);
 done:
-    if (progress)
-        fputc('\n', stderr);
+    rv_progress_end(&pr);
     rv_lu_free(&lu);
     rv_csc_free(&A);
     free(u);
@@ -673,7 +668,9 @@ static int run_explicit(const g2_model *m, double dt, size_t n, const double *q,
     double *cm = malloc((size_t)nd * sizeof *cm), *cp = malloc((size_t)nd * sizeof *cp);
     double *vmid = malloc((size_t)nd * sizeof *vmid);
     size_t k;
-    int i, rc = RV_OK, last = -1;
+    int i, rc = RV_OK;
+    rv_progress pr;
+    rv_progress_start(&pr, "ground2d", "time stepping", "steps", (double)n, progress);
     if (!u || !v || !r || !vold || !cm || !cp || !vmid) {
         rc = rv_fail(e, RV_EIO, "out of memory");
         goto done;
@@ -705,13 +702,13 @@ static int run_explicit(const g2_model *m, double dt, size_t n, const double *q,
         if (k % 256 == 0) {
             if ((rc = check_field(v, nd, k, dt, e)))
                 goto done;
-            progress_line(progress, k, n, &last);
+            rv_progress_update(&pr, (double)k);
         }
     }
+    rv_progress_update(&pr, (double)n);
     rc = check_field(v, nd, n, dt, e);
 done:
-    if (progress)
-        fputc('\n', stderr);
+    rv_progress_end(&pr);
     free(u);
     free(v);
     free(r);

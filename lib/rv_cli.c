@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "rv_esc.h"
+#include "rv_progress.h"
 #include "rv_units.h"
 
 /* OpenBLAS, when it is the BLAS, would start threads for every tiny solve;
@@ -204,10 +205,12 @@ int rv_cli_parse(rv_cli *cli, const char *program, int argc, char **argv,
     }
     if (lock && (rc = take_lock(cli, lock, e)))
         return rc;
-    cli->progress = explicit_progress >= 0 ? explicit_progress
-                                           : isatty(STDERR_FILENO);
-    if (cli->quiet && explicit_progress < 0)
-        cli->progress = 0;
+    /* A bar on a terminal; elsewhere (a log, CI, `| tee`) a line every
+       10 s, as a bar's carriage returns would garble a log and silence
+       there looks like a hang.  --quiet silences it unless --progress. */
+    cli->progress = explicit_progress == 0 || (cli->quiet && explicit_progress < 0)
+                        ? RV_PROGRESS_OFF
+                    : isatty(STDERR_FILENO) ? RV_PROGRESS_BAR : RV_PROGRESS_LINES;
     return RV_OK;
 }
 

@@ -31,7 +31,8 @@ typedef struct rv_cli {
     const char **sets;   /* the --set assignments in order (argv pointers) */
     size_t n_sets;
     const char *output;  /* -o, NULL = stdout */
-    int progress;        /* 1 if a progress line should be shown */
+    int progress;        /* RV_PROGRESS_* (rv_progress.h): a bar on a
+                            terminal, else periodic lines; 0 none */
     int quiet;
     int no_follow;       /* --no-follow: outputs replace a link at their
                             name instead of writing through it */

@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rv_progress.h"
+
 size_t t2_adjacent_sleepers(const t2_case *c, long *out, size_t cap)
 {
     size_t i, n = 0, k;
@@ -138,8 +140,10 @@ int t2_run(t2_model *m, t2_observer obs, void *ctx, int progress,
     double nsteps;
     long steps;
     size_t rows, row;
-    int rc, k, last_pct = -1;
+    int rc, k;
+    rv_progress pr;
     memset(res, 0, sizeof *res);
+    rv_progress_start(&pr, "track2d", "time stepping", "steps", 1.0, RV_PROGRESS_OFF);
     /* Factorize first: a singular track is the more useful message. */
     if ((rc = check_held(m, e)))
         return rc;
@@ -166,6 +170,7 @@ int t2_run(t2_model *m, t2_observer obs, void *ctx, int progress,
     }
     steps = nsteps < 1.0 ? 1 : (long)nsteps;
     rows = (size_t)steps + 1;
+    rv_progress_start(&pr, "track2d", "time stepping", "steps", (double)steps, progress);
     memset(&co, 0, sizeof co);
     co.peak_disp = -HUGE_VAL;
     co.adj = malloc(((size_t)c->sleepers + 1) * sizeof *co.adj);
@@ -195,24 +200,16 @@ int t2_run(t2_model *m, t2_observer obs, void *ctx, int progress,
         observe(&co, m, &st, row, rows, res);
         if (obs && (rc = obs(ctx, m, &st, e)))
             goto done;
-        if (progress) {
-            int pct = (int)(100.0 * (double)row / (double)(rows - 1 ? rows - 1 : 1));
-            if (pct != last_pct) {
-                fprintf(stderr, "\rtrack2d: %3d%%  t = %.4f s", pct, st.t);
-                last_pct = pct;
-            }
-        }
+        rv_progress_update(&pr, (double)row);
     }
-    if (progress)
-        fputc('\n', stderr);
+    rv_progress_end(&pr);
     res->n = rows;
     res->steps = steps;
     for (k = 0; k < m->n_wheels; k++)
         res->mean_wheel_force[k] /= (double)(steps > 0 ? steps : 1);
     choose(&co, rows, res);
 done:
-    if (rc != RV_OK && progress)
-        fputc('\n', stderr);
+    rv_progress_end(&pr);
     t2_sim_free(&sim);
     free(co.adj);
     free(co.hist);

@@ -30,8 +30,8 @@ typedef struct t2_result {
 size_t t2_adjacent_sleepers(const t2_case *c, long *out, size_t cap);
 
 /*
- * Plan (t2_model_plan) and run the passage.  obs may be NULL.  progress: print a progress line on
- * stderr.  The result is freed with t2_result_free.
+ * Plan (t2_model_plan) and run the passage.  obs may be NULL.  progress: how far the time
+ * stepping has got, on stderr (RV_PROGRESS_*, rv_progress.h).  The result is freed with t2_result_free.
  */
 int t2_run(t2_model *m, t2_observer obs, void *ctx, int progress,
            t2_result *res, rv_err *e);
