@@ -124,7 +124,7 @@ static void print_line(rv_progress *p, double now)
 void rv_progress_update(rv_progress *p, double done)
 {
     double now, since;
-    if (p->mode == RV_PROGRESS_OFF)
+    if (!p || p->mode == RV_PROGRESS_OFF)
         return;
     p->done = done > p->total ? p->total : done;
     /* The end is always shown: a bar stops at 100 %. */
@@ -153,13 +153,22 @@ void rv_progress_update(rv_progress *p, double done)
     }
 }
 
+void rv_progress_add(rv_progress *p, double more)
+{
+    if (p)
+        rv_progress_update(p, p->done + more);
+}
+
 void rv_progress_detail(rv_progress *p, const char *detail)
 {
-    p->detail = detail;
+    if (p)
+        p->detail = detail;
 }
 
 void rv_progress_end(rv_progress *p)
 {
+    if (!p)
+        return;
     if (p->mode == RV_PROGRESS_BAR && p->drawn) {
         double now = rv_time_wall();
         if (p->last_pct != percent(p))

@@ -51,6 +51,11 @@ void rv_progress_start(rv_progress *p, const char *program, const char *what,
    line is still printed when the interval has passed). */
 void rv_progress_update(rv_progress *p, double done);
 
+/* more units finished (rv_progress_update with done + more).  This and
+   the functions below accept p NULL (no progress kept): a caller deep in a
+   phase need not know whether one is shown. */
+void rv_progress_add(rv_progress *p, double more);
+
 /* What is being done now, named in the periodic lines ("figures against
    distance"); text that outlives the progress, or NULL. */
 void rv_progress_detail(rv_progress *p, const char *detail);

@@ -19,6 +19,8 @@
 #include "rv_cli.h"
 #include "rv_esc.h"
 #include "rv_out.h"
+#include "rv_progress.h"
+#include "rv_time.h"
 
 static const char usage[] =
     "usage: pipeline SWEEP -o DIR [-j N] [--no-reuse] [--set PATH=VALUE ...]\n"
@@ -74,15 +76,19 @@ static void sweep_title(const pl_sweep *s, char *buf, size_t size)
 }
 
 /* Report failed runs, then build the tables and plots of what finished
-   (all committed together, or none). */
-static int finish(const pl_sweep *s, pl_folder *f, const pl_run_status *st, rv_err *e)
+   (all committed together, or none): *n_fig the figures committed,
+   (size_t)-1 when nothing was.  progress: RV_PROGRESS_* for this phase. */
+static int finish(const pl_sweep *s, pl_folder *f, const pl_run_status *st, int progress,
+                  size_t *n_fig, rv_err *e)
 {
     pl_results res;
     pl_batch b;
+    rv_progress pr;
     char title[512];
     size_t r, failed = 0;
     int rc = RV_OK, first_code = 0;
     memset(&res, 0, sizeof res);
+    *n_fig = (size_t)-1;
     for (r = 0; r < s->n_runs; r++) {
         char vals[2048], msg[4 * 2048];
         size_t a, used = 0;
@@ -108,10 +114,16 @@ static int finish(const pl_sweep *s, pl_folder *f, const pl_run_status *st, rv_e
     sweep_title(s, title, sizeof title);
     if ((rc = pl_batch_open(&b, f, e)))
         return rc;
+    /* Reading the runs and drawing the figures takes a while for a large
+       sweep: said like the runs themselves. */
+    rv_progress_start(&pr, "pipeline", "tables and figures", "steps",
+                      (double)(s->n_runs + pl_write_steps(s)), progress);
+    rv_progress_detail(&pr, "reading the runs' results");
+    b.progress = &pr;
     /* With every run failed the batch stays empty, and its commit removes
        an earlier sweep's tables: they must not pass for this one's. */
     if (failed < s->n_runs)
-        rc = pl_collect(s, f, st, &res, e);
+        rc = pl_collect(s, f, st, &res, &pr, e);
     /* The titles say which ground stage made the levels. */
     if (rc == RV_OK && failed < s->n_runs && *pl_results_stages(&res)) {
         size_t used = strlen(title);
@@ -119,10 +131,15 @@ static int finish(const pl_sweep *s, pl_folder *f, const pl_run_status *st, rv_e
     }
     if (rc == RV_OK && failed < s->n_runs)
         rc = pl_write_outputs(s, &res, &b, st, title, e);
-    if (rc == RV_OK)
-        rc = pl_batch_commit(&b, e);
-    else
-        pl_batch_abort(&b);
+    rv_progress_end(&pr);
+    b.progress = NULL;
+    {
+        size_t figs = b.n_fig;
+        if (rc != RV_OK)
+            pl_batch_abort(&b);
+        else if ((rc = pl_batch_commit(&b, e)) == RV_OK)
+            *n_fig = figs;
+    }
     if (rc == RV_OK && failed) {
         rc = first_code >= 2 && first_code <= 5 ? first_code : RV_ENUM;
         rv_fail(e, rc, "%zu of %zu runs failed (see above and their log.txt)", failed,
@@ -152,6 +169,38 @@ static int load_sweep(const rv_cli *cli, const char *path, pl_sweep *s, rv_err *
     return rc;
 }
 
+/* The line a sweep ends with: its runs, new and reused, and where the
+   tables went (n_fig (size_t)-1: nothing was committed, no line). */
+static void sweep_summary(const rv_cli *cli, const pl_sweep *s, const pl_run_status *st,
+                          int mode, const char *dir, size_t n_fig, double t0)
+{
+    size_t r, n[3] = {0, 0, 0};
+    char counts[200], where[4200];
+    const char *slash = *dir && dir[strlen(dir) - 1] == '/' ? "" : "/";
+    for (r = 0; r < s->n_runs; r++)
+        n[st[r].state == PL_RUN_FAILED ? 2 : st[r].state == PL_RUN_REUSED ? 1 : 0]++;
+    if (mode == 1) {
+        rv_progress_summary(cli, t0, "prepared %zu run%s in %s%s and wrote their jobs to "
+                            "stdout", s->n_runs, s->n_runs == 1 ? "" : "s", dir, slash);
+        return;
+    }
+    if (n_fig == (size_t)-1)
+        return;
+    if (mode == 2)
+        snprintf(counts, sizeof counts, "merged %zu run%s (%zu finished, %zu failed)",
+                 s->n_runs, s->n_runs == 1 ? "" : "s", n[0] + n[1], n[2]);
+    else
+        snprintf(counts, sizeof counts, "%zu run%s (%zu new, %zu reused%s%.0zu%s)", s->n_runs,
+                 s->n_runs == 1 ? "" : "s", n[0], n[1], n[2] ? ", " : "", n[2],
+                 n[2] ? " failed" : "");
+    if (n[2] == s->n_runs)
+        snprintf(where, sizeof where, "no tables or figures (every run failed)");
+    else
+        snprintf(where, sizeof where, "tables and %zu figure%s in %s%s", n_fig,
+                 n_fig == 1 ? "" : "s", dir, slash);
+    rv_progress_summary(cli, t0, "%s: %s", counts, where);
+}
+
 /* mode 0: run; 1: emit jobs; 2: merge (path is the output folder). */
 static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
                      int reuse, rv_err *e)
@@ -161,6 +210,8 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
     pl_run_status *st = NULL;
     char bindir[4096], spec[4200];
     const char *dir = mode == 2 ? path : cli->output;
+    double t0 = rv_time_wall();
+    size_t n_fig = (size_t)-1;
     int rc, loaded = 0;
     memset(&f, 0, sizeof f);
     f.fd = f.lock_fd = f.runs_fd = -1;
@@ -197,15 +248,17 @@ static int run_sweep(const rv_cli *cli, const char *path, int jobs, int mode,
     if (rc == RV_OK && mode == 0) {
         rc = pl_exec_runs(&s, &f, bindir, jobs, reuse, cli->progress, st, e);
         if (rc == RV_OK)
-            rc = finish(&s, &f, st, e);
+            rc = finish(&s, &f, st, cli->progress, &n_fig, e);
     } else if (rc == RV_OK && mode == 1) {
         rc = pl_prepare_all(&s, &f, NULL, e);
         if (rc == RV_OK)
             rc = pl_emit_jobs(&s, &f, bindir, stdout, e);
     } else if (rc == RV_OK) {
         pl_scan_runs(&s, &f, st);
-        rc = finish(&s, &f, st, e);
+        rc = finish(&s, &f, st, cli->progress, &n_fig, e);
     }
+    if (st && (rc == RV_OK || (mode != 1 && n_fig != (size_t)-1)))
+        sweep_summary(cli, &s, st, mode, dir, n_fig, t0);
     free(st);
     if (loaded)
         pl_sweep_free(&s);

@@ -123,7 +123,7 @@ static int read_ppv(pl_folder *fo, size_t r, double **dist, double **ppv, double
 }
 
 int pl_collect(const pl_sweep *s, pl_folder *fo, const pl_run_status *st,
-               pl_results *res, rv_err *e)
+               pl_results *res, rv_progress *pr, rv_err *e)
 {
     size_t r, j;
     int rc = RV_OK;
@@ -145,6 +145,7 @@ int pl_collect(const pl_sweep *s, pl_folder *fo, const pl_run_status *st,
         rv_load l;
         FILE *f;
         res->peak_force[r] = res->peak_disp[r] = NAN;
+        rv_progress_add(pr, 1.0);
         if (st[r].state == PL_RUN_FAILED)
             continue;
         pl_folder_run_path(fo, r, "load.tsv", path, sizeof path);
@@ -990,6 +991,8 @@ static int draw(pl_batch *b, const char *script, const char *const *args, size_t
                 const char *base, const char *caption, rv_err *e)
 {
     int rc;
+    /* A figure takes gnuplot a while: the periodic line may be due. */
+    rv_progress_add(b->progress, 0.0);
     if ((rc = copy_script(b, "common.gp", e)) || (rc = copy_script(b, "output.gp", e)) ||
         (rc = copy_script(b, script, e)) ||
         (rc = pl_batch_gnuplot_c(b, script, args, n_args, base, e)))
@@ -1796,6 +1799,21 @@ int pl_plot_levels(pl_batch *b, const char *metric, const char *levels, const ch
     }
 }
 
+size_t pl_write_steps(const pl_sweep *s)
+{
+    size_t a, n = 6;   /* tables, PPV against distance, two runs, assessment, report */
+    for (a = 0; a < s->n_axes; a++)
+        n += s->axes[a].numeric && (int)a != s->x_axis;
+    return n + (s->x_axis >= 0);
+}
+
+/* One step of pl_write_outputs done, and what comes next. */
+static void step(pl_batch *b, const char *next)
+{
+    rv_progress_add(b->progress, 1.0);
+    rv_progress_detail(b->progress, next);
+}
+
 int pl_write_outputs(const pl_sweep *s, const pl_results *res, pl_batch *b,
                      const pl_run_status *st, const char *title, rv_err *e)
 {
@@ -1810,6 +1828,7 @@ int pl_write_outputs(const pl_sweep *s, const pl_results *res, pl_batch *b,
         free(fitted);
         return rv_fail(e, RV_EIO, "out of memory");
     }
+    rv_progress_detail(b->progress, "tables");
     rc = figures_setup(s, b, title, e);
     if (rc == RV_OK)
         rc = pl_batch_table(b, "runs.tsv", &runs, e);
@@ -1843,17 +1862,24 @@ int pl_write_outputs(const pl_sweep *s, const pl_results *res, pl_batch *b,
             fclose(sink);
         free(text);
     }
+    step(b, "figures against the regression's x");
     if (rc == RV_OK && res->n_rec > 0 && s->x_axis >= 0)
         rc = fig_vs_x(s, res, fits, fitted, b, e);
+    if (s->x_axis >= 0)
+        step(b, "PPV against distance");
     if (rc == RV_OK && res->n_rec > 0)
         rc = fig_ppv_vs_distance(s, res, b, e);
+    step(b, "figures against the swept paths");
     /* Force, displacement and PPV against every other numeric swept path. */
     {
         size_t a;
         for (a = 0; a < s->n_axes && rc == RV_OK; a++)
-            if (s->axes[a].numeric && (int)a != s->x_axis)
+            if (s->axes[a].numeric && (int)a != s->x_axis) {
                 rc = fig_vs_axis(s, res, a, b, e);
+                rv_progress_add(b->progress, 1.0);
+            }
     }
+    rv_progress_detail(b->progress, "velocity and spectra of two runs");
     /* Velocity and spectra: the first run and the one with the largest PPV. */
     if (rc == RV_OK && res->n_rec > 0) {
         size_t r, best = (size_t)-1, first = (size_t)-1;
@@ -1867,14 +1893,21 @@ int pl_write_outputs(const pl_sweep *s, const pl_results *res, pl_batch *b,
         }
         if (first != (size_t)-1)
             rc = fig_run(s, first, b, e);
+        rv_progress_add(b->progress, 1.0);
         if (rc == RV_OK && best != (size_t)-1 && best != first)
             rc = fig_run(s, best, b, e);
+        rv_progress_add(b->progress, 1.0);
+    } else {
+        rv_progress_add(b->progress, 2.0);
     }
+    rv_progress_detail(b->progress, "assessment");
     if (rc == RV_OK && res->n_rec > 0)
         rc = pl_assess_write(s, res, b, st, title, e);
+    step(b, "report");
     /* Last: the report gathers the tables and plots above. */
     if (rc == RV_OK && res->n_rec > 0)
         rc = pl_report_write(s, res, b, title, e);
+    step(b, NULL);
     free(fits);
     free(fitted);
     return rc;

@@ -8,6 +8,7 @@
 
 #include "pl_criteria.h"
 #include "pl_exec.h"
+#include "rv_progress.h"
 
 typedef struct pl_results {
     size_t n_runs, n_rec;
@@ -55,10 +56,15 @@ void pl_run_words(const pl_sweep *s, size_t r, const int *mask, char *buf, size_
 /* Write "\t" and v (shortest exact form), or "\tNA" for NaN. */
 void pl_put_num(FILE *f, double v);
 
-/* Read the finished runs' load records and PPV tables. */
+/* Read the finished runs' load records and PPV tables; pr (may be NULL)
+   advances by one a run. */
 int pl_collect(const pl_sweep *s, pl_folder *f, const pl_run_status *st,
-               pl_results *res, rv_err *e);
+               pl_results *res, struct rv_progress *pr, rv_err *e);
 void pl_results_free(pl_results *r);
+
+/* The steps pl_write_outputs counts on b->progress for sweep s (tables,
+   each group of figures, the assessment, the report). */
+size_t pl_write_steps(const pl_sweep *s);
 
 /* Make runs.tsv, regression.tsv, regression.md, attenuation.tsv,
    assessment.tsv, assessment.md and the plots in batch b (committed by the

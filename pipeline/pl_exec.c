@@ -17,6 +17,7 @@
 #include "pl_stage.h"
 #include "rv_esc.h"
 #include "rv_out.h"
+#include "rv_progress.h"
 
 int pl_bindir(char *buf, size_t size, rv_err *e)
 {
@@ -422,6 +423,8 @@ static int run_jobs(pl_folder *f, pl_job *jobs, size_t n, int parallel, int prog
     size_t *of = calloc((size_t)parallel, sizeof *of);
     size_t next = 0, done = 0;
     int active = 0, rc = RV_OK, i;
+    rv_progress pr;
+    rv_progress_start(&pr, "pipeline", what, "jobs", (double)n, progress);
     if (!slot || !of) {
         free(slot);
         free(of);
@@ -440,7 +443,18 @@ static int run_jobs(pl_folder *f, pl_job *jobs, size_t n, int parallel, int prog
         }
         if (active == 0)
             break;
-        if (pl_proc_wait(&p, &code) != 0) {
+        /* With progress on, a look every 0.2 s: a long stage must not
+           leave the log silent until it ends. */
+        if (progress) {
+            int w = pl_proc_wait_for(&p, &code, 0.2);
+            rv_progress_update(&pr, (double)done);
+            if (w == 1)
+                continue;
+            if (w != 0 && rc == RV_OK)
+                rc = rv_fail(e, RV_EIO, "waiting for a run: %s", strerror(errno));
+            if (w != 0)
+                break;
+        } else if (pl_proc_wait(&p, &code) != 0) {
             if (rc == RV_OK)
                 rc = rv_fail(e, RV_EIO, "waiting for a run: %s", strerror(errno));
             break;
@@ -455,11 +469,9 @@ static int run_jobs(pl_folder *f, pl_job *jobs, size_t n, int parallel, int prog
         done++;
         if (pl_proc_stopped() && rc == RV_OK)
             rc = rv_fail(e, RV_EIO, "stopped by signal %d", pl_proc_stopped());
-        if (progress)
-            fprintf(stderr, "\rpipeline: %s %zu of %zu", what, done, n);
+        rv_progress_update(&pr, (double)done);
     }
-    if (progress && n)
-        fputc('\n', stderr);
+    rv_progress_end(&pr);
     free(slot);
     free(of);
     return rc;

@@ -100,6 +100,8 @@ typedef struct pl_batch {
                                          found, then no figure is drawn) */
     char stamp[600];                  /* "railvib VERSION · CASE NAME" */
     char title[600];                  /* the figures' first line */
+    struct rv_progress *progress;     /* how far the tables and figures have
+                                         got (rv_progress.h), or NULL */
 } pl_batch;
 
 int pl_batch_open(pl_batch *b, pl_folder *f, rv_err *e);

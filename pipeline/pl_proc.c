@@ -11,6 +11,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "rv_out.h"
@@ -194,6 +195,32 @@ int pl_proc_wait(pid_t *pid, int *code)
         *pid = p;
         *code = exit_code(status);
         return 0;
+    }
+}
+
+int pl_proc_wait_for(pid_t *pid, int *code, double seconds)
+{
+    /* Polled: a sleep of 20 ms between looks costs nothing beside a stage
+       and needs no SIGCHLD handler beside the forwarding ones. */
+    const struct timespec nap = {0, 20000000L};
+    double waited = 0.0;
+    for (;;) {
+        int status;
+        pid_t p = waitpid(-1, &status, WNOHANG);
+        if (p < 0 && errno == EINTR)
+            continue;
+        if (p < 0)
+            return -1;
+        if (p > 0) {
+            forget(p);
+            *pid = p;
+            *code = exit_code(status);
+            return 0;
+        }
+        if (waited >= seconds)
+            return 1;
+        nanosleep(&nap, NULL);
+        waited += 0.02;
     }
 }
 

@@ -49,6 +49,11 @@ int pl_proc_spawn(char *const *argv, int cwd_fd, const char *log, pid_t *pid, rv
    signal and are waited for as usual. */
 int pl_proc_wait(pid_t *pid, int *code);
 
+/* pl_proc_wait, giving up after about `seconds`: 1 then (nothing ended),
+   so that the caller can say how far it has got while a long program
+   runs. */
+int pl_proc_wait_for(pid_t *pid, int *code, double seconds);
+
 /* Start and wait for one program (argv[0] looked up in PATH when it has no
    slash): its exit code in *code. */
 int pl_proc_run(char *const *argv, int cwd_fd, const char *log, int *code, rv_err *e);
