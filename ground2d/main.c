@@ -12,6 +12,7 @@
 
 #include "g2_response.h"
 #include "rv_cli.h"
+#include "rv_progress.h"
 #include "rv_fmt.h"
 #include "rv_out.h"
 #include "rv_time.h"
@@ -353,6 +354,34 @@ static int run(rv_cli *cli, const opts *o, rv_err *e)
                 o->response != NULL, key);
     rc = commit_outputs(out, e);
 done:
+    if (rc == RV_OK) {
+        /* What was written where, and how: the last line a user reads. */
+        char list[3 * 4200] = "", n1[32];
+        size_t n = 0, total = 1 + (o->history != NULL) + (o->surface != NULL);
+        if (o->unit_response) {
+            rv_progress_summary(cli, t0, "wrote the unit response (%s steps of %.3g s, "
+                                "%zu surface nodes) for %zu load%s to %s",
+                                rv_progress_count((double)x.resp.n, n1, sizeof n1),
+                                x.resp.dt, x.resp.n_nodes, x.n_loads,
+                                x.n_loads == 1 ? "" : "s", o->unit_response);
+        } else {
+            rv_progress_item(list, sizeof list, n, n + 1 == total, "the PPV table (%zu "
+                             "receiver%s) to %s", x.r.n_rec, x.r.n_rec == 1 ? "" : "s",
+                             rv_progress_where(cli->output));
+            n++;
+            if (o->history)
+                rv_progress_item(list, sizeof list, n, n + 1 == total, "the histories to %s",
+                                 rv_progress_where(o->history));
+            n += o->history != NULL;
+            if (o->surface)
+                rv_progress_item(list, sizeof list, n, n + 1 == total, "the surface PPV to "
+                                 "%s", rv_progress_where(o->surface));
+            rv_progress_summary(cli, t0, "wrote %s (%s steps of %.3g s, by %s%s)", list,
+                                rv_progress_count((double)x.s.n_steps, n1, sizeof n1),
+                                x.s.dt, o->response ? "convolution with " : "time stepping",
+                                o->response ? o->response : "");
+        }
+    }
     if (rc == RV_OK && o->stats) {
         double wall = rv_time_wall() - t0;
         fprintf(stderr, "ground2d: %d DOFs, %zu steps of %.3g s, %.3f s wall, "

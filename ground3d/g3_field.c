@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "rv_fft.h"
+#include "rv_progress.h"
 #include "rv_time.h"
 
 void g3_result_free(g3_result *r)
@@ -160,9 +161,12 @@ static int bank_fill(const g3_problem *p, const g3_bessel *bes, const g3_static 
     double complex *om = malloc(64 * sizeof *om), *uz = NULL, *ur = NULL;
     size_t f, lo, hi = 0, q, j, total = 0;
     g3_workspace ws;
+    rv_progress pr;
     int rc = RV_OK;
     memset(bk, 0, sizeof *bk);
     memset(&ws, 0, sizeof ws);
+    rv_progress_start(&pr, "ground3d", "Green's functions", "frequencies",
+                      (double)(n_f + 1), p->progress);
     bk->w = *w;
     bk->n_freq = n_f + 1;
     bk->dr = calloc(n_f + 1, sizeof *bk->dr);
@@ -235,6 +239,7 @@ static int bank_fill(const g3_problem *p, const g3_bessel *bes, const g3_static 
         rc = g3_green_band(p->layers, p->n_layers, om, n_w, bes, lo == 0 ? st_elastic : st_loss,
                            smp, r_min, bk->dr[lo], n_r, &ws, uz, ur, e);
         bk->n_bands++;
+        rv_progress_update(&pr, (double)(hi + 1));
         for (q = 0; q < n_w && rc == RV_OK; q++) {
             double complex *hz = bk->hz + bk->off[lo + q], *hr = bk->hr + bk->off[lo + q];
             for (j = 0; j < n_r; j++) {
@@ -247,6 +252,7 @@ static int bank_fill(const g3_problem *p, const g3_bessel *bes, const g3_static 
         }
     }
 done:
+    rv_progress_end(&pr);
     g3_workspace_free(&ws);
     free(nd);
     free(om);
@@ -440,6 +446,7 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
     const g3_bank *bk = p->bank;
     g3_window w;
     layout L;
+    rv_progress pr;
     int rc;
     memset(res, 0, sizeof *res);
     memset(&own_bank, 0, sizeof own_bank);
@@ -533,8 +540,11 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
     res->n_bands = bk->n_bands;
     res->t_green = rv_time_wall() - t_start;
     t_start = rv_time_wall();
+    rv_progress_start(&pr, "ground3d", "superposition", "frequencies", (double)(n_f + 1),
+                      p->progress);
     for (f = 0; f <= n_f; f++) {
         double complex wc = 2.0 * M_PI * (double)f / T - I * wI;
+        rv_progress_update(&pr, (double)f);
         /* Velocity: iω·G·F, or G·Ḟ for rates. */
         double complex vfac = p->rates ? 1.0 : I * wc;
         const double complex *hz = bk->hz + bk->off[f], *hr = bk->hr + bk->off[f];
@@ -585,6 +595,8 @@ int g3_field_solve(const g3_problem *p, g3_result *res, rv_err *e)
             }
         }
     }
+    rv_progress_update(&pr, (double)(n_f + 1));
+    rv_progress_end(&pr);
     res->t_sum = rv_time_wall() - t_start;
     t_start = rv_time_wall();
     /* Back to time, block by block: Hermitian spectra, inverse FFT of

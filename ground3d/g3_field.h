@@ -79,6 +79,9 @@ typedef struct g3_problem {
                                      unit response, g3_response.h), on a
                                      window that holds this problem's; NULL:
                                      computed here */
+    int progress;                 /* RV_PROGRESS_* (rv_progress.h): how far
+                                     the Green's functions and the
+                                     superposition have got, on stderr */
 } g3_problem;
 
 /*

@@ -15,6 +15,7 @@
 #include "g3_passage.h"
 #include "g3_response.h"
 #include "rv_cli.h"
+#include "rv_progress.h"
 #include "rv_fft.h"
 #include "rv_fmt.h"
 #include "rv_out.h"
@@ -477,6 +478,7 @@ static int make_response(rv_cli *cli, const opts *o, rv_err *e)
     if (rc == RV_OK) {
         /* The ground and its settings, from the first record's run. */
         fill_problem(&xs[0], &p);
+        p.progress = cli->progress;
         if ((rc = g3_bank_compute(&p, &w, &resp.bank, e)) == RV_OK &&
             !(resp.key = strdup(xs[0].key)))
             rc = rv_fail(e, RV_EIO, "out of memory");
@@ -491,6 +493,11 @@ static int make_response(rv_cli *cli, const opts *o, rv_err *e)
         rc = rv_out_commit(&out, e);
     if (rc != RV_OK)
         rv_out_abort(&out);
+    if (rc == RV_OK)
+        rv_progress_summary(cli, t0, "wrote the unit response (%zu frequencies to %.4g Hz, "
+                            "distances %.4g to %.4g m) for %zu record%s to %s",
+                            resp.bank.n_freq, w.f_max, w.r_min, w.r_max, n_rec,
+                            n_rec == 1 ? "" : "s", o->unit_response);
     if (rc == RV_OK && o->stats)
         fprintf(stderr, "ground3d: unit response for %zu record%s: %zu frequencies to %.4g Hz "
                 "in %zu bands, window %.4g s, distances %.4g to %.4g m, %zu points; wall "
@@ -568,6 +575,7 @@ static int run(rv_cli *cli, const opts *o, rv_err *e)
     {
         g3_problem p;
         fill_problem(&x, &p);
+        p.progress = cli->progress;
         if ((rc = g3_field_solve(&p, &x.res, e))) {
             if (x.have_resp)
                 rv_err_prefix(e, "%s: ", o->response);
@@ -587,6 +595,26 @@ static int run(rv_cli *cli, const opts *o, rv_err *e)
     for (i = 0; i < N_OUT && rc == RV_OK; i++)
         if (out[i].f || out[i].tmp || out[i].path)
             rc = rv_out_commit(&out[i], e);
+    if (rc == RV_OK) {
+        /* What was written where, and how: the last line a user reads. */
+        char list[3 * 4200] = "";
+        size_t n = 0, total = 1 + (o->history != NULL) + (o->surface != NULL);
+        rv_progress_item(list, sizeof list, n, n + 1 == total, "the PPV table (%zu "
+                         "receiver%s) to %s", x.n_rec, x.n_rec == 1 ? "" : "s",
+                         rv_progress_where(cli->output));
+        n++;
+        if (o->history)
+            rv_progress_item(list, sizeof list, n, n + 1 == total, "the histories to %s",
+                             rv_progress_where(o->history));
+        n += o->history != NULL;
+        if (o->surface)
+            rv_progress_item(list, sizeof list, n, n + 1 == total, "the surface PPV (%zu "
+                             "points) to %s", x.n_surf, rv_progress_where(o->surface));
+        rv_progress_summary(cli, t0, "wrote %s (%zu sources, %zu frequencies to %.4g Hz%s%s)",
+                            list, x.pass.n_src, x.res.n_freq, x.pass.f_max,
+                            x.have_resp ? ", Green's functions from " : "",
+                            x.have_resp ? o->response : "");
+    }
     if (rc == RV_OK && o->stats) {
         fprintf(stderr, "ground3d: %zu sources (%ld sleepers, %zu histories), %zu points, "
                 "%zu frequencies to %.4g Hz in %zu bands, %.3g wavenumbers and %.3g "

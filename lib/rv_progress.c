@@ -65,7 +65,9 @@ const char *rv_progress_duration(double s, char *buf, size_t size)
 {
     if (!(s >= 0.0))
         s = 0.0;
-    if (s < 9.95)
+    if (s < 0.995)
+        snprintf(buf, size, "%.2f s", s);
+    else if (s < 9.95)
         snprintf(buf, size, "%.1f s", s);
     else if (s < 59.5)
         snprintf(buf, size, "%.0f s", s);
@@ -194,4 +196,22 @@ void rv_progress_summary(const rv_cli *cli, double t0, const char *fmt, ...)
              rv_progress_duration(rv_time_wall() - t0, dur, sizeof dur));
     rv_esc_term(msg, safe, sizeof safe);
     fprintf(stderr, "%s: %s\n", cli->program, safe);
+}
+
+const char *rv_progress_where(const char *path)
+{
+    return !path || strcmp(path, "-") == 0 ? "stdout" : path;
+}
+
+void rv_progress_item(char *list, size_t size, size_t n, int last, const char *fmt, ...)
+{
+    size_t used = strlen(list);
+    va_list ap;
+    if (n > 0 && used < size)
+        used += (size_t)snprintf(list + used, size - used, "%s", last ? " and " : ", ");
+    if (used >= size)
+        return;
+    va_start(ap, fmt);
+    vsnprintf(list + used, size - used, fmt, ap);
+    va_end(ap);
 }

@@ -67,8 +67,16 @@ void rv_progress_end(rv_progress *p);
 /* n with a space between groups of three digits ("30 001"), into buf. */
 const char *rv_progress_count(double n, char *buf, size_t size);
 
-/* A duration in words: "0.4 s", "38 s", "3 min 20 s", "2 h 05 min". */
+/* A duration in words: "0.04 s", "2.4 s", "38 s", "3 min 20 s", "2 h 05 min". */
 const char *rv_progress_duration(double seconds, char *buf, size_t size);
+
+/* An output's name for a summary: "stdout" for NULL or "-". */
+const char *rv_progress_where(const char *path);
+
+/* Append to list (of size bytes) an item of a summary's list: "A", "A and
+   B", "A, B and C" (n: the items before this one, last: it is the last). */
+void rv_progress_item(char *list, size_t size, size_t n, int last, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
 
 /*
  * The one line a program ends with, on stderr unless --quiet:

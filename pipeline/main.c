@@ -299,7 +299,8 @@ static int fit_file(const rv_cli *cli, const char *path, const char *model_s, rv
     FILE *f = stdin;
     pl_fit (*fits)[PL_N_MODELS] = NULL;
     pl_family fam;
-    size_t i;
+    double t0 = rv_time_wall();
+    size_t i, points = 0;
     int rc, model;
     if ((rc = parse_model(model_s, &model, e)))
         return rc;
@@ -350,6 +351,12 @@ static int fit_file(const rv_cli *cli, const char *path, const char *model_s, rv
         for (i = 0; i < gs.n; i++)
             pl_table_rows(out.f, gs.g[i].name, fits[i]);
         rc = rv_out_commit(&out, e);
+        for (i = 0; i < gs.n; i++)
+            points += gs.g[i].n;
+        if (rc == RV_OK)
+            rv_progress_summary(cli, t0, "fitted %d models to %zu group%s (%zu points) and "
+                                "wrote the table to %s", PL_N_MODELS, gs.n,
+                                gs.n == 1 ? "" : "s", points, rv_progress_where(cli->output));
     }
     free(fits);
     pl_groups_free(&gs);
@@ -362,7 +369,7 @@ static int metrics_file(const rv_cli *cli, const char *path, const char *ref_s,
 {
     pl_history h;
     rv_out out, bands;
-    double ref = 1e-9;
+    double ref = 1e-9, t0 = rv_time_wall();
     FILE *f = stdin;
     int rc;
     memset(&bands, 0, sizeof bands);
@@ -403,6 +410,13 @@ static int metrics_file(const rv_cli *cli, const char *path, const char *ref_s,
     if (rc != RV_OK) {
         rv_out_abort(&out);
         rv_out_abort(&bands);
+    } else {
+        char n1[32];
+        rv_progress_summary(cli, t0, "wrote the metrics of %zu channel%s (%s samples) to "
+                            "%s%s%s", h.n_ch, h.n_ch == 1 ? "" : "s",
+                            rv_progress_count((double)h.n_t, n1, sizeof n1),
+                            rv_progress_where(cli->output),
+                            bands_s ? " and the band levels to " : "", bands_s ? bands_s : "");
     }
     pl_history_free(&h);
     return rc;

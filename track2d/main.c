@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "rv_cli.h"
+#include "rv_progress.h"
 #include "rv_out.h"
 #include "rv_record.h"
 #include "rv_time.h"
@@ -187,6 +188,7 @@ static int run(rv_cli *cli, const char *hist_path, const char *forces_path, long
                int stats, int no_record, rv_err *e)
 {
     double t0 = rv_time_wall();
+    const char *hist_name = hist_path;
     rv_tree *tree = NULL;
     t2_case c;
     t2_model m;
@@ -240,6 +242,26 @@ static int run(rv_cli *cli, const char *hist_path, const char *forces_path, long
         rc = rv_out_commit(&fo, e);
     if (rc == RV_OK && hist_path && (rc = rv_out_commit(&h.out, e)) == RV_OK)
         hist_path = NULL;
+    if (rc == RV_OK) {
+        /* What was written where: the last line a user reads. */
+        char list[3 * 4200] = "", n1[32], n2[32], n3[32];
+        size_t n = 0, total = (size_t)!no_record + (forces_path != NULL) + (hist_name != NULL);
+        if (!no_record)
+            rv_progress_item(list, sizeof list, n, n + 1 == total, "the load record "
+                             "(%s rows) to %s", rv_progress_count((double)res.n, n1, sizeof n1),
+                             rv_progress_where(cli->output));
+        n += !no_record;
+        if (forces_path)
+            rv_progress_item(list, sizeof list, n, n + 1 == total, "the sleepers' forces "
+                             "(%s rows) to %s", rv_progress_count((double)h.rows, n2, sizeof n2),
+                             rv_progress_where(forces_path));
+        n += forces_path != NULL;
+        if (hist_name)
+            rv_progress_item(list, sizeof list, n, n + 1 == total, "the history (%s rows) "
+                             "to %s", rv_progress_count((double)(res.steps / every + 1), n3,
+                                                        sizeof n3), rv_progress_where(hist_name));
+        rv_progress_summary(cli, t0, "wrote %s", list);
+    }
     if (rc == RV_OK && stats) {
         double wall = rv_time_wall() - t0;
         fprintf(stderr, "track2d: %d DOFs, %ld steps, %.3f s wall, %.3g DOF*steps/s, "
