@@ -35,8 +35,9 @@ static const char usage[] =
     "  --stats             print DOFs, steps and speed on stderr\n"
     "  --no-follow         outputs replace a symbolic link (or FIFO) at their\n"
     "                      names instead of writing through it\n"
-    "  --progress, --no-progress   progress line on stderr (default: if a tty)\n"
-    "  -q, --quiet         no warnings\n"
+    "  --progress, --no-progress   how far the run has got, on stderr: a bar on a\n"
+    "                      terminal, else a line every 10 s (default: shown)\n"
+    "  -q, --quiet         no warnings, no progress, no closing summary line\n"
     "  --help, --version\n"
     "\n"
     "exit codes: 0 ok, 2 usage, 3 invalid input, 4 I/O, 5 numerical failure\n";
