@@ -190,7 +190,9 @@ static int prepare(const pl_sweep *s, pl_folder *f, size_t r, int *unchanged, rv
     return rc;
 }
 
-/* The last line of a log that is not a warning, for the failure report. */
+/* The last line of a log that is not a warning, for the failure report
+   (nor a stage's closing "wrote ..." line: a run killed in its ground
+   stage did not fail in the track stage that wrote it). */
 static void last_line(FILE *f, char *buf, size_t size)
 {
     char line[1024];
@@ -198,7 +200,10 @@ static void last_line(FILE *f, char *buf, size_t size)
     while (fgets(line, sizeof line, f))
         if (strncmp(line, "track2d: warning", 16) != 0 &&
             strncmp(line, "ground2d: warning", 17) != 0 &&
-            strncmp(line, "ground3d: warning", 17) != 0)
+            strncmp(line, "ground3d: warning", 17) != 0 &&
+            strncmp(line, "track2d: wrote ", 15) != 0 &&
+            strncmp(line, "ground2d: wrote ", 16) != 0 &&
+            strncmp(line, "ground3d: wrote ", 16) != 0)
         {
             size_t n = strlen(line);
             if (n >= size)

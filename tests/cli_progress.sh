@@ -111,8 +111,10 @@ n_fig=$(($(wc -l <"$tmp/s1/plots/figures.tsv") - 1))
 tail -1 "$tmp/err" | grep -q "^pipeline: 2 runs (2 new, 0 reused): tables and $n_fig figures in $tmp/s1/ in [0-9.]* s$" &&
     pass "pipeline: the summary counts new and reused runs and the figures ($n_fig)" ||
     fail "pipeline summary" "$(tail -1 "$tmp/err")"
-! grep -q "time stepping\|wrote" "$tmp"/s1/runs/*/log.txt &&
-    pass "pipeline: the stages it runs print no progress or summary into their logs" ||
+! grep -q "time stepping" "$tmp"/s1/runs/*/log.txt &&
+    grep -q "^track2d: wrote the load record ([0-9 ]* rows) to load.tsv in " "$tmp/s1/runs/0001/log.txt" &&
+    grep -q "^ground2d: wrote the PPV table (2 receivers) to ppv.tsv" "$tmp/s1/runs/0001/log.txt" &&
+    pass "pipeline: the stages' logs get no progress, but each stage's closing line" ||
     fail "stage logs" "$(cat "$tmp"/s1/runs/*/log.txt | head -5)"
 RAILVIB_PROGRESS_INTERVAL=0.1 $PL "$tmp/sweep.yaml" -o "$tmp/s1" -j 2 2>"$tmp/err2"
 tail -1 "$tmp/err2" | grep -q "^pipeline: 2 runs (0 new, 2 reused): tables and $n_fig figures in " &&

@@ -55,6 +55,7 @@ else
     fi
     echo "cli_errors sh tests/cli_errors.sh" >>"$list"
     echo "cli sh tests/cli.sh" >>"$list"
+    echo "cli_progress sh tests/cli_progress.sh" >>"$list"
     if [ "$what" = all ]; then
         for t in "$BUILD"/tests/test_*; do
             [ -x "$t" ] || continue
