@@ -189,10 +189,12 @@ static void sweep_summary(const rv_cli *cli, const pl_sweep *s, const pl_run_sta
     if (mode == 2)
         snprintf(counts, sizeof counts, "merged %zu run%s (%zu finished, %zu failed)",
                  s->n_runs, s->n_runs == 1 ? "" : "s", n[0] + n[1], n[2]);
+    else if (n[2])
+        snprintf(counts, sizeof counts, "%zu run%s (%zu new, %zu reused, %zu failed)",
+                 s->n_runs, s->n_runs == 1 ? "" : "s", n[0], n[1], n[2]);
     else
-        snprintf(counts, sizeof counts, "%zu run%s (%zu new, %zu reused%s%.0zu%s)", s->n_runs,
-                 s->n_runs == 1 ? "" : "s", n[0], n[1], n[2] ? ", " : "", n[2],
-                 n[2] ? " failed" : "");
+        snprintf(counts, sizeof counts, "%zu run%s (%zu new, %zu reused)", s->n_runs,
+                 s->n_runs == 1 ? "" : "s", n[0], n[1]);
     if (n[2] == s->n_runs)
         snprintf(where, sizeof where, "no tables or figures (every run failed)");
     else

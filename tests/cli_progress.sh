@@ -144,3 +144,23 @@ grep -q "^pipeline: fitted 5 models to 1 group (4 points) and wrote the table to
     pass "pipeline fit: the summary" || fail "fit summary" "$(cat "$tmp/err7")"
 $PL fit -q "$tmp/d.tsv" -o "$tmp/fit.tsv" 2>"$tmp/err8"
 [ ! -s "$tmp/err8" ] && pass "pipeline fit --quiet: nothing on stderr" || fail "fit -q" "$(cat "$tmp/err8")"
+
+# --- a sweep with a failed run: the summary counts it, the error follows
+cat >"$tmp/fails.yaml" <<YAML
+base: $(pwd)/cases/reference.yaml
+sweep:
+  solver.max_iterations: [50, 1]
+track: {sleepers: 21, unsupported: {gap: 0.1 mm}}
+vehicle: {model: moving_loads, axles: [0]}
+solver: {approach: 2 m, run_out: 2 m, end_margin: 1 m}
+ground: {receivers: [3 m], width: 12 m, depth: 12 m, mesh: {max_frequency: 10 Hz}}
+YAML
+expect "pipeline: a failed run, exit 5" 5 "^pipeline: 1 of 2 runs failed (see above and their log.txt)$" \
+    $PL "$tmp/fails.yaml" -o "$tmp/f1" -j 2
+grep -q "^pipeline: 2 runs (1 new, 0 reused, 1 failed): tables and [0-9]* figures in $tmp/f1/ in " "$tmp/err" &&
+    tail -1 "$tmp/err" | grep -q "runs failed" &&
+    pass "pipeline: the summary counts the failed run, the failure is the last line" ||
+    fail "failed sweep summary" "$(cat "$tmp/err")"
+grep -q "^pipeline: run 2 (solver.max_iterations=1) failed with exit code 5: track2d: step" "$tmp/err" &&
+    pass "pipeline: a failed run's message is its stage's error, not a closing line" ||
+    fail "failed run message" "$(cat "$tmp/err")"
