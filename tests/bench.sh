@@ -40,6 +40,8 @@ timed() {
     while [ "$i" -le "$n" ]; do
         /usr/bin/time -f "%e %M" -o "$tmp/$name.t$i" "$@" 2>"$tmp/$name.err$i" || {
             echo "bench: $name failed: $(tail -1 "$tmp/$name.err$i")" >&2; exit 1; }
+        # --stats lines only: no closing summary, no progress line
+        sed -i -e '/^[a-z0-9]*: wrote /d' -e '/^[a-z0-9]*: [^:]*: [0-9]* % (/d' "$tmp/$name.err$i"
         files="$files $tmp/$name.t$i"
         i=$((i + 1))
     done
