@@ -554,11 +554,10 @@ static int run_implicit(const g2_model *m, double dt, size_t n, const double *q,
             u[i] = un[i];
         }
         record(m, v, k, n, p);
-        if (k % 64 == 0) {
-            if ((rc = check_field(v, nd, k, dt, e)))
-                goto done;
-            rv_progress_update(&pr, (double)k);
-        }
+        /* Every step: a step of a large mesh takes a while. */
+        rv_progress_update(&pr, (double)k);
+        if (k % 64 == 0 && (rc = check_field(v, nd, k, dt, e)))
+            goto done;
     }
     rv_progress_update(&pr, (double)n);
     rc = check_field(v, nd, n, dt, e);
@@ -702,8 +701,9 @@ static int run_explicit(const g2_model *m, double dt, size_t n, const double *q,
         if (k % 256 == 0) {
             if ((rc = check_field(v, nd, k, dt, e)))
                 goto done;
-            rv_progress_update(&pr, (double)k);
         }
+        /* Every step: a step of a large mesh takes a while. */
+        rv_progress_update(&pr, (double)k);
     }
     rv_progress_update(&pr, (double)n);
     rc = check_field(v, nd, n, dt, e);
