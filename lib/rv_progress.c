@@ -148,7 +148,9 @@ void rv_progress_update(rv_progress *p, double done)
             draw_bar(p, now, pct);
     } else if (now >= p->next_line) {
         print_line(p, now);
-        /* Keep the cadence, but never two lines closer than the interval. */
+        /* Keep the cadence (a line each interval from the start, so that
+           the lines are as far apart as the interval, within a clock
+           reading); after a stall, the next an interval from now. */
         p->next_line += p->interval;
         if (p->next_line < now + 0.5 * p->interval)
             p->next_line = now + p->interval;
