@@ -46,14 +46,13 @@ int pl_bindir(char *buf, size_t size, rv_err *e);
  * (groups the runs by ground from their records, as a local sweep does,
  * into DIR/jobs/plan.tsv), with reuse phase-3.txt one `pipeline job
  * response DIR R` per run (the first run of a ground makes its unit
- * response; the others do nothing), and last `pipeline job ground DIR R`
- * per run (its ground stage, with the response, as planned), and when the
- * sweep has runs of the same physics as an earlier one (pl_sweep_check)
- * `pipeline job copy DIR R` for each, which gets that run's outputs.  One
- * shell
- * command a line, absolute names each a single-quoted word (the folder's
- * name has no control character); the phase files' paths are printed to
- * out, in order.  The commands of one phase are independent.
+ * response; the others do nothing), then `pipeline job ground DIR R` per
+ * run (its ground stage, with the response, as planned), and last, when
+ * the sweep has runs of the same physics as an earlier one
+ * (pl_sweep_check), `pipeline job copy DIR R` for each (that run's
+ * outputs).  One shell command a line, absolute names each a single-quoted
+ * word (the folder's name has no control character); the phase files'
+ * paths are printed to out, in order.  The commands of one phase are independent.
  */
 int pl_emit_jobs(const pl_sweep *s, pl_folder *f, const char *bindir, int reuse, FILE *out,
                  rv_err *e);

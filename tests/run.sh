@@ -59,6 +59,7 @@ else
     echo "cli_pipemisc sh tests/cli_pipemisc.sh" >>"$list"
     echo "cli sh tests/cli.sh" >>"$list"
     echo "cli_ground2d_limits sh tests/cli_ground2d_limits.sh" >>"$list"
+    echo "cli_progress sh tests/cli_progress.sh" >>"$list"
     if [ "$what" = all ]; then
         for t in "$BUILD"/tests/test_*; do
             [ -x "$t" ] || continue
