@@ -131,9 +131,9 @@ done
 $PL "$tmp/sweep.yaml" -o "$tmp/s3" -j 2 -q 2>"$tmp/err4"
 [ ! -s "$tmp/err4" ] && pass "pipeline --quiet: nothing on stderr" || fail "pipeline -q" "$(cat "$tmp/err4")"
 $PL --emit-jobs "$tmp/sweep.yaml" -o "$tmp/s4" >"$tmp/jobs.sh" 2>"$tmp/err5"
-grep -q "^pipeline: prepared 2 runs in $tmp/s4/ and wrote their jobs to stdout in " "$tmp/err5" &&
+grep -q "^pipeline: prepared 2 runs in $tmp/s4/ and wrote their jobs, in phases, to $tmp/s4/jobs/ (their paths to stdout) in " "$tmp/err5" &&
     ! grep -q "^pipeline:" "$tmp/jobs.sh" &&
-    pass "pipeline --emit-jobs: the summary on stderr, the jobs alone on stdout" ||
+    pass "pipeline --emit-jobs: the summary on stderr, the phase files' paths alone on stdout" ||
     fail "emit-jobs summary" "$(cat "$tmp/err5")"
 $PL merge "$tmp/s1" 2>"$tmp/err6"
 tail -1 "$tmp/err6" | grep -q "^pipeline: merged 2 runs (2 finished, 0 failed): tables and $n_fig figures in $tmp/s1/ in " &&
