@@ -38,9 +38,9 @@ nothing() {
 RAILVIB_MEMORY_LIMIT=24G
 export RAILVIB_MEMORY_LIMIT
 
-expect "limits: ground.width 2000 m is refused before allocating" 3 \
+expect "limits: a section 2000 m wide and deep is refused before allocating" 3 \
     'ground.width: the mesh would have 8.33e+05 elements and 2.67e+07 DOFs, an estimated 127 GB, more than the 24 GB of RAILVIB_MEMORY_LIMIT; a section 2000 m wide and 2000 m deep' \
-    "$G2" "$ref" --load "$tmp/ref.tsv" --set ground.width=2000 -o "$tmp/ppv.tsv"
+    "$G2" "$ref" --load "$tmp/ref.tsv" --set ground.width=2000 --set ground.depth=2000 -o "$tmp/ppv.tsv"
 nothing "limits: ground.width 2000 m"
 expect "limits: a modulus of 1e-300 Pa names the layer and its shear wave speed" 3 \
     'ground.layers.3.E: the mesh would have inf elements and inf DOFs, beyond the 536870911 DOFs ground2d can number; layer 3 "soil", E = 1e-300 Pa, has c_s 1.462e-152 m/s' \
@@ -51,7 +51,7 @@ expect "limits: a modulus of 30 Pa (meant MPa) names the layer and asks for the 
     "$G2" "$ref" --load "$tmp/ref.tsv" --set ground.layers.3.E=30 -o "$tmp/ppv.tsv"
 nothing "limits: E 30 Pa"
 expect "limits: ground.mesh.size 1 mm is refused with the size the layers need" 3 \
-    'ground.mesh.size: the mesh would have 1.22e+09 elements and 3.92e+10 DOFs, .* elements of 0.001 m are smaller than the 2.18 m layer 2 "subgrade" (c_s 114.5 m/s) needs at 34.94 Hz' \
+    'ground.mesh.size: the mesh would have 1.75e+09 elements and 5.6e+10 DOFs, .* elements of 0.001 m are smaller than the 2.18 m layer 2 "subgrade" (c_s 114.5 m/s) needs at 34.94 Hz' \
     "$G2" "$ref" --load "$tmp/ref.tsv" --set ground.mesh.size=0.001 -o "$tmp/ppv.tsv"
 nothing "limits: mesh size 1 mm"
 expect "limits: ground.dt 1e-9 s is refused by its step count" 3 \
@@ -62,9 +62,9 @@ expect "limits: --unit-response with ground.dt 1e-9 s is refused the same way" 3
     'ground.dt: steps of 1e-09 s' \
     "$G2" "$ref" --set ground.dt=1e-9 --unit-response "$tmp/ppv.tsv" "$tmp/ref.tsv"
 nothing "limits: --unit-response dt 1e-9 s"
-# the reference case needs 52 MB (estimated; 51 MB measured peak RSS)
+# the reference case needs 68 MB (estimated)
 RAILVIB_MEMORY_LIMIT=20M expect "limits: a stated limit below the reference run's estimate" 3 \
-    'ground.receivers: the mesh would have 323 elements and 1.06e+04 DOFs, an estimated 0.0521 GB, more than the 0.02 GB of RAILVIB_MEMORY_LIMIT' \
+    'ground.receivers: the mesh would have 437 elements and 1.43e+04 DOFs, an estimated 0.0678 GB, more than the 0.02 GB of RAILVIB_MEMORY_LIMIT' \
     "$G2" "$ref" --load "$tmp/ref.tsv" -o "$tmp/ppv.tsv"
 nothing "limits: stated limit"
 RAILVIB_MEMORY_LIMIT=lots expect "limits: an unreadable RAILVIB_MEMORY_LIMIT is a usage error" 2 \
@@ -73,15 +73,15 @@ RAILVIB_MEMORY_LIMIT=lots expect "limits: an unreadable RAILVIB_MEMORY_LIMIT is 
 nothing "limits: unreadable limit"
 
 # A time step that cannot carry the load's frequencies: 1 s is refused
-# (it gave PPV 27 times too low), one between 2 and 40 steps per period
+# (it gave PPV 27 times too low), one between 2 and 80 steps per period
 # is warned.
 expect "limits: ground.dt 1 s is refused: the load aliases" 3 \
-    'ground.dt: 1 s gives 0.0286 steps per period of ground.mesh.max_frequency 34.94 Hz: the load.s frequencies above 0.5 Hz alias and the velocities are wrong; use at most 0.000715 s (40 steps per period, as auto gives)' \
+    'ground.dt: 1 s gives 0.0286 steps per period of ground.mesh.max_frequency 34.94 Hz: the load.s frequencies above 0.5 Hz alias and the velocities are wrong; use at most 0.000358 s (80 steps per period, as auto gives)' \
     "$G2" "$ref" --load "$tmp/ref.tsv" --set 'ground.dt=1 s' -o "$tmp/ppv.tsv"
 nothing "limits: dt 1 s"
 # shellcheck disable=SC2086
 expect "limits: a coarse ground.dt is warned with its steps per period" 0 \
-    'warning: ground.dt = 0.01 s gives 10.00 steps per period of ground.mesh.max_frequency 10 Hz; 40 are wanted' \
+    'warning: ground.dt = 0.01 s gives 10.00 steps per period of ground.mesh.max_frequency 10 Hz; 80 are wanted' \
     "$G2" "$ref" --load "$tmp/load.tsv" $SMALL --set ground.mesh.max_frequency=10 \
     --set ground.dt=0.01 -o "$tmp/dt.tsv"
 
