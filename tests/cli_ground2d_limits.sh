@@ -114,10 +114,10 @@ expect "limits: ground2d's points per wavelength are not rounded up to the 6 wan
 # at 3 m for 0, 1 and 2 unsupported sleepers, voids of 3 mm, and the rises)
 # against a run of today's defaults: one unit response for the three loads
 # (the same ground), then a convolution each (equal to time stepping to
-# 1e-9).  Tolerance: the doc's rounding (0.05 mm/s, 0.5 %) and no more.
+# 1e-9).  Tolerance: the doc's rounding (0.05 mm/s, 0.05 %) and no more.
 doc=docs/ground2d.md
 figs=$(sed -n 's/.*PPV at 3 m is \([0-9.]*\) \/ \([0-9.]*\) \/ \([0-9.]*\) mm\/s.*/\1 \2 \3/p' "$doc" | head -1)
-rises=$(tr '\n' ' ' <"$doc" | sed -n 's/.*unsupported sleepers, +\([0-9]*\) % and +\([0-9]*\) %.*/\1 \2/p')
+rises=$(tr '\n' ' ' <"$doc" | sed -n 's/.*unsupported sleepers, +\([0-9.]*\) % and +\([0-9.]*\) %.*/\1 \2/p')
 ok=1
 for n in 0 1 2; do
     "$T2" "$ref" --set track.unsupported.count=$n --set 'track.unsupported.gap=3 mm' -q \
@@ -133,7 +133,7 @@ if [ $ok -eq 1 ] && [ -n "$figs" ] && [ -n "$rises" ] &&
     if echo "$figs $rises $run" | awk '{
             bad = 0
             for (i = 1; i <= 3; i++) { d = $i - $(i + 5); if (d < 0) d = -d; if (d > 0.0501) bad = 1 }
-            for (i = 1; i <= 2; i++) { r = 100 * ($(i + 6) / $6 - 1); d = $(i + 3) - r; if (d < 0) d = -d; if (d > 0.501) bad = 1 }
+            for (i = 1; i <= 2; i++) { r = 100 * ($(i + 6) / $6 - 1); d = $(i + 3) - r; if (d < 0) d = -d; if (d > 0.0501) bad = 1 }
             exit bad }'; then
         pass "docs/ground2d.md: the quoted PPV at 3 m ($figs mm/s, +$rises %) are today's run's"
     else
