@@ -8,10 +8,15 @@ G2="$BIN/ground2d"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 ref=cases/reference.yaml
+# These tests check the machinery, not the accuracy (test_ground checks
+# the defaults' against Lamb's problem): the former, cheaper section and
+# time step (35 m x 35 m, 40 steps per period) keep them at a third of the
+# defaults' cost.
+CHEAP="--set ground.width=35 --set ground.depth=35 --set ground.steps_per_period=40"
 . tests/lib.sh
 
 # --- the pipe of SPEC §1
-if $T2 "$ref" | $G2 "$ref" >"$tmp/ppv.tsv" 2>"$tmp/err"; then
+if $T2 "$ref" | $G2 "$ref" $CHEAP >"$tmp/ppv.tsv" 2>"$tmp/err"; then
     if head -1 "$tmp/ppv.tsv" | grep -q "^# format: railvib-ppv 1$" &&
        grep -q "^distance_m	ppv_mm_s	ppv_z_mm_s	ppv_x_mm_s	f_dom_Hz	ar$" "$tmp/ppv.tsv" &&
        [ "$(grep -vc '^#' "$tmp/ppv.tsv")" -eq 6 ]; then
@@ -23,7 +28,7 @@ else
     fail "track2d | ground2d runs" "$(cat "$tmp/err")"
 fi
 $T2 "$ref" -o "$tmp/load.tsv" 2>/dev/null
-$G2 "$ref" --load "$tmp/load.tsv" -o "$tmp/ppv2.tsv" --history "$tmp/h.tsv" --surface "$tmp/s.tsv" 2>"$tmp/err"
+$G2 "$ref" $CHEAP --load "$tmp/load.tsv" -o "$tmp/ppv2.tsv" --history "$tmp/h.tsv" --surface "$tmp/s.tsv" 2>"$tmp/err"
 cmp -s "$tmp/ppv.tsv" "$tmp/ppv2.tsv" && pass "ground2d: --load FILE equals stdin, same bytes" ||
     fail "ground2d --load" "differs from the pipe"
 # PPV falls with distance; ar is PPV over the first receiver's
@@ -49,38 +54,38 @@ head -1 "$tmp/s.tsv" | grep -q "^distance_m	ppv_mm_s$" && [ "$(wc -l <"$tmp/s.ts
 
 # --- bad load records: exit 3 and the line
 printf 'garbage\n' >"$tmp/garbage.tsv"
-expect_in "bad record: garbage" 3 "stdin:1: not a load record" "$tmp/garbage.tsv" $G2 "$ref"
+expect_in "bad record: garbage" 3 "stdin:1: not a load record" "$tmp/garbage.tsv" $G2 "$ref" $CHEAP
 head -c 300 "$tmp/load.tsv" >"$tmp/cut.tsv"
-expect_in "bad record: truncated" 3 "stdin:[0-9]*: .*truncated" "$tmp/cut.tsv" $G2 "$ref"
+expect_in "bad record: truncated" 3 "stdin:[0-9]*: .*truncated" "$tmp/cut.tsv" $G2 "$ref" $CHEAP
 sed 's/^# format: railvib-load 1$/# format: railvib-load 2/' "$tmp/load.tsv" >"$tmp/v2.tsv"
-expect_in "bad record: wrong version" 3 "stdin:1: load record version 2" "$tmp/v2.tsv" $G2 "$ref"
+expect_in "bad record: wrong version" 3 "stdin:1: load record version 2" "$tmp/v2.tsv" $G2 "$ref" $CHEAP
 awk 'NR == 15 {print "0.0004\tnan"; next} {print}' "$tmp/load.tsv" >"$tmp/nan.tsv"
-expect_in "bad record: NaN" 3 "stdin:15: .*not two finite numbers" "$tmp/nan.tsv" $G2 "$ref"
+expect_in "bad record: NaN" 3 "stdin:15: .*not two finite numbers" "$tmp/nan.tsv" $G2 "$ref" $CHEAP
 awk 'NR == 17 {print "0.0001\t2558"; next} {print}' "$tmp/load.tsv" >"$tmp/time.tsv"
-expect_in "bad record: time not increasing" 3 "stdin:17: time 0.0001 does not increase" "$tmp/time.tsv" $G2 "$ref"
+expect_in "bad record: time not increasing" 3 "stdin:17: time 0.0001 does not increase" "$tmp/time.tsv" $G2 "$ref" $CHEAP
 sed 's/^t_s	force_N$/t_s	F_N/' "$tmp/load.tsv" >"$tmp/col.tsv"
-expect_in "bad record: wrong column" 3 "stdin:11: expected the columns" "$tmp/col.tsv" $G2 "$ref"
+expect_in "bad record: wrong column" 3 "stdin:11: expected the columns" "$tmp/col.tsv" $G2 "$ref" $CHEAP
 : >"$tmp/empty.tsv"
-expect_in "bad record: empty input" 3 "empty input" "$tmp/empty.tsv" $G2 "$ref"
-expect "bad record: missing file" 4 "cannot open" $G2 "$ref" --load "$tmp/none.tsv"
-expect "bad case: receiver outside the model" 3 "ground.receivers" $G2 "$ref" --load "$tmp/load.tsv" \
+expect_in "bad record: empty input" 3 "empty input" "$tmp/empty.tsv" $G2 "$ref" $CHEAP
+expect "bad record: missing file" 4 "cannot open" $G2 "$ref" $CHEAP --load "$tmp/none.tsv"
+expect "bad case: receiver outside the model" 3 "ground.receivers" $G2 "$ref" $CHEAP --load "$tmp/load.tsv" \
     --set 'ground.receivers=[3, 60]' --set ground.width=40
-expect "bad case: Poisson's ratio 0.5" 3 "ground.layers.0.nu: must be <= 0.49" $G2 "$ref" --load "$tmp/load.tsv" \
+expect "bad case: Poisson's ratio 0.5" 3 "ground.layers.0.nu: must be <= 0.49" $G2 "$ref" $CHEAP --load "$tmp/load.tsv" \
     --set ground.layers.0.nu=0.5
-expect "bad case: two from_support layers" 3 "only one layer" $G2 "$ref" --load "$tmp/load.tsv" \
+expect "bad case: two from_support layers" 3 "only one layer" $G2 "$ref" $CHEAP --load "$tmp/load.tsv" \
     --set ground.layers.0.E=from_support
 printf 'name: x\n' >"$tmp/bare.yaml"
 expect "bad --set into a default list explains" 3 'ground.layers=\[...\]' $G2 "$tmp/bare.yaml" \
     --load "$tmp/load.tsv" --set ground.layers.0.nu=0.3
-expect "bad case: unknown ground key" 3 'did you mean "ground.receivers"' $G2 "$ref" --load "$tmp/load.tsv" \
+expect "bad case: unknown ground key" 3 'did you mean "ground.receivers"' $G2 "$ref" $CHEAP --load "$tmp/load.tsv" \
     --set 'ground.recievers=[3]'
-expect "ground2d: coarse mesh warns" 0 "points per shortest shear wavelength" $G2 "$ref" \
+expect "ground2d: coarse mesh warns" 0 "points per shortest shear wavelength" $G2 "$ref" $CHEAP \
     --load "$tmp/load.tsv" --set ground.mesh.size=12
 
 # --- the seed's trends (seed 003, Figures 13–16) on the reference case
 for n in 0 1 2; do
     $T2 "$ref" --set track.unsupported.count=$n --set 'track.unsupported.gap=3 mm' |
-        $G2 "$ref" >"$tmp/trend$n.tsv" 2>/dev/null
+        $G2 "$ref" $CHEAP >"$tmp/trend$n.tsv" 2>/dev/null
 done
 p0=$(awk -F'\t' '$1 == "3" {print $2}' "$tmp/trend0.tsv")
 p1=$(awk -F'\t' '$1 == "3" {print $2}' "$tmp/trend1.tsv")
@@ -105,7 +110,7 @@ else
 fi
 # --- the reference case file's ground section equals the built-in defaults
 printf 'name: reference\n' >"$tmp/defaults.yaml"
-$G2 "$tmp/defaults.yaml" --load "$tmp/load.tsv" -o "$tmp/d.tsv" 2>/dev/null
+$G2 "$tmp/defaults.yaml" $CHEAP --load "$tmp/load.tsv" -o "$tmp/d.tsv" 2>/dev/null
 cmp -s "$tmp/ppv2.tsv" "$tmp/d.tsv" && pass "cases/reference.yaml ground section equals the defaults" ||
     fail "ground defaults" "tables differ"
 
@@ -119,8 +124,8 @@ close_tables() {  # close_tables A B: numeric rows agree to 1e-9 of the column's
                 $0 !~ /^#/ && $1 + 0 == $1 {for (i = 1; i <= NF; i++) {d = $i - a[FNR, i]; if (d < 0) d = -d; if (d > 1e-9 * m[i] + 1e-300) bad = 1}; rows++}
                 END {exit bad || rows < 2}' "$1" "$2"
 }
-if $G2 "$ref" --unit-response "$tmp/soil.rvr" "$tmp/load.tsv" 2>"$tmp/err" &&
-   $G2 "$ref" --load "$tmp/load.tsv" --response "$tmp/soil.rvr" -o "$tmp/conv.tsv" \
+if $G2 "$ref" $CHEAP --unit-response "$tmp/soil.rvr" "$tmp/load.tsv" 2>"$tmp/err" &&
+   $G2 "$ref" $CHEAP --load "$tmp/load.tsv" --response "$tmp/soil.rvr" -o "$tmp/conv.tsv" \
        --history "$tmp/conv_h.tsv" --surface "$tmp/conv_s.tsv" 2>>"$tmp/err"; then
     close_tables "$tmp/ppv2.tsv" "$tmp/conv.tsv" && close_tables "$tmp/h.tsv" "$tmp/conv_h.tsv" &&
         close_tables "$tmp/s.tsv" "$tmp/conv_s.tsv" &&
@@ -134,19 +139,19 @@ else
     fail "ground2d --unit-response / --response" "$(cat "$tmp/err")"
 fi
 expect "ground2d --response: another ground is refused" 3 "made for another ground" \
-    $G2 "$ref" --set ground.boundary=viscous_spring --load "$tmp/load.tsv" --response "$tmp/soil.rvr"
+    $G2 "$ref" $CHEAP --set ground.boundary=viscous_spring --load "$tmp/load.tsv" --response "$tmp/soil.rvr"
 head -c 2000 "$tmp/soil.rvr" >"$tmp/cut.rvr"
 expect "ground2d --response: a truncated response" 3 "cut.rvr: truncated" \
-    $G2 "$ref" --load "$tmp/load.tsv" --response "$tmp/cut.rvr"
+    $G2 "$ref" $CHEAP --load "$tmp/load.tsv" --response "$tmp/cut.rvr"
 expect "ground2d --response: a file that is no response" 3 "load.tsv:1: format 'railvib-load 1' is not 'railvib-response 1'" \
-    $G2 "$ref" --load "$tmp/load.tsv" --response "$tmp/load.tsv"
+    $G2 "$ref" $CHEAP --load "$tmp/load.tsv" --response "$tmp/load.tsv"
 expect "ground2d --unit-response writes only the response" 2 "writes only the response" \
-    $G2 "$ref" --unit-response "$tmp/x.rvr" "$tmp/load.tsv" -o "$tmp/x.tsv"
+    $G2 "$ref" $CHEAP --unit-response "$tmp/x.rvr" "$tmp/load.tsv" -o "$tmp/x.tsv"
 [ ! -e "$tmp/x.rvr" ] && [ ! -e "$tmp/x.tsv" ] && pass "ground2d: a refused --unit-response writes nothing" ||
     fail "refused unit response" "left a file"
-$G2 "$ref" --set ground.duration=1s --unit-response "$tmp/short.rvr" "$tmp/load.tsv" 2>/dev/null
+$G2 "$ref" $CHEAP --set ground.duration=1s --unit-response "$tmp/short.rvr" "$tmp/load.tsv" 2>/dev/null
 expect "ground2d --response: one too short for the run" 3 "short.rvr: covers 1 s" \
-    $G2 "$ref" --load "$tmp/load.tsv" --response "$tmp/short.rvr" -o "$tmp/short.tsv"
+    $G2 "$ref" $CHEAP --load "$tmp/load.tsv" --response "$tmp/short.rvr" -o "$tmp/short.tsv"
 [ ! -e "$tmp/short.tsv" ] && pass "ground2d: a refused --response leaves no table" || fail "refused response" "left a table"
 # the explicit scheme: the response's time step is the stability limit's
 cat >"$tmp/ex.yaml" <<'YAML'
@@ -181,7 +186,7 @@ expect "ground2d --unit-response: loads after CASE and --load together" 2 "eithe
 # --- ground.linear_solver: UMFPACK's LU and CHOLMOD's Cholesky solve the
 # same Newmark system; their tables agree to round-off (1e-9 of each
 # column's peak, as the convolution test) and the case default is CHOLMOD.
-if $G2 "$ref" --load "$tmp/load.tsv" --set ground.linear_solver=umfpack -o "$tmp/lu.tsv" \
+if $G2 "$ref" $CHEAP --load "$tmp/load.tsv" --set ground.linear_solver=umfpack -o "$tmp/lu.tsv" \
        --history "$tmp/lu_h.tsv" 2>"$tmp/err"; then
     close_tables "$tmp/ppv2.tsv" "$tmp/lu.tsv" && close_tables "$tmp/h.tsv" "$tmp/lu_h.tsv" &&
         pass "ground.linear_solver: umfpack equals the default cholmod to 1e-9" ||
@@ -196,8 +201,8 @@ fi
 # the round-off of the time stepping)
 $T2 "$ref" --set track.unsupported.count=0 -o "$tmp/load0.tsv" 2>/dev/null
 ps='--set ground.load.shape=peak_scaled'
-if $G2 "$ref" $ps --set 'ground.receivers=[3 m, 6 m]' --load "$tmp/load.tsv" >"$tmp/pk1.tsv" 2>"$tmp/err" &&
-   $G2 "$ref" $ps --set 'ground.receivers=[3 m, 6 m]' --load "$tmp/load0.tsv" >"$tmp/pk0.tsv" 2>>"$tmp/err"; then
+if $G2 "$ref" $CHEAP $ps --set 'ground.receivers=[3 m, 6 m]' --load "$tmp/load.tsv" >"$tmp/pk1.tsv" 2>"$tmp/err" &&
+   $G2 "$ref" $CHEAP $ps --set 'ground.receivers=[3 m, 6 m]' --load "$tmp/load0.tsv" >"$tmp/pk0.tsv" 2>>"$tmp/err"; then
     f1=$(sed -n 's/^# peak_force_N: //p' "$tmp/load.tsv")
     f0=$(sed -n 's/^# peak_force_N: //p' "$tmp/load0.tsv")
     paste "$tmp/pk1.tsv" "$tmp/pk0.tsv" | awk -F'\t' -v f1="$f1" -v f0="$f0" '

@@ -62,6 +62,7 @@ ground:
   receivers: [3 m, 6 m]
   width: 15 m
   depth: 15 m
+  steps_per_period: 40
   mesh: {max_frequency: 15 Hz}
 YAML
 out1="$tmp/out one"
@@ -425,6 +426,7 @@ ground:
   receivers: [3 m, 6 m, 10 m]
   width: 20 m
   depth: 20 m
+  steps_per_period: 40
 YAML
 if $PL "$tmp/reuse.yaml" -o "$tmp/reuse" -j 2 2>"$tmp/err" &&
    $PL "$tmp/reuse.yaml" -o "$tmp/noreuse" -j 2 --no-reuse 2>>"$tmp/err"; then
