@@ -22,8 +22,14 @@ QUICK="--set vehicle.model=moving_loads --set vehicle.axles=[0] --set track.slee
 SMALL="--set ground.receivers=[3] --set ground.width=12 --set ground.depth=12"
 # shellcheck disable=SC2086
 "$T2" "$ref" $QUICK -q -o "$tmp/load.tsv" || { fail "limits: track2d load" "failed"; exit 0; }
-# the reference passage's load (its spectrum reaches 35 Hz)
-"$T2" "$ref" -q -o "$tmp/ref.tsv" || { fail "limits: track2d reference load" "failed"; exit 0; }
+# The reference passage with 0, 1 and 2 voids of 3 mm (the docs' trend
+# figures below); the one void's is the load of the refusals (its rate's
+# spectrum reaches 35 Hz).
+for n in 0 1 2; do
+    "$T2" "$ref" --set track.unsupported.count=$n --set 'track.unsupported.gap=3 mm' -q \
+        -o "$tmp/void$n.tsv" || { fail "limits: track2d reference loads" "failed"; exit 0; }
+done
+cp "$tmp/void1.tsv" "$tmp/ref.tsv"
 
 # nothing NAME: no table (nor a temporary one) was left in $tmp/out.
 nothing() {
@@ -118,12 +124,7 @@ expect "limits: ground2d's points per wavelength are not rounded up to the 6 wan
 doc=docs/ground2d.md
 figs=$(sed -n 's/.*PPV at 3 m is \([0-9.]*\) \/ \([0-9.]*\) \/ \([0-9.]*\) mm\/s.*/\1 \2 \3/p' "$doc" | head -1)
 rises=$(tr '\n' ' ' <"$doc" | sed -n 's/.*unsupported sleepers, +\([0-9.]*\) % and +\([0-9.]*\) %.*/\1 \2/p')
-ok=1
-for n in 0 1 2; do
-    "$T2" "$ref" --set track.unsupported.count=$n --set 'track.unsupported.gap=3 mm' -q \
-        -o "$tmp/void$n.tsv" || ok=0
-done
-if [ $ok -eq 1 ] && [ -n "$figs" ] && [ -n "$rises" ] &&
+if [ -n "$figs" ] && [ -n "$rises" ] &&
    "$G2" "$ref" --unit-response "$tmp/void.rvr" "$tmp/void0.tsv" "$tmp/void1.tsv" "$tmp/void2.tsv" -q &&
    "$G2" "$ref" --load "$tmp/void0.tsv" --response "$tmp/void.rvr" -q -o "$tmp/pv0.tsv" &&
    "$G2" "$ref" --load "$tmp/void1.tsv" --response "$tmp/void.rvr" -q -o "$tmp/pv1.tsv" &&
