@@ -22,8 +22,14 @@ QUICK="--set vehicle.model=moving_loads --set vehicle.axles=[0] --set track.slee
 SMALL="--set ground.receivers=[3] --set ground.width=12 --set ground.depth=12"
 # shellcheck disable=SC2086
 "$T2" "$ref" $QUICK -q -o "$tmp/load.tsv" || { fail "limits: track2d load" "failed"; exit 0; }
-# the reference passage's load (its spectrum reaches 35 Hz)
-"$T2" "$ref" -q -o "$tmp/ref.tsv" || { fail "limits: track2d reference load" "failed"; exit 0; }
+# The reference passage with 0, 1 and 2 voids of 3 mm (the docs' trend
+# figures below); the one void's is the load of the refusals (its rate's
+# spectrum reaches 35 Hz).
+for n in 0 1 2; do
+    "$T2" "$ref" --set track.unsupported.count=$n --set 'track.unsupported.gap=3 mm' -q \
+        -o "$tmp/void$n.tsv" || { fail "limits: track2d reference loads" "failed"; exit 0; }
+done
+cp "$tmp/void1.tsv" "$tmp/ref.tsv"
 
 # nothing NAME: no table (nor a temporary one) was left in $tmp/out.
 nothing() {
@@ -38,9 +44,9 @@ nothing() {
 RAILVIB_MEMORY_LIMIT=24G
 export RAILVIB_MEMORY_LIMIT
 
-expect "limits: ground.width 2000 m is refused before allocating" 3 \
+expect "limits: a section 2000 m wide and deep is refused before allocating" 3 \
     'ground.width: the mesh would have 8.33e+05 elements and 2.67e+07 DOFs, an estimated 127 GB, more than the 24 GB of RAILVIB_MEMORY_LIMIT; a section 2000 m wide and 2000 m deep' \
-    "$G2" "$ref" --load "$tmp/ref.tsv" --set ground.width=2000 -o "$tmp/ppv.tsv"
+    "$G2" "$ref" --load "$tmp/ref.tsv" --set ground.width=2000 --set ground.depth=2000 -o "$tmp/ppv.tsv"
 nothing "limits: ground.width 2000 m"
 expect "limits: a modulus of 1e-300 Pa names the layer and its shear wave speed" 3 \
     'ground.layers.3.E: the mesh would have inf elements and inf DOFs, beyond the 536870911 DOFs ground2d can number; layer 3 "soil", E = 1e-300 Pa, has c_s 1.462e-152 m/s' \
@@ -51,7 +57,7 @@ expect "limits: a modulus of 30 Pa (meant MPa) names the layer and asks for the 
     "$G2" "$ref" --load "$tmp/ref.tsv" --set ground.layers.3.E=30 -o "$tmp/ppv.tsv"
 nothing "limits: E 30 Pa"
 expect "limits: ground.mesh.size 1 mm is refused with the size the layers need" 3 \
-    'ground.mesh.size: the mesh would have 1.22e+09 elements and 3.92e+10 DOFs, .* elements of 0.001 m are smaller than the 2.18 m layer 2 "subgrade" (c_s 114.5 m/s) needs at 34.94 Hz' \
+    'ground.mesh.size: the mesh would have 1.75e+09 elements and 5.6e+10 DOFs, .* elements of 0.001 m are smaller than the 2.18 m layer 2 "subgrade" (c_s 114.5 m/s) needs at 34.94 Hz' \
     "$G2" "$ref" --load "$tmp/ref.tsv" --set ground.mesh.size=0.001 -o "$tmp/ppv.tsv"
 nothing "limits: mesh size 1 mm"
 expect "limits: ground.dt 1e-9 s is refused by its step count" 3 \
@@ -62,9 +68,9 @@ expect "limits: --unit-response with ground.dt 1e-9 s is refused the same way" 3
     'ground.dt: steps of 1e-09 s' \
     "$G2" "$ref" --set ground.dt=1e-9 --unit-response "$tmp/ppv.tsv" "$tmp/ref.tsv"
 nothing "limits: --unit-response dt 1e-9 s"
-# the reference case needs 52 MB (estimated; 51 MB measured peak RSS)
+# the reference case needs 68 MB (estimated)
 RAILVIB_MEMORY_LIMIT=20M expect "limits: a stated limit below the reference run's estimate" 3 \
-    'ground.receivers: the mesh would have 323 elements and 1.06e+04 DOFs, an estimated 0.0521 GB, more than the 0.02 GB of RAILVIB_MEMORY_LIMIT' \
+    'ground.receivers: the mesh would have 437 elements and 1.43e+04 DOFs, an estimated 0.0678 GB, more than the 0.02 GB of RAILVIB_MEMORY_LIMIT' \
     "$G2" "$ref" --load "$tmp/ref.tsv" -o "$tmp/ppv.tsv"
 nothing "limits: stated limit"
 RAILVIB_MEMORY_LIMIT=lots expect "limits: an unreadable RAILVIB_MEMORY_LIMIT is a usage error" 2 \
@@ -73,15 +79,15 @@ RAILVIB_MEMORY_LIMIT=lots expect "limits: an unreadable RAILVIB_MEMORY_LIMIT is 
 nothing "limits: unreadable limit"
 
 # A time step that cannot carry the load's frequencies: 1 s is refused
-# (it gave PPV 27 times too low), one between 2 and 40 steps per period
+# (it gave PPV 27 times too low), one between 2 and 80 steps per period
 # is warned.
 expect "limits: ground.dt 1 s is refused: the load aliases" 3 \
-    'ground.dt: 1 s gives 0.0286 steps per period of ground.mesh.max_frequency 34.94 Hz: the load.s frequencies above 0.5 Hz alias and the velocities are wrong; use at most 0.000715 s (40 steps per period, as auto gives)' \
+    'ground.dt: 1 s gives 0.0286 steps per period of ground.mesh.max_frequency 34.94 Hz: the load.s frequencies above 0.5 Hz alias and the velocities are wrong; use at most 0.000358 s (80 steps per period, as auto gives)' \
     "$G2" "$ref" --load "$tmp/ref.tsv" --set 'ground.dt=1 s' -o "$tmp/ppv.tsv"
 nothing "limits: dt 1 s"
 # shellcheck disable=SC2086
 expect "limits: a coarse ground.dt is warned with its steps per period" 0 \
-    'warning: ground.dt = 0.01 s gives 10.00 steps per period of ground.mesh.max_frequency 10 Hz; 40 are wanted' \
+    'warning: ground.dt = 0.01 s gives 10.00 steps per period of ground.mesh.max_frequency 10 Hz; 80 are wanted' \
     "$G2" "$ref" --load "$tmp/load.tsv" $SMALL --set ground.mesh.max_frequency=10 \
     --set ground.dt=0.01 -o "$tmp/dt.tsv"
 
@@ -114,16 +120,11 @@ expect "limits: ground2d's points per wavelength are not rounded up to the 6 wan
 # at 3 m for 0, 1 and 2 unsupported sleepers, voids of 3 mm, and the rises)
 # against a run of today's defaults: one unit response for the three loads
 # (the same ground), then a convolution each (equal to time stepping to
-# 1e-9).  Tolerance: the doc's rounding (0.05 mm/s, 0.5 %) and no more.
+# 1e-9).  Tolerance: the doc's rounding (0.05 mm/s, 0.05 %) and no more.
 doc=docs/ground2d.md
 figs=$(sed -n 's/.*PPV at 3 m is \([0-9.]*\) \/ \([0-9.]*\) \/ \([0-9.]*\) mm\/s.*/\1 \2 \3/p' "$doc" | head -1)
-rises=$(tr '\n' ' ' <"$doc" | sed -n 's/.*unsupported sleepers, +\([0-9]*\) % and +\([0-9]*\) %.*/\1 \2/p')
-ok=1
-for n in 0 1 2; do
-    "$T2" "$ref" --set track.unsupported.count=$n --set 'track.unsupported.gap=3 mm' -q \
-        -o "$tmp/void$n.tsv" || ok=0
-done
-if [ $ok -eq 1 ] && [ -n "$figs" ] && [ -n "$rises" ] &&
+rises=$(tr '\n' ' ' <"$doc" | sed -n 's/.*unsupported sleepers, +\([0-9.]*\) % and +\([0-9.]*\) %.*/\1 \2/p')
+if [ -n "$figs" ] && [ -n "$rises" ] &&
    "$G2" "$ref" --unit-response "$tmp/void.rvr" "$tmp/void0.tsv" "$tmp/void1.tsv" "$tmp/void2.tsv" -q &&
    "$G2" "$ref" --load "$tmp/void0.tsv" --response "$tmp/void.rvr" -q -o "$tmp/pv0.tsv" &&
    "$G2" "$ref" --load "$tmp/void1.tsv" --response "$tmp/void.rvr" -q -o "$tmp/pv1.tsv" &&
@@ -133,7 +134,7 @@ if [ $ok -eq 1 ] && [ -n "$figs" ] && [ -n "$rises" ] &&
     if echo "$figs $rises $run" | awk '{
             bad = 0
             for (i = 1; i <= 3; i++) { d = $i - $(i + 5); if (d < 0) d = -d; if (d > 0.0501) bad = 1 }
-            for (i = 1; i <= 2; i++) { r = 100 * ($(i + 6) / $6 - 1); d = $(i + 3) - r; if (d < 0) d = -d; if (d > 0.501) bad = 1 }
+            for (i = 1; i <= 2; i++) { r = 100 * ($(i + 6) / $6 - 1); d = $(i + 3) - r; if (d < 0) d = -d; if (d > 0.0501) bad = 1 }
             exit bad }'; then
         pass "docs/ground2d.md: the quoted PPV at 3 m ($figs mm/s, +$rises %) are today's run's"
     else
