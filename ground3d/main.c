@@ -161,8 +161,15 @@ static int read_record(const char *path, session *x, rv_err *e)
         rp.len = got > 0 ? (size_t)got : 0;
         rp.pos = 0;
         rp.rest = f;
-        snprintf(first, sizeof first, "%.*s", (int)strcspn(head ? head : "", "\n"),
-                 head ? head : "");
+        /* At end of input getline leaves the buffer's contents undefined. */
+        if (rp.len > 0) {
+            const char *nl = memchr(head, '\n', rp.len);
+            size_t n = nl ? (size_t)(nl - head) : rp.len;
+            snprintf(first, sizeof first, "%.*s", (int)(n < sizeof first ? n : sizeof first),
+                     head);
+        } else {
+            first[0] = '\0';
+        }
         if (rc == RV_OK && !(m = fopencookie(&rp, "r", io)))
             rc = rv_fail(e, RV_EIO, "out of memory");
     }

@@ -56,6 +56,16 @@ expect "R1 ground3d: a hand-written record runs" 0 "" \
     $G3 "$ref" $G3S --load "$tmp/hand.tsv" -o "$tmp/hand3.tsv"
 [ "$(field "$tmp/hand3.tsv" peak_force_N)" = 32500 ] &&
     pass "R1 ground3d: the peak is the rows'" || fail "R1 ground3d peak" "$(grep '^#' "$tmp/hand3.tsv")"
+# Through a pipe (its first line replayed to the reader): the same table.
+# shellcheck disable=SC2086
+cat "$tmp/hand.tsv" | $G3 "$ref" $G3S >"$tmp/hand3p.tsv" 2>"$tmp/err" &&
+    cmp -s "$tmp/hand3p.tsv" "$tmp/hand3.tsv" &&
+    pass "R1 ground3d: a record through a pipe gives the table of the file" ||
+    fail "R1 ground3d pipe" "$(cat "$tmp/err")"
+: >"$tmp/empty.tsv"
+expect "R1 ground3d: an empty pipe is refused" 3 "^ground3d: stdin:1: not a forces record" \
+    sh -c ": | \"\$0\" \"\$1\" -o \"\$2\"" "$G3" "$ref" "$tmp/r1.tsv"
+no_output "R1 empty pipe" "$tmp/r1.tsv"
 for p in ground2d ground3d; do
     "$BIN/$p" --help >"$tmp/help" 2>&1
     grep -q "F(t) - F(t0)" "$tmp/help" && grep -q "written by hand" "$tmp/help" &&
