@@ -273,10 +273,12 @@ int pl_sweep_load(const char *path, const char *const *sets, size_t n_sets,
     size_t i;
     int rc;
     memset(s, 0, sizeof *s);
-    if ((rc = rv_tree_load_file(path, &sw, e)))
+    /* The base first, so that a --set reaches what the base writes (an item
+       of its layers, by index or name) as it does in a stage's case. */
+    if ((rc = rv_tree_load_based(path, &sw, e)))
         return rc;
     for (i = 0; i < n_sets && rc == RV_OK; i++)
-        rc = rv_tree_set(sw, sets[i], e);
+        rc = rv_schemas_set(sw, sets[i], e);
     if (rc == RV_OK)
         rc = pl_sweep_load_tree(path, sw, s, e);
     rv_tree_free(&sw);
