@@ -426,7 +426,7 @@ expect "F15 pipeline folder under a regular file" 4 "^pipeline: $tmp/plain/sweep
     $PL "$tmp/tiny.yaml" -o "$tmp/plain/sweep"
 sed 's/solver.max_iterations: \[50, 1\]/track.suport.k: [1]/' "$tmp/tiny.yaml" >"$tmp/p1.yaml"
 expect "P1 swept path that is no key" 3 'p1.yaml:3:19: sweep: "track.suport.k" is not a case key of track2d or the ground stages: did you mean "track.support.k"? (docs/case-keys.md lists the keys)$' $PL "$tmp/p1.yaml" -o "$tmp/p1"
-printf 'base: %s\nsweep: {bogus.thing.x: [1]}\n' "$ref" >"$tmp/p1b.yaml"
+printf 'base: %s\nsweep: {bogus.thing.x: [1]}\n' "$(pwd)/$ref" >"$tmp/p1b.yaml"
 expect "P1 swept path near no key: no guess" 3 'sweep: "bogus.thing.x" is not a case key of track2d or the ground stages (docs/case-keys.md lists the keys)$' $PL "$tmp/p1b.yaml" -o "$tmp/p1b"
 sed 's/solver.max_iterations: \[50, 1\]/track.support.k: 5/' "$tmp/tiny.yaml" >"$tmp/p2.yaml"
 expect "P2 swept values not a list" 3 "p2.yaml:3:20: sweep.track.support.k: expected a list of values" $PL "$tmp/p2.yaml" -o "$tmp/p2"
