@@ -14,6 +14,8 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 . tests/lib.sh
 ref=cases/reference.yaml
+# Nothing here reads the runner's stdin (script(1) would pass it on).
+exec </dev/null
 
 # --- track2d: periodic lines off a terminal, with counts and an ETA
 RAILVIB_PROGRESS_INTERVAL=0.1 $T2 "$ref" -o "$tmp/load_p.tsv" --forces "$tmp/forces.tsv" 2>"$tmp/err"
@@ -53,7 +55,7 @@ expect "track2d: a failed run has no summary" 4 "cannot open" \
 
 # --- the bar on a terminal (script(1) gives the program one)
 if command -v script >/dev/null 2>&1 && script -qc true /dev/null >/dev/null 2>&1; then
-    script -qc "$T2 $ref -o $tmp/load_t.tsv" /dev/null >"$tmp/tty.txt" 2>&1
+    script -qc "$T2 $ref -o $tmp/load_t.tsv" /dev/null </dev/null >"$tmp/tty.txt" 2>&1
     grep -q "$(printf '\r')track2d: time stepping \[####################\] 100 %" "$tmp/tty.txt" &&
         ! grep -q "time stepping: " "$tmp/tty.txt" && cmp -s "$tmp/load_p.tsv" "$tmp/load_t.tsv" &&
         pass "track2d on a terminal: a bar redrawn with \\r to 100 %, the same load record" ||
