@@ -154,16 +154,22 @@ static int finish(const pl_sweep *s, pl_folder *f, const pl_run_status *st, int 
 static int load_sweep(const rv_cli *cli, const char *path, pl_sweep *s, rv_err *e)
 {
     pl_assess_cfg c;
+    rv_progress pr;
     size_t r;
     int rc = pl_sweep_load(path, cli->sets, cli->n_sets, s, e);
     if (rc)
         return rc;
     rc = pl_assess_cfg_read(s, &c, e);
+    /* Every run's case is resolved and checked: a while for a large sweep. */
+    rv_progress_start(&pr, "pipeline", "checking the runs' cases", "runs",
+                      (double)s->n_runs, cli->progress);
     for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
         char *text = NULL;
         rc = pl_sweep_case(s, r, &text, e);
         free(text);
+        rv_progress_update(&pr, (double)(r + 1));
     }
+    rv_progress_end(&pr);
     if (rc)
         pl_sweep_free(s);
     return rc;

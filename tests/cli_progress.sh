@@ -166,3 +166,12 @@ grep -q "^pipeline: 2 runs (1 new, 0 reused, 1 failed): tables and [0-9]* figure
 grep -q "^pipeline: run 2 (solver.max_iterations=1) failed with exit code 5: track2d: step" "$tmp/err" &&
     pass "pipeline: a failed run's message is its stage's error, not a closing line" ||
     fail "failed run message" "$(cat "$tmp/err")"
+
+# --- a large sweep's cases are checked with progress (before anything runs)
+printf 'base: %s/cases/reference.yaml\nname: many\nsweep:\n  track.support.k: [%s MN/m]\n' \
+    "$(pwd)" "$(seq -s, 20 1 319 | sed 's/,/ MN\/m, /g')" >"$tmp/many.yaml"
+RAILVIB_PROGRESS_INTERVAL=0.005 $PL --emit-jobs "$tmp/many.yaml" -o "$tmp/many" >/dev/null 2>"$tmp/err"
+grep -q "^pipeline: checking the runs' cases: [0-9]* % ([0-9 ]* of 300 runs), [0-9.]* s elapsed, ETA " "$tmp/err" &&
+    tail -1 "$tmp/err" | grep -q "^pipeline: prepared 300 runs in $tmp/many/ and wrote their jobs to stdout in " &&
+    pass "pipeline: checking a 300-run sweep's cases reports its progress, then the summary" ||
+    fail "case check progress" "$(head -c 600 "$tmp/err")"
