@@ -14,6 +14,8 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 . tests/lib.sh
 ref=cases/reference.yaml
+# Nothing here reads the runner's stdin (script(1) would pass it on).
+exec </dev/null
 
 # --- track2d: periodic lines off a terminal, with counts and an ETA
 RAILVIB_PROGRESS_INTERVAL=0.1 $T2 "$ref" -o "$tmp/load_p.tsv" --forces "$tmp/forces.tsv" 2>"$tmp/err"
@@ -53,7 +55,7 @@ expect "track2d: a failed run has no summary" 4 "cannot open" \
 
 # --- the bar on a terminal (script(1) gives the program one)
 if command -v script >/dev/null 2>&1 && script -qc true /dev/null >/dev/null 2>&1; then
-    script -qc "$T2 $ref -o $tmp/load_t.tsv" /dev/null >"$tmp/tty.txt" 2>&1
+    script -qc "$T2 $ref -o $tmp/load_t.tsv" /dev/null </dev/null >"$tmp/tty.txt" 2>&1
     grep -q "$(printf '\r')track2d: time stepping \[####################\] 100 %" "$tmp/tty.txt" &&
         ! grep -q "time stepping: " "$tmp/tty.txt" && cmp -s "$tmp/load_p.tsv" "$tmp/load_t.tsv" &&
         pass "track2d on a terminal: a bar redrawn with \\r to 100 %, the same load record" ||
@@ -164,3 +166,12 @@ grep -q "^pipeline: 2 runs (1 new, 0 reused, 1 failed): tables and [0-9]* figure
 grep -q "^pipeline: run 2 (solver.max_iterations=1) failed with exit code 5: track2d: step" "$tmp/err" &&
     pass "pipeline: a failed run's message is its stage's error, not a closing line" ||
     fail "failed run message" "$(cat "$tmp/err")"
+
+# --- a large sweep's cases are checked with progress (before anything runs)
+printf 'base: %s/cases/reference.yaml\nname: many\nsweep:\n  track.support.k: [%s MN/m]\n' \
+    "$(pwd)" "$(seq -s, 20 1 319 | sed 's/,/ MN\/m, /g')" >"$tmp/many.yaml"
+RAILVIB_PROGRESS_INTERVAL=0.005 $PL --emit-jobs "$tmp/many.yaml" -o "$tmp/many" >/dev/null 2>"$tmp/err"
+grep -q "^pipeline: checking the runs' cases: [0-9]* % ([0-9 ]* of 300 runs), [0-9.]* s elapsed, ETA " "$tmp/err" &&
+    tail -1 "$tmp/err" | grep -q "^pipeline: prepared 300 runs in $tmp/many/ and wrote their jobs to stdout in " &&
+    pass "pipeline: checking a 300-run sweep's cases reports its progress, then the summary" ||
+    fail "case check progress" "$(head -c 600 "$tmp/err")"
