@@ -513,11 +513,11 @@ if $PL "$tmp/stages.yaml" -o "$tmp/stages" -j 2 2>"$tmp/err"; then
             "$tmp/stages/metrics.tsv" "$r3/ppv.tsv" &&
         pass "pipeline: metrics.tsv, every channel of every run (2D: vz, vx; 3D: vz, vx, vy), PPV as in its table" ||
         fail "metrics.tsv" "$(head -12 "$tmp/stages/metrics.tsv")"
-    $PL --emit-jobs "$tmp/stages.yaml" -o "$tmp/stages" 2>"$tmp/err" >"$tmp/jobs.txt" &&
-        sed -n 2p "$tmp/stages/jobs/phase-1.txt" | grep -q "track2d'.*--forces '[^']*/forces.tsv'" &&
-        sed -n 2p "$tmp/stages/jobs/phase-4.txt" | grep -q "pipeline' job ground '[^']*/stages' 2 " &&
+    $PL --emit-jobs "$tmp/stages.yaml" -o "$tmp/stages-jobs" 2>"$tmp/err" >"$tmp/jobs.txt" &&
+        sed -n 2p "$tmp/stages-jobs/jobs/phase-1.txt" | grep -q "track2d'.*--forces '[^']*/forces.tsv'" &&
+        sed -n 2p "$tmp/stages-jobs/jobs/phase-4.txt" | grep -q "pipeline' job ground '[^']*/stages-jobs' 2 " &&
         pass "pipeline --emit-jobs: a 3D run's track job writes the forces record; its ground job is phase 4's" ||
-        fail "emit-jobs 3D" "$(cat "$tmp/jobs.txt" "$tmp/err")"
+        fail "emit-jobs 3D" "$(cat "$tmp/jobs.txt" "$tmp/err" "$tmp/stages-jobs/jobs/phase-1.txt")"
 else
     fail "pipeline both stages runs" "$(cat "$tmp/err")"
 fi

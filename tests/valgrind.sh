@@ -65,6 +65,11 @@ YAML
 checkp "pipeline sweep with tables, plots and assessment" 0 "$tmp/sw.yaml" -o "$tmp/sw" -j 2
 checkp "pipeline merge" 0 merge "$tmp/sw"
 checkp "pipeline --emit-jobs" 0 --emit-jobs "$tmp/sw.yaml" -o "$tmp/sw2"
+# the emitted phases' own jobs (phase 1 is track2d, checked above)
+sh "$tmp/sw2/jobs/phase-1.txt"
+checkp "pipeline job plan" 0 job plan "$tmp/sw2"
+checkp "pipeline job response" 0 job response "$tmp/sw2" 1
+checkp "pipeline job ground" 0 job ground "$tmp/sw2" 1
 # both ground stages, ground3d's runs sharing Green's functions
 cat >"$tmp/sw3.yaml" <<YAML
 base: $(pwd)/cases/reference.yaml
