@@ -264,8 +264,15 @@ static int load_sweep(const rv_cli *cli, const char *path, int warn, int jobs, i
     rc = warn ? announce(cli, s, jobs, yes, 0, e) : RV_OK;
     if (rc == RV_OK)
         rc = pl_assess_cfg_read(s, &c, e);
-    if (rc == RV_OK)
-        rc = pl_sweep_check(s, e);
+    if (rc == RV_OK) {
+        /* Every run's case is resolved and checked: a while for a large
+           sweep. */
+        rv_progress pr;
+        rv_progress_start(&pr, "pipeline", "checking the runs' cases", "runs",
+                          (double)s->n_runs, cli->progress);
+        rc = pl_sweep_check(s, &pr, e);
+        rv_progress_end(&pr);
+    }
     if (rc)
         pl_sweep_free(s);
     /* A sweep and its emitted jobs compute them once.  The first said in

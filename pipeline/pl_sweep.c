@@ -10,6 +10,7 @@
 #include "rv_fmt.h"
 #include "rv_ground.h"
 #include "rv_plausible.h"
+#include "rv_progress.h"
 #include "rv_schemas.h"
 #include "t2_case.h"
 
@@ -654,7 +655,7 @@ static int by_physics(const void *a, const void *b)
     return x->run < y->run ? -1 : x->run > y->run;
 }
 
-int pl_sweep_check(pl_sweep *s, rv_err *e)
+int pl_sweep_check(pl_sweep *s, rv_progress *pr, rv_err *e)
 {
     run_hash *h = malloc((s->n_runs + 1) * sizeof *h);
     size_t r, i;
@@ -672,6 +673,7 @@ int pl_sweep_check(pl_sweep *s, rv_err *e)
         h[r].run = r;
         s->same_as[r] = r;
         rc = run_case(s, r, NULL, h[r].raw, h[r].phys, e);
+        rv_progress_update(pr, (double)(r + 1));
     }
     if (rc == RV_OK) {
         /* Sorted by physics, then run: each group's first is its earliest. */

@@ -11,6 +11,7 @@
 #define PL_SWEEP_H
 
 #include "rv_plausible.h"
+#include "rv_progress.h"
 #include "rv_tree.h"
 #include "rv_units.h"
 
@@ -83,7 +84,8 @@ size_t pl_sweep_plausible(const pl_sweep *s, rv_plausible_fn fn, void *ctx);
  * depth and place of a void when no sleeper is unsupported
  * (track.unsupported.count 0 crossed with track.unsupported.gap), or a row
  * that repeats a product run.  Such a run need not be computed again.
+ * pr (may be NULL) is told of each run checked.
  */
-int pl_sweep_check(pl_sweep *s, rv_err *e);
+int pl_sweep_check(pl_sweep *s, rv_progress *pr, rv_err *e);
 
 #endif

@@ -127,8 +127,10 @@ same=1
 for t in runs.tsv regression.tsv attenuation.tsv; do
     cmp -s "$tmp/s1/$t" "$tmp/s2/$t" || same=0
 done
-[ $same -eq 1 ] && [ "$(wc -l <"$tmp/err3")" -eq 1 ] && grep -q "^pipeline: 2 runs (2 new, 0 reused)" "$tmp/err3" &&
-    pass "pipeline --no-progress: only the summary, the same tables byte for byte" ||
+# the run count said before the sweep, the summary after: nothing between
+[ $same -eq 1 ] && [ "$(wc -l <"$tmp/err3")" -eq 2 ] && grep -q "^pipeline: 2 runs: roughly " "$tmp/err3" &&
+    tail -1 "$tmp/err3" | grep -q "^pipeline: 2 runs (2 new, 0 reused)" &&
+    pass "pipeline --no-progress: only the run count and the summary, the same tables byte for byte" ||
     fail "pipeline --no-progress" "$(cat "$tmp/err3")"
 $PL "$tmp/sweep.yaml" -o "$tmp/s3" -j 2 -q 2>"$tmp/err4"
 [ ! -s "$tmp/err4" ] && pass "pipeline --quiet: nothing on stderr" || fail "pipeline -q" "$(cat "$tmp/err4")"
@@ -172,6 +174,6 @@ printf 'base: %s/cases/reference.yaml\nname: many\nsweep:\n  track.support.k: [%
     "$(pwd)" "$(seq -s, 20 1 319 | sed 's/,/ MN\/m, /g')" >"$tmp/many.yaml"
 RAILVIB_PROGRESS_INTERVAL=0.005 $PL --emit-jobs "$tmp/many.yaml" -o "$tmp/many" >/dev/null 2>"$tmp/err"
 grep -q "^pipeline: checking the runs' cases: [0-9]* % ([0-9 ]* of 300 runs), [0-9.]* s elapsed, ETA " "$tmp/err" &&
-    tail -1 "$tmp/err" | grep -q "^pipeline: prepared 300 runs in $tmp/many/ and wrote their jobs to stdout in " &&
+    tail -1 "$tmp/err" | grep -q "^pipeline: prepared 300 runs in $tmp/many/ and wrote their jobs, in phases, to $tmp/many/jobs/ (their paths to stdout) in " &&
     pass "pipeline: checking a 300-run sweep's cases reports its progress, then the summary" ||
     fail "case check progress" "$(head -c 600 "$tmp/err")"

@@ -27,7 +27,9 @@ trap 'rm -rf "$logs"' EXIT
 run() {
     name=$1; shift
     start=$(date +%s)
-    "$@" >"$logs/$name.log" 2>&1
+    # stdin from /dev/null: the queues feed their lists on stdin, which a
+    # test reading stdin would swallow.
+    "$@" >"$logs/$name.log" 2>&1 </dev/null
     rc=$?
     # A crash or a non-zero exit with no FAIL line is itself a failure.
     if [ $rc -ne 0 ] && ! grep -q "^FAIL" "$logs/$name.log"; then
