@@ -279,21 +279,32 @@ static int prepare(const pl_sweep *s, pl_folder *f, size_t r, int *unchanged,
     return rc;
 }
 
-/* The last line of a log that is not a warning, for the failure report
-   (nor a stage's closing "wrote ..." line: a run killed in its ground
-   stage did not fail in the track stage that wrote it). */
+/* Whether a log line is a stage's warning (`PROG: warning: …`, or with the
+   place of a value, `PROG: FILE:L:C: warning: …`) or its closing line
+   (`PROG: wrote …`): neither says why a run failed (a run killed in its
+   ground stage did not fail in the track stage that wrote its record). */
+static int is_stage_note(const char *line)
+{
+    static const char *const progs[] = {"track2d: ", "ground2d: ", "ground3d: "};
+    size_t i;
+    for (i = 0; i < sizeof progs / sizeof progs[0]; i++) {
+        size_t n = strlen(progs[i]);
+        if (strncmp(line, progs[i], n) != 0)
+            continue;
+        return strncmp(line + n, "warning", 7) == 0 || strncmp(line + n, "wrote ", 6) == 0 ||
+               strstr(line + n, ": warning: ") != NULL;
+    }
+    return 0;
+}
+
+/* The last line of a log that is not a stage's note, for the failure
+   report. */
 static void last_line(FILE *f, char *buf, size_t size)
 {
     char line[1024];
     buf[0] = '\0';
     while (fgets(line, sizeof line, f))
-        if (strncmp(line, "track2d: warning", 16) != 0 &&
-            strncmp(line, "ground2d: warning", 17) != 0 &&
-            strncmp(line, "ground3d: warning", 17) != 0 &&
-            strncmp(line, "track2d: wrote ", 15) != 0 &&
-            strncmp(line, "ground2d: wrote ", 16) != 0 &&
-            strncmp(line, "ground3d: wrote ", 16) != 0)
-        {
+        if (!is_stage_note(line)) {
             size_t n = strlen(line);
             if (n >= size)
                 n = size - 1;
