@@ -384,7 +384,6 @@ done:
     if (rc == RV_OK) {
         /* What was written where, and how: the last line a user reads. */
         char list[3 * 4200] = "", n1[32];
-        size_t n = 0, total = 1 + (o->history != NULL) + (o->surface != NULL);
         if (o->unit_response) {
             rv_progress_summary(cli, t0, "wrote the unit response (%s steps of %.3g s, "
                                 "%zu surface nodes) for %zu load%s to %s",
@@ -392,17 +391,8 @@ done:
                                 x.resp.dt, x.resp.n_nodes, x.n_loads,
                                 x.n_loads == 1 ? "" : "s", o->unit_response);
         } else {
-            rv_progress_item(list, sizeof list, n, n + 1 == total, "the PPV table (%zu "
-                             "receiver%s) to %s", x.r.n_rec, x.r.n_rec == 1 ? "" : "s",
-                             rv_progress_where(cli->output));
-            n++;
-            if (o->history)
-                rv_progress_item(list, sizeof list, n, n + 1 == total, "the histories to %s",
-                                 rv_progress_where(o->history));
-            n += o->history != NULL;
-            if (o->surface)
-                rv_progress_item(list, sizeof list, n, n + 1 == total, "the surface PPV to "
-                                 "%s", rv_progress_where(o->surface));
+            rv_progress_ppv_outputs(list, sizeof list, x.r.n_rec, cli->output, o->history,
+                                    o->surface, 0);
             rv_progress_summary(cli, t0, "wrote %s (%s steps of %.3g s, by %s%s)", list,
                                 rv_progress_count((double)x.s.n_steps, n1, sizeof n1),
                                 x.s.dt, o->response ? "convolution with " : "time stepping",

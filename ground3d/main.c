@@ -651,19 +651,9 @@ static int run(rv_cli *cli, const opts *o, rv_err *e)
             rc = rv_out_commit(&out[i], e);
     if (rc == RV_OK) {
         /* What was written where, and how: the last line a user reads. */
-        char list[3 * 4200] = "";
-        size_t n = 0, total = 1 + (o->history != NULL) + (o->surface != NULL);
-        rv_progress_item(list, sizeof list, n, n + 1 == total, "the PPV table (%zu "
-                         "receiver%s) to %s", x.n_rec, x.n_rec == 1 ? "" : "s",
-                         rv_progress_where(cli->output));
-        n++;
-        if (o->history)
-            rv_progress_item(list, sizeof list, n, n + 1 == total, "the histories to %s",
-                             rv_progress_where(o->history));
-        n += o->history != NULL;
-        if (o->surface)
-            rv_progress_item(list, sizeof list, n, n + 1 == total, "the surface PPV (%zu "
-                             "points) to %s", x.n_surf, rv_progress_where(o->surface));
+        char list[3 * 4200];
+        rv_progress_ppv_outputs(list, sizeof list, x.n_rec, cli->output, o->history,
+                                o->surface, x.n_surf);
         rv_progress_summary(cli, t0, "wrote %s (%zu sources, %zu frequencies to %.4g Hz%s%s)",
                             list, x.pass.n_src, x.res.n_freq, x.pass.f_max,
                             x.have_resp ? ", Green's functions from " : "",

@@ -750,12 +750,13 @@ int rv_case_check(const rv_schema *s, const rv_tree *t, rv_err *e)
     return rc;
 }
 
-/* A pattern component "*" matches an index or a name (a list item
-   addressed by its name field). */
-static int key_matches(const char *pattern, const char *path)
+int rv_case_path_matches(const char *pattern, const char *path)
 {
     while (*pattern && *path) {
-        if (*pattern == '*') {
+        if (*pattern == '*' && *path == '*') {
+            pattern++;
+            path++;
+        } else if (*pattern == '*') {
             size_t len = strcspn(path, ".");
             if (len == 0)
                 return 0;
@@ -772,7 +773,7 @@ const rv_key *rv_case_find_key(const rv_schema *s, const char *path)
 {
     size_t i;
     for (i = 0; i < s->n_keys; i++)
-        if (key_matches(s->keys[i].path, path))
+        if (rv_case_path_matches(s->keys[i].path, path))
             return &s->keys[i];
     return NULL;
 }

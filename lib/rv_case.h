@@ -111,6 +111,11 @@ const char *rv_case_written(const rv_tree *t, const char *a, const char *b);
 /* Write the key reference as a Markdown table. */
 int rv_case_write_docs(const rv_schema *s, FILE *f);
 
+/* Whether key path pattern (a "*" for any list item) matches path, whose
+   list items are written by index, by name (ground.layers.soil.E) or as
+   "*" themselves. */
+int rv_case_path_matches(const char *pattern, const char *path);
+
 /* Levenshtein distance (for suggestions); exported for tests. */
 size_t rv_edit_distance(const char *a, const char *b);
 

@@ -281,31 +281,35 @@ void rv_cli_report(const char *program, const rv_err *e)
     fprintf(stderr, "%s: %s\n", program, safe);
 }
 
-void rv_cli_warn(const rv_cli *cli, const char *fmt, ...)
+void rv_cli_say(const rv_cli *cli, const char *text)
 {
-    char msg[RV_ERR_MSG], safe[4 * RV_ERR_MSG];
-    va_list ap;
+    char safe[8 * RV_ERR_MSG];
     if (cli->quiet)
         return;
+    rv_esc_term(text, safe, sizeof safe);
+    fprintf(stderr, "%s: %s\n", cli->program, safe);
+}
+
+void rv_cli_warn(const rv_cli *cli, const char *fmt, ...)
+{
+    char msg[RV_ERR_MSG], line[RV_ERR_MSG + 16];
+    va_list ap;
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    rv_esc_term(msg, safe, sizeof safe);
-    fprintf(stderr, "%s: warning: %s\n", cli->program, safe);
+    snprintf(line, sizeof line, "warning: %s", msg);
+    rv_cli_say(cli, line);
 }
 
 void rv_cli_warn_at(const rv_cli *cli, const char *where, const char *fmt, ...)
 {
-    char msg[RV_ERR_MSG], line[2 * RV_ERR_MSG], safe[8 * RV_ERR_MSG];
+    char msg[RV_ERR_MSG], line[2 * RV_ERR_MSG];
     va_list ap;
-    if (cli->quiet)
-        return;
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     snprintf(line, sizeof line, "%s: warning: %s", where, msg);
-    rv_esc_term(line, safe, sizeof safe);
-    fprintf(stderr, "%s: %s\n", cli->program, safe);
+    rv_cli_say(cli, line);
 }
 
 /* The source revision the Makefile found (git describe at build time),

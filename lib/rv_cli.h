@@ -90,6 +90,10 @@ int rv_cli_whole(const char *option, const char *text, long lo, long hi, long *o
  */
 int rv_cli_exit(rv_cli *cli, const char *program, int rc, const rv_err *e);
 
+/* "PROGRAM: text" on stderr, made safe for a terminal (rv_esc_term);
+   nothing with --quiet.  The one way programs speak besides errors. */
+void rv_cli_say(const rv_cli *cli, const char *text);
+
 /* Print a warning unless quiet (made safe for a terminal). */
 void rv_cli_warn(const rv_cli *cli, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));

@@ -1,5 +1,7 @@
 #include "rv_plausible.h"
 
+#include "rv_case.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -109,33 +111,12 @@ static const rv_plausible table[] = {
      "coarser than any useful profile", "points about 1 m apart"},
 };
 
-/* Does a concrete path match a pattern whose "*" stands for a list item? */
-static int matches(const char *pattern, const char *path)
-{
-    while (*pattern && *path) {
-        if (*pattern == '*' && *path == '*') {
-            pattern++;
-            path++;
-        } else if (*pattern == '*') {
-            /* An index, or the name of a list item (a swept path such as
-               ground.layers.soil.E). */
-            size_t len = strcspn(path, ".");
-            if (len == 0)
-                return 0;
-            path += len;
-            pattern++;
-        } else if (*pattern++ != *path++) {
-            return 0;
-        }
-    }
-    return *pattern == '\0' && *path == '\0';
-}
 
 const rv_plausible *rv_plausible_find(const char *path)
 {
     size_t i;
     for (i = 0; i < sizeof table / sizeof table[0]; i++)
-        if (matches(table[i].path, path))
+        if (rv_case_path_matches(table[i].path, path))
             return &table[i];
     return NULL;
 }

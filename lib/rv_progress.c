@@ -8,7 +8,6 @@
 
 #include "rv_cli.h"
 #include "rv_err.h"
-#include "rv_esc.h"
 #include "rv_time.h"
 
 /* The periodic lines' interval: RAILVIB_PROGRESS_INTERVAL (the tests' few
@@ -185,7 +184,7 @@ void rv_progress_end(rv_progress *p)
 
 void rv_progress_summary(const rv_cli *cli, double t0, const char *fmt, ...)
 {
-    char msg[RV_ERR_MSG], safe[4 * RV_ERR_MSG], dur[40];
+    char msg[RV_ERR_MSG], dur[40];
     size_t used;
     va_list ap;
     if (cli->quiet)
@@ -196,8 +195,7 @@ void rv_progress_summary(const rv_cli *cli, double t0, const char *fmt, ...)
     used = strlen(msg);
     snprintf(msg + used, sizeof msg - used, " in %s",
              rv_progress_duration(rv_time_wall() - t0, dur, sizeof dur));
-    rv_esc_term(msg, safe, sizeof safe);
-    fprintf(stderr, "%s: %s\n", cli->program, safe);
+    rv_cli_say(cli, msg);
 }
 
 const char *rv_progress_where(const char *path)
@@ -216,4 +214,24 @@ void rv_progress_item(char *list, size_t size, size_t n, int last, const char *f
     va_start(ap, fmt);
     vsnprintf(list + used, size - used, fmt, ap);
     va_end(ap);
+}
+
+void rv_progress_ppv_outputs(char *list, size_t size, size_t n_rec, const char *table,
+                             const char *history, const char *surface, size_t n_surface)
+{
+    size_t n = 0, total = 1 + (history != NULL) + (surface != NULL);
+    char points[64] = "";
+    list[0] = '\0';
+    rv_progress_item(list, size, n, n + 1 == total, "the PPV table (%zu receiver%s) to %s",
+                     n_rec, n_rec == 1 ? "" : "s", rv_progress_where(table));
+    n++;
+    if (history)
+        rv_progress_item(list, size, n, n + 1 == total, "the histories to %s",
+                         rv_progress_where(history));
+    n += history != NULL;
+    if (n_surface)
+        snprintf(points, sizeof points, " (%zu points)", n_surface);
+    if (surface)
+        rv_progress_item(list, size, n, 1, "the surface PPV%s to %s", points,
+                         rv_progress_where(surface));
 }

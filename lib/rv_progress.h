@@ -86,4 +86,10 @@ void rv_progress_item(char *list, size_t size, size_t n, int last, const char *f
 void rv_progress_summary(const struct rv_cli *cli, double t0, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* A ground stage's outputs for its closing line: "the PPV table (N
+   receivers) to T, the histories to H and the surface PPV (M points) to
+   S", the optional ones left out when NULL (n_surface 0: not said). */
+void rv_progress_ppv_outputs(char *list, size_t size, size_t n_rec, const char *table,
+                             const char *history, const char *surface, size_t n_surface);
+
 #endif
