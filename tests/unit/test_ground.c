@@ -9,6 +9,7 @@
 #include "check.h"
 #include "g2_model.h"
 #include "g2_run.h"
+#include "g2_defaults.h"
 #include "lamb2d.h"
 #include "rv_fft.h"
 #include "rv_tree.h"
@@ -378,107 +379,6 @@ static void matrix_free(void)
 }
 
 
-/*
- * ground2d at its defaults, through the program's own set-up (g2_setup_init,
- * g2_setup_time: the automatic frequency, element size, domain and time
- * step), under a Ricker line load given as a load record: the velocities
- * at the receivers over 0..dur.  yaml is the case (its ground section);
- * sets are further "PATH=VALUE" overrides (NULL-terminated, may be NULL).
- * Returns 0, or prints FAIL and returns -1.
- */
-typedef struct defaults_run {
-    size_t n, n_rec;
-    double dt, f_max, h, width, depth;
-    int dofs;
-    double *vz, *vx;
-} defaults_run;
-
-static int run_defaults(const char *yaml, const char *const *sets, double f0, double t0,
-                        double dur, defaults_run *out)
-{
-    rv_tree *t = NULL;
-    rv_ground c;
-    rv_load l;
-    g2_setup s;
-    g2_model m;
-    g2_result r;
-    rv_err e;
-    const double dt_rec = 1e-4;
-    size_t k, n_rec = (size_t)(dur / dt_rec) + 1;
-    int rc, i;
-    lamb2d_problem p;
-    memset(out, 0, sizeof *out);
-    memset(&l, 0, sizeof l);
-    memset(&c, 0, sizeof c);
-    memset(&m, 0, sizeof m);
-    memset(&r, 0, sizeof r);
-    memset(&s, 0, sizeof s);
-    rv_err_clear(&e);
-    rc = rv_tree_load_string(yaml, "defaults", &t, &e);
-    for (i = 0; rc == RV_OK && sets && sets[i]; i++)
-        rc = rv_tree_set(t, sets[i], &e);
-    if (rc == RV_OK)
-        rc = rv_ground_load(t, &c, &e);
-    if (rc != RV_OK) {
-        printf("FAIL defaults case: %s\n", e.msg);
-        rv_tree_free(&t);
-        return -1;
-    }
-    /* The record: F(t) of a Ricker, spacing = rails so that the line load
-       is F − F(0) N/m (F(0) is 1.8e-5 of the peak at f0·t0 >= 1.2). */
-    l.n = n_rec;
-    l.t = malloc(n_rec * sizeof *l.t);
-    l.force = malloc(n_rec * sizeof *l.force);
-    l.h.spacing_m = (double)c.rails;
-    l.h.support_k_N_m = c.support_k;
-    p.rho = 1800.0;
-    p.cs = 142.0;
-    p.cp = 265.0;
-    p.f0 = f0;
-    p.t0 = t0;
-    p.F0 = 1.0;
-    for (k = 0; k < n_rec; k++) {
-        l.t[k] = (double)k * dt_rec;
-        lamb2d_source(&p, l.t[k], &l.force[k], NULL);
-    }
-    l.h.rows = (long)n_rec;
-    rc = g2_setup_init(&c, t, &l, NULL, NULL, &s, &e);
-    if (rc == RV_OK)
-        rc = g2_model_build(s.layers, s.n_layers, &s.mesh, &m, &e);
-    if (rc == RV_OK)
-        rc = g2_setup_time(&c, t, &l, &m, &s, &e);
-    if (rc == RV_OK)
-        rc = g2_run(&c, &s, &m, 0, 0, &r, &e);
-    if (rc == RV_OK) {
-        out->n = r.n;
-        out->n_rec = r.n_rec;
-        out->dt = s.dt;
-        out->f_max = s.f_max;
-        out->h = s.h;
-        out->width = s.mesh.width;
-        out->depth = s.mesh.depth;
-        out->dofs = m.n_dof;
-        out->vz = r.vz;
-        out->vx = r.vx;
-        r.vz = r.vx = NULL;
-    } else {
-        printf("FAIL defaults run: %s\n", e.msg);
-    }
-    g2_result_free(&r);
-    g2_model_free(&m);
-    g2_setup_free(&s);
-    rv_ground_free(&c);
-    rv_load_free(&l);
-    rv_tree_free(&t);
-    return rc == RV_OK ? 0 : -1;
-}
-
-static void defaults_free(defaults_run *d)
-{
-    free(d->vz);
-    free(d->vx);
-    memset(d, 0, sizeof *d);
-}
 
 static const char lamb_case[] =
     "name: lamb\n"

@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "g2_defaults.h"
 #include "g2_model.h"
 #include "g3_field.h"
 #include "g3_response.h"
@@ -745,6 +746,120 @@ static void test_response(void)
     free(f);
 }
 
+/*
+ * The accuracy ground2d's defaults give on the reference layers (the
+ * section of Zakeri et al., undamped as the spectral-element peer they
+ * were compared with, the subgrade's E as from_support gives for
+ * 50 MN/m) under a 30 Hz Ricker line load at the five default receivers:
+ * against this stage's wavenumber integration of a 240 m line of point
+ * forces, its plane-strain limit (test_line_load_layered: 0.13 % at a
+ * fine mesh), an independent method.  docs/ground2d.md states the figure.
+ */
+static void test_ground2d_defaults_layered(void)
+{
+    static const char yaml[] =
+        "name: layered\n"
+        "ground:\n"
+        "  layers: [{name: ballast, thickness: 0.35 m, E: 200 MPa, nu: 0.3, rho: 1800, "
+        "damping: 0}, {name: sub-ballast, thickness: 0.15 m, E: 150 MPa, nu: 0.3, rho: 1900, "
+        "damping: 0}, {name: subgrade, thickness: 1 m, E: 67.26 MPa, nu: 0.35, rho: 1900, "
+        "damping: 0}, {name: soil, thickness: auto, E: 94.4 MPa, nu: 0.3, rho: 1800, "
+        "damping: 0}]\n"
+        "  duration: 0.35 s\n";
+    const rv_layer L2[4] = {{"ballast", 0.35, 200e6, 0.3, 1800.0, 0.0},
+                            {"sub-ballast", 0.15, 150e6, 0.3, 1900.0, 0.0},
+                            {"subgrade", 1.0, 67.26e6, 0.35, 1900.0, 0.0},
+                            {"soil", NAN, 94.4e6, 0.3, 1800.0, 0.0}};
+    /* 0.35 s: the line's ends (120 m at the soil's c_p, 265 m/s: 0.45 s)
+       are not heard; 2.5e-4 s: 67 samples a period at 60 Hz, so linear
+       interpolation at ground2d's times costs < 3e-4. */
+    const double f0 = 30.0, t0 = 0.05, dur = 0.35, dt3 = 2.5e-4, s = 0.5, Y = 120.0;
+    const size_t n3 = (size_t)(dur / dt3) + 1, n_src = (size_t)(2.0 * Y / s) + 1;
+    g3_layer L3[4];
+    g3_point rec3[16];
+    g3_problem p;
+    g3_result r;
+    rv_err e;
+    defaults_run d;
+    lamb2d_problem lp;
+    g3_source *src = malloc(n_src * sizeof *src);
+    double *fs = malloc(n3 * sizeof *fs), f00, worst = 0.0;
+    size_t j, k;
+    memset(&r, 0, sizeof r);
+    rv_err_clear(&e);
+    if (!src || !fs || run_defaults(yaml, NULL, f0, t0, dur, &d)) {
+        free(src);
+        free(fs);
+        return;
+    }
+    for (k = 0; k < 4; k++) {
+        L3[k].thickness = isnan(L2[k].thickness) ? 0.0 : L2[k].thickness;
+        L3[k].cs = rv_layer_cs(&L2[k]);
+        L3[k].cp = rv_layer_cp(&L2[k]);
+        L3[k].rho = L2[k].rho;
+        L3[k].damping = 0.0;
+    }
+    /* The same line load, F(t) − F(0) N/m: point forces of s·(F − F(0))
+       every s along the track. */
+    lp.rho = 1800.0;
+    lp.cs = 142.0;
+    lp.cp = 265.0;
+    lp.f0 = f0;
+    lp.t0 = t0;
+    lp.F0 = 1.0;
+    lamb2d_source(&lp, 0.0, &f00, NULL);
+    for (k = 0; k < n3; k++) {
+        lamb2d_source(&lp, (double)k * dt3, &fs[k], NULL);
+        fs[k] -= f00;
+    }
+    for (k = 0; k < n_src; k++) {
+        src[k].x = 0.0;
+        src[k].y = -Y + s * (double)k;
+        src[k].load = 0;
+        src[k].weight = s;
+        src[k].delay = 0.0;
+    }
+    for (j = 0; j < d.n_rec && j < 16; j++) {
+        rec3[j].x = d.x[j];
+        rec3[j].y = 0.0;
+    }
+    one_load(&p, L3, 4, src, n_src, fs, n3, dt3, 1.0, rec3, j, 100.0);
+    if (g3_field_solve(&p, &r, &e) != RV_OK) {
+        printf("FAIL ground3d line load for ground2d's defaults: %s\n", e.msg);
+        goto done;
+    }
+    for (j = 0; j < d.n_rec && j < r.n_rec; j++) {
+        double nz = 0.0, dz = 0.0, nx = 0.0, dx = 0.0;
+        for (k = 0; k < d.n; k++) {
+            double t = (double)k * d.dt, w, bz, bx;
+            size_t i = (size_t)(t / r.dt);
+            if (i + 1 >= r.n_t)
+                break;
+            w = t / r.dt - (double)i;
+            bz = (1.0 - w) * r.vz[j * r.n_t + i] + w * r.vz[j * r.n_t + i + 1];
+            bx = (1.0 - w) * r.vx[j * r.n_t + i] + w * r.vx[j * r.n_t + i + 1];
+            nz += (d.vz[j * d.n + k] - bz) * (d.vz[j * d.n + k] - bz);
+            dz += bz * bz;
+            nx += (d.vx[j * d.n + k] - bx) * (d.vx[j * d.n + k] - bx);
+            dx += bx * bx;
+        }
+        NOTE("ground2d's defaults on the reference layers, 30 Hz Ricker, at %g m: relative "
+             "L2 vz %.4f, vx %.4f", d.x[j], sqrt(nz / dz), sqrt(nx / dx));
+        worst = fmax(worst, fmax(sqrt(nz / dz), sqrt(nx / dx)));
+    }
+    NOTE("ground2d's defaults on the reference layers: dt %.3g s, h %.3g m, %g x %g m, %d DOFs",
+         d.dt, d.h, d.width, d.depth, d.dofs);
+    /* 1 %: what the docs claim for the defaults */
+    CHECK("ground2d at its defaults on the reference layers (30 Hz Ricker) is the wavenumber "
+          "integration's plane-strain limit within 1 % (L2, vz and vx, every default receiver)",
+          worst <= 0.01, "worst %.4f", worst);
+done:
+    g3_result_free(&r);
+    defaults_free(&d);
+    free(src);
+    free(fs);
+}
+
 int main(void)
 {
     test_kernel();
@@ -752,6 +867,7 @@ int main(void)
     test_lamb3d();
     test_line_load();
     test_line_load_layered();
+    test_ground2d_defaults_layered();
     test_dispersion();
     test_moving_load();
     test_reciprocity();
