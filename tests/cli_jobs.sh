@@ -80,6 +80,31 @@ else
     fail "emit-jobs --no-reuse" "$(cat "$tmp/err")"
 fi
 
+# --- runs of the same physics (no void, two gaps): the second is copied
+# from the first in a phase of its own, as a local sweep copies it
+cat >"$tmp/same.yaml" <<YAML
+base: $(pwd)/cases/reference.yaml
+name: jobs same
+sweep:
+  track.unsupported.count: [0]
+  track.unsupported.gap: [1 mm, 2 mm]
+solver: {approach: 1 m, run_out: 0 m}
+ground: {receivers: [3 m, 6 m], width: 12 m, depth: 12 m, mesh: {max_frequency: 10 Hz}}
+YAML
+$PL "$tmp/same.yaml" -o "$tmp/local5" -j 2 2>/dev/null
+if $PL --emit-jobs "$tmp/same.yaml" -o "$tmp/jobs5" >"$tmp/phases5.txt" 2>"$tmp/err"; then
+    run_phases "$tmp/phases5.txt" parallel >"$tmp/par5.out" 2>&1
+    $PL merge "$tmp/jobs5" 2>>"$tmp/err"
+    differ=$(same_tree "$tmp/local5" "$tmp/jobs5")
+    [ "$(wc -l <"$tmp/phases5.txt")" -eq 5 ] && [ "$(wc -l <"$tmp/jobs5/jobs/phase-1.txt")" -eq 1 ] &&
+        [ "$(cat "$tmp/jobs5/jobs/phase-5.txt")" != "" ] && [ -z "$differ" ] &&
+        grep -q "is the same physics as run 1" "$tmp/err" &&
+        pass "emit-jobs: a run of the same physics is tracked once and copied in phase 5; merge = a local sweep" ||
+        fail "same physics phases" "$(cat "$tmp/phases5.txt" "$tmp/err" "$tmp/par5.out"; echo "differ: $differ")"
+else
+    fail "emit-jobs same physics" "$(cat "$tmp/err")"
+fi
+
 # --- the jobs' errors
 $PL --emit-jobs "$tmp/g2.yaml" -o "$tmp/jobs3" >/dev/null 2>&1
 expect "pipeline job: a ground job before its plan names the missing plan" 4 \
