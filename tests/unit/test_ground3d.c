@@ -772,8 +772,10 @@ static void test_ground2d_defaults_layered(void)
                             {"soil", NAN, 94.4e6, 0.3, 1800.0, 0.0}};
     /* 0.35 s: the line's ends (120 m at the soil's c_p, 265 m/s: 0.45 s)
        are not heard; 2.5e-4 s: 67 samples a period at 60 Hz, so linear
-       interpolation at ground2d's times costs < 3e-4. */
-    const double f0 = 30.0, t0 = 0.05, dur = 0.35, dt3 = 2.5e-4, s = 0.5, Y = 120.0;
+       interpolation at ground2d's times costs < 3e-4; forces 1 m apart:
+       the line's aliased terms decay as e^{−2πx/s}, 7e-9 at 3 m (0.5 m
+       gives the same figures). */
+    const double f0 = 30.0, t0 = 0.05, dur = 0.35, dt3 = 2.5e-4, s = 1.0, Y = 120.0;
     const size_t n3 = (size_t)(dur / dt3) + 1, n_src = (size_t)(2.0 * Y / s) + 1;
     g3_layer L3[4];
     g3_point rec3[16];
@@ -823,6 +825,9 @@ static void test_ground2d_defaults_layered(void)
         rec3[j].x = d.x[j];
         rec3[j].y = 0.0;
     }
+    /* a 1 s window to 100 Hz: 1.5 s to 120 Hz changes the figures by
+       1e-4 at most (measured), so the truth is converged well below the
+       1 % checked */
     one_load(&p, L3, 4, src, n_src, fs, n3, dt3, 1.0, rec3, j, 100.0);
     if (g3_field_solve(&p, &r, &e) != RV_OK) {
         printf("FAIL ground3d line load for ground2d's defaults: %s\n", e.msg);
