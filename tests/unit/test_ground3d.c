@@ -35,6 +35,27 @@ static double *ricker(double f0, double t0, double F0, double dt, size_t n)
     return f;
 }
 
+/* The reference section's layers, undamped (as the spectral-element peer
+   they were compared with), the subgrade's E as from_support gives for
+   50 MN/m. */
+static const rv_layer reference_layers[4] = {{"ballast", 0.35, 200e6, 0.3, 1800.0, 0.0},
+                                             {"sub-ballast", 0.15, 150e6, 0.3, 1900.0, 0.0},
+                                             {"subgrade", 1.0, 67.26e6, 0.35, 1900.0, 0.0},
+                                             {"soil", NAN, 94.4e6, 0.3, 1800.0, 0.0}};
+
+/* ground2d's layers as ground3d's, undamped (a half-space thickness 0). */
+static void undamped_g3_layers(const rv_layer *L2, size_t n, g3_layer *L3)
+{
+    size_t k;
+    for (k = 0; k < n; k++) {
+        L3[k].thickness = isnan(L2[k].thickness) ? 0.0 : L2[k].thickness;
+        L3[k].cs = rv_layer_cs(&L2[k]);
+        L3[k].cp = rv_layer_cp(&L2[k]);
+        L3[k].rho = L2[k].rho;
+        L3[k].damping = 0.0;
+    }
+}
+
 static double rel_l2(const double *a, const double *b, size_t n)
 {
     double num = 0.0, den = 0.0;
@@ -279,10 +300,7 @@ static void test_line_load_layered(void)
 {
     /* ballast, sub-ballast, subgrade (E for 50 MN/m per rail seat, as
        from_support gives), soil */
-    const rv_layer L2[4] = {{"ballast", 0.35, 200e6, 0.3, 1800.0, 0.0},
-                            {"sub-ballast", 0.15, 150e6, 0.3, 1900.0, 0.0},
-                            {"subgrade", 1.0, 67.26e6, 0.35, 1900.0, 0.0},
-                            {"soil", NAN, 94.4e6, 0.3, 1800.0, 0.0}};
+    const rv_layer *L2 = reference_layers;
     const double f0 = 15.0, t0 = 0.09, dt = 2.5e-4, s = 0.5, Y = 160.0;
     /* 0.25 s: the Rayleigh pulse has passed 10 m (t0 + 10 m/≈120 m/s +
        half a period) and neither the mesh's boundaries 40 m away (Lysmer
@@ -305,13 +323,7 @@ static void test_line_load_layered(void)
     double *q = ricker(f0, t0, 1.0, dt, n), *vz = malloc(3 * n * sizeof *vz),
            *vx = malloc(3 * n * sizeof *vx), *fs = malloc(n * sizeof *fs);
     rv_err_clear(&e);
-    for (k = 0; k < 4; k++) {
-        L3[k].thickness = isnan(L2[k].thickness) ? 0.0 : L2[k].thickness;
-        L3[k].cs = rv_layer_cs(&L2[k]);
-        L3[k].cp = rv_layer_cp(&L2[k]);
-        L3[k].rho = L2[k].rho;
-        L3[k].damping = 0.0;
-    }
+    undamped_g3_layers(L2, 4, L3);
     /* ground2d: order 4, 8 points per wavelength of the slowest shear wave
        (the subgrade's 114 m/s) at 45 Hz, where the 15 Hz Ricker has 1e-3
        of its peak amplitude */
@@ -766,10 +778,7 @@ static void test_ground2d_defaults_layered(void)
         "damping: 0}, {name: soil, thickness: auto, E: 94.4 MPa, nu: 0.3, rho: 1800, "
         "damping: 0}]\n"
         "  duration: 0.35 s\n";
-    const rv_layer L2[4] = {{"ballast", 0.35, 200e6, 0.3, 1800.0, 0.0},
-                            {"sub-ballast", 0.15, 150e6, 0.3, 1900.0, 0.0},
-                            {"subgrade", 1.0, 67.26e6, 0.35, 1900.0, 0.0},
-                            {"soil", NAN, 94.4e6, 0.3, 1800.0, 0.0}};
+    const rv_layer *L2 = reference_layers;
     /* 0.35 s: the line's ends (120 m at the soil's c_p, 265 m/s: 0.45 s)
        are not heard; 2.5e-4 s: 67 samples a period at 60 Hz, so linear
        interpolation at ground2d's times costs < 3e-4; forces 1 m apart:
@@ -794,13 +803,7 @@ static void test_ground2d_defaults_layered(void)
         free(fs);
         return;
     }
-    for (k = 0; k < 4; k++) {
-        L3[k].thickness = isnan(L2[k].thickness) ? 0.0 : L2[k].thickness;
-        L3[k].cs = rv_layer_cs(&L2[k]);
-        L3[k].cp = rv_layer_cp(&L2[k]);
-        L3[k].rho = L2[k].rho;
-        L3[k].damping = 0.0;
-    }
+    undamped_g3_layers(L2, 4, L3);
     /* The same line load, F(t) − F(0) N/m: point forces of s·(F − F(0))
        every s along the track. */
     lp.rho = 1800.0;
