@@ -12,6 +12,21 @@
 #include "rv_record.h"
 #include "rv_tree.h"
 
+double defaults_ricker(double f0, double t0, double t)
+{
+    /* Only the source function is used: the medium is any. */
+    lamb2d_problem p;
+    double f = 0.0;
+    p.rho = 1800.0;
+    p.cs = 142.0;
+    p.cp = 265.0;
+    p.f0 = f0;
+    p.t0 = t0;
+    p.F0 = 1.0;
+    lamb2d_source(&p, t, &f, NULL);
+    return f;
+}
+
 int run_defaults(const char *yaml, const char *const *sets, double f0, double t0, double dur,
                  defaults_run *out)
 {
@@ -25,7 +40,6 @@ int run_defaults(const char *yaml, const char *const *sets, double f0, double t0
     const double dt_rec = 1e-4;
     size_t k, n_rec = (size_t)(dur / dt_rec) + 1;
     int rc, i;
-    lamb2d_problem p;
     memset(out, 0, sizeof *out);
     memset(&l, 0, sizeof l);
     memset(&c, 0, sizeof c);
@@ -50,15 +64,9 @@ int run_defaults(const char *yaml, const char *const *sets, double f0, double t0
     l.force = malloc(n_rec * sizeof *l.force);
     l.h.spacing_m = (double)c.rails;
     l.h.support_k_N_m = c.support_k;
-    p.rho = 1800.0;
-    p.cs = 142.0;
-    p.cp = 265.0;
-    p.f0 = f0;
-    p.t0 = t0;
-    p.F0 = 1.0;
     for (k = 0; k < n_rec; k++) {
         l.t[k] = (double)k * dt_rec;
-        lamb2d_source(&p, l.t[k], &l.force[k], NULL);
+        l.force[k] = defaults_ricker(f0, t0, l.t[k]);
     }
     l.h.rows = (long)n_rec;
     rc = g2_setup_init(&c, t, &l, NULL, NULL, &s, &e);

@@ -29,4 +29,8 @@ int run_defaults(const char *yaml, const char *const *sets, double f0, double t0
 
 void defaults_free(defaults_run *d);
 
+/* The Ricker force F(t) of unit peak, centre frequency f0 and delay t0
+   (lamb2d_source's), that run_defaults loads the ground with. */
+double defaults_ricker(double f0, double t0, double t);
+
 #endif

@@ -56,6 +56,20 @@ static void undamped_g3_layers(const rv_layer *L2, size_t n, g3_layer *L3)
     }
 }
 
+/* n point forces of load 0 every s along the track from y = −Y, each
+   weighted s: a line load of the load's value per metre. */
+static void line_of_forces(g3_source *src, size_t n, double Y, double s)
+{
+    size_t k;
+    for (k = 0; k < n; k++) {
+        src[k].x = 0.0;
+        src[k].y = -Y + s * (double)k;
+        src[k].load = 0;
+        src[k].weight = s;
+        src[k].delay = 0.0;
+    }
+}
+
 static double rel_l2(const double *a, const double *b, size_t n)
 {
     double num = 0.0, den = 0.0;
@@ -357,13 +371,7 @@ static void test_line_load_layered(void)
     g2_model_free(&m);
     /* ground3d: point forces of s·q every s along y, at 1 kHz (the
        Ricker's spectrum is 1e-9 above 60 Hz: nothing aliases) */
-    for (k = 0; k < n_src; k++) {
-        src[k].x = 0.0;
-        src[k].y = -Y + s * (double)k;
-        src[k].load = 0;
-        src[k].weight = s;
-        src[k].delay = 0.0;
-    }
+    line_of_forces(src, n_src, Y, s);
     for (k = 0; k < n / 4; k++)
         fs[k] = q[4 * k];
     for (j = 0; j < 3; j++) {
@@ -792,7 +800,6 @@ static void test_ground2d_defaults_layered(void)
     g3_result r;
     rv_err e;
     defaults_run d;
-    lamb2d_problem lp;
     g3_source *src = malloc(n_src * sizeof *src);
     double *fs = malloc(n3 * sizeof *fs), f00, worst = 0.0;
     size_t j, k;
@@ -806,24 +813,10 @@ static void test_ground2d_defaults_layered(void)
     undamped_g3_layers(L2, 4, L3);
     /* The same line load, F(t) − F(0) N/m: point forces of s·(F − F(0))
        every s along the track. */
-    lp.rho = 1800.0;
-    lp.cs = 142.0;
-    lp.cp = 265.0;
-    lp.f0 = f0;
-    lp.t0 = t0;
-    lp.F0 = 1.0;
-    lamb2d_source(&lp, 0.0, &f00, NULL);
-    for (k = 0; k < n3; k++) {
-        lamb2d_source(&lp, (double)k * dt3, &fs[k], NULL);
-        fs[k] -= f00;
-    }
-    for (k = 0; k < n_src; k++) {
-        src[k].x = 0.0;
-        src[k].y = -Y + s * (double)k;
-        src[k].load = 0;
-        src[k].weight = s;
-        src[k].delay = 0.0;
-    }
+    f00 = defaults_ricker(f0, t0, 0.0);
+    for (k = 0; k < n3; k++)
+        fs[k] = defaults_ricker(f0, t0, (double)k * dt3) - f00;
+    line_of_forces(src, n_src, Y, s);
     for (j = 0; j < d.n_rec && j < 16; j++) {
         rec3[j].x = d.x[j];
         rec3[j].y = 0.0;
