@@ -70,10 +70,64 @@ expect "a rigid sleeper is refused at its key (exit 3)" 3 "rigid.yaml:4:12: trac
     "$BIN/trackfreq" "$tmp/rigid.yaml"
 expect "blocks longer than the half sleeper are refused (exit 3)" 3 "trackfreq.bibloc.block_length" \
     "$BIN/trackfreq" cases/sleeper-noise-bibloc.yaml --set trackfreq.bibloc.block_length=1.3m
-expect "both outputs on stdout are refused (exit 2)" 2 "cannot both go to stdout" \
+expect "two outputs on stdout are refused (exit 2)" 2 "can go to stdout" \
     "$BIN/trackfreq" cases/sleeper-noise.yaml --receptance -
 expect "a misspelt key is named with the right one (exit 3)" 3 'did you mean "trackfreq.vibration"' \
     "$BIN/trackfreq" cases/sleeper-noise.yaml --set trackfreq.vibraton=antisymmetric
 expect "a roughness table that misses the bands is refused (exit 3)" 3 "roughness" \
     "$BIN/trackfreq" cases/sleeper-noise.yaml --set trackfreq.roughness.spectrum=table \
     --set "trackfreq.roughness.table=[{wavelength: 10 m, level: 5}, {wavelength: 8 m, level: 5}]"
+
+# The velocities against the receptance, exactly: with one line a band the
+# band's line is its centre, and with frequencies 10^(n/10) Hz (10 Hz–10 kHz,
+# 31 of them) the receptance record has a row there, so the rail's velocity
+# at the contact is 2π·f·|α|·F_rms, and the sleeper's at the rail seat
+# (x = 0.75 m) 2π·f·|α_seat|·F_rms, to rounding (1e-9).
+expect "velocities on the band centres" 0 "" "$BIN/trackfreq" cases/sleeper-noise.yaml -q \
+    --set trackfreq.lines_per_band=1 --set trackfreq.frequency.min=10Hz \
+    --set trackfreq.frequency.max=10kHz --set trackfreq.frequency.count=31 \
+    --receptance "$tmp/rec1.tsv" --sleeper "$tmp/sl1.tsv" -o "$tmp/pw1.tsv"
+awk -F'\t' '
+    FILENAME ~ /rec1/ && !/^#/ && $1 != "f_Hz" {a[sprintf("%.6g", $1)] = $2; seat[sprintf("%.6g", $1)] = $6; next}
+    FILENAME ~ /pw1/ && !/^#/ && $1 != "f_c_Hz" {k = sprintf("%.6g", $1); fc[k] = $1; F[k] = $7; vr[k] = $8; next}
+    FILENAME ~ /sl1/ && !/^#/ && $1 != "f_c_Hz" && $2 == 0.75 {vs[sprintf("%.6g", $1)] = $3}
+    function off(got, want) { d = got / want - 1; return d < 0 ? -d : d }
+    END {pi = 3.14159265358979
+         for (k in F) { if (!(k in a) || !(k in vs)) {bad = 1; continue}; n++
+             if (off(vr[k], 2 * pi * fc[k] * a[k] * F[k]) > 1e-9) bad = 1
+             if (off(vs[k], 2 * pi * fc[k] * seat[k] * F[k]) > 1e-9) bad = 1 }
+         exit bad || n < 10}' "$tmp/rec1.tsv" "$tmp/pw1.tsv" "$tmp/sl1.tsv" &&
+    pass "velocities: rail and rail seat = 2 pi f |receptance| F_rms at the band centres" ||
+    fail "velocities: rail and rail seat = 2 pi f |receptance| F_rms" "$(sed -n 15,18p "$tmp/pw1.tsv")"
+# The base's space-averaged velocity against the one along the sleeper: the
+# trapezoidal mean of v² over the half sleeper equals the radiator's cell
+# mean to 0.5 % up to 250 Hz, where the sleeper's shape is smooth on its
+# 10 elements (above, the cells' linear interpolation of the complex
+# velocity averages the phase between nodes, and the trapezoid of |v|² is
+# its upper bound: up to 9 % at 1.6 kHz).
+expect "velocity along the sleeper" 0 "" "$BIN/trackfreq" cases/sleeper-noise.yaml -q \
+    --sleeper "$tmp/sl.tsv" -o "$tmp/pw2.tsv"
+awk -F'\t' '
+    FILENAME ~ /pw2/ {if (!/^#/ && $1 != "f_c_Hz") vs[$1] = $9; next}
+    /^#/ || $1 == "f_c_Hz" {next}
+    $1 != pf {if (pf != "") done(pf); s = 0; L = 0; px = ""}
+    {if (px != "") {s += 0.5 * (pv * pv + $3 * $3) * ($2 - px); L += $2 - px}; px = $2; pv = $3; pf = $1}
+    function done(f,  r) {if (f + 0 > 260) return; r = sqrt(s / L) / vs[f] - 1; n++; if (r < -0.005 || r > 0.005) bad = 1}
+    END {done(pf); exit bad || n < 4}' "$tmp/pw2.tsv" "$tmp/sl.tsv" &&
+    pass "velocity along the sleeper: its mean square = the base's (0.5 %, to 250 Hz)" ||
+    fail "velocity along the sleeper: its mean square = the base's" "$(head -20 "$tmp/sl.tsv")"
+
+# The modal wheel: a mode far above the range (100 kHz, 1 t) leaves the
+# rigid wheel's sound power as it was (its receptance adds 1/(m·ω_n²)
+# ≈ 2.5e-15 m/N to a track's ~1e-9); a mode at P2 moves it.
+lwa() { sed -n 's/^# Lw_A_dB: //p' "$1"; }
+expect "modal wheel, a stiff mode" 0 "" "$BIN/trackfreq" cases/sleeper-noise.yaml -q -o "$tmp/m1.tsv" \
+    --set trackfreq.wheel.model=modal --set "trackfreq.wheel.modes=[{frequency: 100 kHz, modal_mass: 1000 kg}]"
+awk -v a="$(lwa "$tmp/pw.tsv")" -v b="$(lwa "$tmp/m1.tsv")" 'BEGIN {d = a - b; exit !(d < 1e-4 && d > -1e-4)}' &&
+    pass "modal wheel: a mode far above the range changes nothing (1e-4 dB)" ||
+    fail "modal wheel: a mode far above the range changes nothing" "$(lwa "$tmp/pw.tsv") $(lwa "$tmp/m1.tsv")"
+expect "modal wheel without modes is refused (exit 3)" 3 "trackfreq.wheel.model: wheel.model modal needs its modes" \
+    "$BIN/trackfreq" cases/sleeper-noise.yaml --set trackfreq.wheel.model=modal
+expect "viscous pad: its loss factor is named as unread" 0 "trackfreq.pad.loss_factor is not read" \
+    "$BIN/trackfreq" cases/sleeper-noise.yaml -o "$tmp/v.tsv" --set trackfreq.pad.damping=viscous \
+    --set trackfreq.pad.loss_factor=0.3

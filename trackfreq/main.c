@@ -33,6 +33,8 @@ static const char usage[] =
     "                      half a bay away, the sleeper's under the rail seat,\n"
     "                      and the contact force per metre of roughness) at\n"
     "                      trackfreq.frequency's frequencies\n"
+    "  --sleeper FILE      write the sleeper's velocity along its length (the half\n"
+    "                      from the track centre) in each band of the sound power\n"
     "  --list-keys         print every case key with its default (Markdown)\n"
     "  --no-follow         outputs replace a symbolic link (or FIFO) at their\n"
     "                      names instead of writing through it\n"
@@ -106,16 +108,77 @@ static int write_power(rv_out *o, const t2_case *t2, const tf_case *tf, const tf
     rv_record_header_num(f, "Lw_A_dB", pw->Lw_A);
     rv_record_header_num(f, "Lw_ref_A_dB", pw->Lw_ref_A);
     fprintf(f, "# bands: %zu\n", pw->nb);
-    fputs("f_c_Hz\tW_ref_W\tsigma\tW_W\tLw_dB\troughness_rms_m\tforce_rms_N\n", f);
+    fputs("f_c_Hz\tW_ref_W\tsigma\tW_W\tLw_dB\troughness_rms_m\tforce_rms_N\t"
+          "rail_velocity_rms_m_s\tsleeper_velocity_rms_m_s\n", f);
     for (b = 0; b < pw->nb; b++) {
-        const double row[7] = {pw->fc[b], pw->W_ref[b], pw->sigma[b], pw->W[b],
-                               10.0 * log10(pw->W[b] / 1e-12), pw->r_rms[b], pw->F_rms[b]};
-        rv_record_row(f, row, 7);
+        const double row[9] = {pw->fc[b], pw->W_ref[b], pw->sigma[b], pw->W[b],
+                               10.0 * log10(pw->W[b] / 1e-12), pw->r_rms[b], pw->F_rms[b],
+                               pw->v_rail[b], pw->v_sleeper[b]};
+        rv_record_row(f, row, 9);
     }
     return rv_out_finish(o, e);
 }
 
-static int run(rv_cli *cli, const char *receptance, rv_err *e)
+/* The sleeper's velocity along its length, band by band: the half sleeper
+   from the track centre out (the other half mirrors it, in phase or in
+   antiphase with the vibration). */
+static int write_sleeper(rv_out *o, const t2_case *t2, const tf_case *tf, const tf_power *pw,
+                         rv_err *e)
+{
+    FILE *f = o->f;
+    size_t b, j;
+    common_header(f, "railvib-sleeper-velocity", t2, tf);
+    rv_record_header_num(f, "speed_m_s", t2->speed);
+    fputs("# the half sleeper, x from the track centre; v_rms the normal (vertical) velocity "
+          "in the band under the case's roughness; the other half mirrors it\n", f);
+    fprintf(f, "# bands: %zu\n", pw->nb);
+    fprintf(f, "# nodes: %zu\n", pw->nodes);
+    fprintf(f, "# rows: %zu\n", pw->nb * pw->nodes);
+    fputs("f_c_Hz\tx_m\tv_rms_m_s\n", f);
+    for (b = 0; b < pw->nb; b++)
+        for (j = 0; j < pw->nodes; j++) {
+            const double row[3] = {pw->fc[b], pw->x_along[j], pw->v_along[b * pw->nodes + j]};
+            rv_record_row(f, row, 3);
+        }
+    return rv_out_finish(o, e);
+}
+
+/*
+ * Warn about trackfreq keys the case's choices do not read: set in the case
+ * (or by --set) rather than inherited from a base, they most likely mean a
+ * forgotten damping, wheel or design choice.
+ */
+static void check_unread_keys(const rv_cli *cli, const rv_tree *tree, const tf_case *tf)
+{
+    static const struct {
+        const char *path, *why;
+    } rules[] = {
+        {"trackfreq.pad.loss_factor", "is not read with trackfreq.pad.damping viscous (the "
+                                      "pad's dashpot is track.fastener.c)"},
+        {"trackfreq.bed.loss_factor", "is not read with trackfreq.bed.damping viscous (the "
+                                      "bed's dashpot is track.support.c)"},
+        {"trackfreq.wheel.modes", "is not read with trackfreq.wheel.model rigid: set "
+                                  "wheel.model: modal"},
+        {"trackfreq.bibloc", "is not read by a mono-bloc sleeper: set "
+                             "trackfreq.sleeper.design: bibloc"},
+    };
+    const int unread[] = {tf->pad_damping == TF_DAMPING_VISCOUS,
+                          tf->bed_damping == TF_DAMPING_VISCOUS,
+                          tf->wheel_model == TF_WHEEL_RIGID, tf->design == TF_MONOBLOC};
+    size_t i;
+    for (i = 0; i < sizeof rules / sizeof rules[0]; i++) {
+        const rv_node *n = rv_tree_get(tree, rules[i].path);
+        char where[600];
+        if (!unread[i] || !n || (n->origin && strcmp(n->origin, cli->positional[0]) != 0 &&
+                                 strncmp(n->origin, "--set", 5) != 0))
+            continue;
+        snprintf(where, sizeof where, "%s:%d:%d", n->origin ? n->origin : "case", n->line,
+                 n->col);
+        rv_cli_warn_at(cli, where, "%s %s", rules[i].path, rules[i].why);
+    }
+}
+
+static int run(rv_cli *cli, const char *receptance, const char *sleeper, rv_err *e)
 {
     double t0 = rv_time_wall();
     rv_tree *tree = NULL;
@@ -123,7 +186,7 @@ static int run(rv_cli *cli, const char *receptance, rv_err *e)
     tf_case tf;
     tf_result r;
     tf_power pw;
-    rv_out po, ro;
+    rv_out po, ro, so;
     int rc;
     memset(&t2, 0, sizeof t2);
     memset(&tf, 0, sizeof tf);
@@ -131,12 +194,15 @@ static int run(rv_cli *cli, const char *receptance, rv_err *e)
     memset(&pw, 0, sizeof pw);
     memset(&po, 0, sizeof po);
     memset(&ro, 0, sizeof ro);
+    memset(&so, 0, sizeof so);
     if ((rc = rv_cli_load_case(cli, cli->positional[0], &tree, e)) ||
         (rc = t2_case_load(tree, &t2, e)) || (rc = tf_case_load(tree, &tf, e)))
         goto done;
+    check_unread_keys(cli, tree, &tf);
     /* Outputs open before the work: a name that cannot be written fails now. */
     if ((rc = rv_cli_open_output(cli, &po, cli->output, e)) ||
-        (receptance && (rc = rv_cli_open_output(cli, &ro, receptance, e))))
+        (receptance && (rc = rv_cli_open_output(cli, &ro, receptance, e))) ||
+        (sleeper && (rc = rv_cli_open_output(cli, &so, sleeper, e))))
         goto done;
     if (receptance && (rc = tf_run(tree, &t2, &tf, &r, e)))
         goto done;
@@ -144,13 +210,16 @@ static int run(rv_cli *cli, const char *receptance, rv_err *e)
         goto done;
     if (receptance && (rc = write_receptance(&ro, &t2, &tf, &r, e)))
         goto done;
+    if (sleeper && (rc = write_sleeper(&so, &t2, &tf, &pw, e)))
+        goto done;
     if ((rc = write_power(&po, &t2, &tf, &pw, e)))
         goto done;
-    if ((rc = rv_out_commit(&po, e)) || (receptance && (rc = rv_out_commit(&ro, e))))
+    if ((rc = rv_out_commit(&po, e)) || (receptance && (rc = rv_out_commit(&ro, e))) ||
+        (sleeper && (rc = rv_out_commit(&so, e))))
         goto done;
     {
-        char list[2 * 4200] = "";
-        size_t n = 0, total = 1 + (receptance != NULL);
+        char list[3 * 4200] = "";
+        size_t n = 0, total = 1 + (receptance != NULL) + (sleeper != NULL);
         rv_progress_item(list, sizeof list, n, n + 1 == total,
                          "the sleeper's sound power (%zu bands, %.1f dB(A)) to %s", pw.nb,
                          pw.Lw_A, rv_progress_where(cli->output));
@@ -158,11 +227,17 @@ static int run(rv_cli *cli, const char *receptance, rv_err *e)
         if (receptance)
             rv_progress_item(list, sizeof list, n, n + 1 == total, "the receptance (%zu "
                              "frequencies) to %s", r.n, rv_progress_where(receptance));
+        if (receptance)
+            n++;
+        if (sleeper)
+            rv_progress_item(list, sizeof list, n, n + 1 == total, "the velocity along the "
+                             "sleeper (%zu nodes) to %s", pw.nodes, rv_progress_where(sleeper));
         rv_progress_summary(cli, t0, "wrote %s", list);
     }
 done:
     rv_out_abort(&po);
     rv_out_abort(&ro);
+    rv_out_abort(&so);
     tf_power_free(&pw);
     tf_result_free(&r);
     tf_case_free(&tf);
@@ -175,9 +250,10 @@ int main(int argc, char **argv)
 {
     rv_cli cli;
     rv_err e;
-    const char *receptance = NULL;
+    const char *receptance = NULL, *sleeper = NULL;
     int list_keys = 0, rc;
     const rv_cli_opt extra[] = {{"receptance", 1, &receptance, NULL},
+                                {"sleeper", 1, &sleeper, NULL},
                                 {"list-keys", 0, NULL, &list_keys},
                                 {NULL, 0, NULL, NULL}};
     rv_err_clear(&e);
@@ -185,13 +261,20 @@ int main(int argc, char **argv)
     if (rc == RV_OK && cli.n_positional == 1) {
         const rv_file_use names[] = {{cli.positional[0], "the case file", 0},
                                      {cli.output, "-o", 1},
-                                     {receptance, "--receptance", 1}};
-        rc = rv_out_check_names(names, 3, &e);
+                                     {receptance, "--receptance", 1},
+                                 {sleeper, "--sleeper", 1}};
+        rc = rv_out_check_names(names, 4, &e);
     }
-    if (rc == RV_OK && receptance && strcmp(receptance, "-") == 0 &&
-        (!cli.output || strcmp(cli.output, "-") == 0))
-        rc = rv_fail(&e, RV_EUSAGE, "--receptance - and the sound power table cannot both go "
-                     "to stdout: give one of them a file (-o FILE)");
+    if (rc == RV_OK) {
+        /* One output at most on stdout: the table's default is it. */
+        const int to_stdout = (!cli.output || strcmp(cli.output, "-") == 0) +
+                              (receptance && strcmp(receptance, "-") == 0) +
+                              (sleeper && strcmp(sleeper, "-") == 0);
+        if (to_stdout > 1)
+            rc = rv_fail(&e, RV_EUSAGE, "only one of the sound power table (-o, stdout by "
+                         "default), --receptance and --sleeper can go to stdout: give the "
+                         "others files");
+    }
     if (rc == RV_OK && rv_cli_info(&cli, "trackfreq", usage)) {
         /* printed */
     } else if (rc == RV_OK && list_keys) {
@@ -201,7 +284,7 @@ int main(int argc, char **argv)
     } else if (rc == RV_OK && cli.n_positional != 1) {
         rc = rv_fail(&e, RV_EUSAGE, "expected one CASE file (see --help)");
     } else if (rc == RV_OK) {
-        rc = run(&cli, receptance, &e);
+        rc = run(&cli, receptance, sleeper, &e);
     }
     return rv_cli_exit(&cli, "trackfreq", rc, &e);
 }

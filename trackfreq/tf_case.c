@@ -44,6 +44,15 @@ static const rv_key keys[] = {
     NUM("trackfreq.bed.loss_factor", bed_eta, RV_D_NONE, 0, 5, 0, "1.0", "—",
         "ballast bed loss factor on track.support.k", "ballast: about 1 (Thompson; Nielsen's "
         "hysteretic ballast)"),
+    ENUM("trackfreq.pad.damping", pad_damping, "hysteretic|viscous", "hysteretic",
+         "hysteretic: k(1 + iη) with trackfreq.pad.loss_factor; viscous: k + iωc with the "
+         "dashpot track.fastener.c", "Nielsen (a spring with viscous or hysteretic damping); "
+         "hysteretic by default: a rubber pad's loss factor varies little with frequency"),
+    ENUM("trackfreq.bed.damping", bed_damping, "hysteretic|viscous", "hysteretic",
+         "hysteretic: the bed modulus times (1 + iη) with trackfreq.bed.loss_factor; viscous: "
+         "plus iωc with the dashpot track.support.c spread like the stiffness",
+         "Nielsen (viscous or hysteretic ballast); hysteretic by default, as his sound power "
+         "runs"),
     NUM("trackfreq.bed.rise", bed_rise, RV_D_NONE, 0, 100, POS, "1", "—",
         "the bed modulus's factor at bed.rise_to and above, rising linearly from 1 at "
         "bed.rise_from (1: constant)",
@@ -100,6 +109,25 @@ static const rv_key keys[] = {
         "bibloc: Young's modulus of the bar", "steel"),
     NUM("trackfreq.bibloc.bar_density", bar_density, RV_D_DENSITY, 0, INF, POS,
         "7850 kg/m^3", "kg/m³", "bibloc: density of the bar", "steel"),
+    ENUM("trackfreq.wheel.model", wheel_model, "rigid|modal", "rigid",
+         "the wheel's receptance at the contact: rigid (half vehicle.wheelset.mass) or "
+         "modal (that mass plus the flexible modes of trackfreq.wheel.modes)",
+         "Nielsen (the wheelset as a rigid mass in the sleepers' range)"),
+    {"trackfreq.wheel.modes", RV_KEY_ROWS, OFF(wheel_modes), {0, 0, 0}, 0, 0, 0, NULL,
+     sizeof(tf_wheel_mode), "[]", NULL,
+     "modal: the wheel's flexible modes at the contact [{frequency: f, modal_mass: m, "
+     "damping: ζ}, ...], m the mass for which the mode's shape is 1 at the contact, ζ the "
+     "ratio of critical damping; at most 64", "—", NULL},
+    {"trackfreq.wheel.modes.*.frequency", RV_KEY_NUMBER, offsetof(tf_wheel_mode, frequency),
+     RV_D_FREQUENCY, 0, 1e6, RV_KEY_REQUIRED | POS, NULL, 0, NULL, "Hz",
+     "the mode's natural frequency", "—", NULL},
+    {"trackfreq.wheel.modes.*.modal_mass", RV_KEY_NUMBER, offsetof(tf_wheel_mode, modal_mass),
+     RV_D_MASS, 0, INF, RV_KEY_REQUIRED | POS, NULL, 0, NULL, "kg",
+     "its modal mass at the contact", "—", NULL},
+    {"trackfreq.wheel.modes.*.damping", RV_KEY_NUMBER, offsetof(tf_wheel_mode, damping),
+     RV_D_NONE, 0, 1, 0, NULL, 0, "0.001", "—", "its damping ratio",
+     "a wheel's modes are lightly damped: 1e-4 to 1e-3 (Thompson, Railway Noise and "
+     "Vibration)", NULL},
 };
 
 /* Every other section is another stage's; its schema checks it. */
@@ -138,6 +166,13 @@ int tf_case_load(const rv_tree *t, tf_case *c, rv_err *e)
                                                   "trackfreq.bed.rise_from"), e,
                                "the bed's rise must end (%g Hz) above where it starts (%g Hz)",
                                c->bed_rise_to, c->bed_rise_from);
+    if (c->wheel_model == TF_WHEEL_MODAL && c->wheel_modes.n == 0)
+        return rv_case_fail_at(t, "trackfreq.wheel.model", e, "wheel.model modal needs its "
+                               "modes: trackfreq.wheel.modes [{frequency, modal_mass, "
+                               "damping}, ...]");
+    if (c->wheel_modes.n > 64)
+        return rv_case_fail_at(t, "trackfreq.wheel.modes", e, "%zu modes: at most 64",
+                               c->wheel_modes.n);
     return RV_OK;
 }
 
@@ -204,6 +239,8 @@ static int bibloc_track(const rv_tree *tree, const t2_case *t2, const tf_case *t
         s->m = bar ? tf->bar_density * As : t2->sleeper_density * Ab;
         s->mr2 = bar ? tf->bar_density * Is : t2->sleeper_density * Ib;
         s->bed_k = bar ? 0.0 : t2->support_k / tf->block_length;
+        s->bed_c = bar || tf->bed_damping != TF_DAMPING_VISCOUS ? 0.0
+                                                                 : t2->support_c / tf->block_length;
     }
     /* One loss factor for the sleeper: the concrete's (the steel bar's own
        damping is smaller still). */
@@ -233,10 +270,11 @@ int tf_case_track(const rv_tree *tree, const t2_case *t2, const tf_case *tf,
     p->rail_mr2 = t2->rail_rotary;
     p->rail_eta = tf->rail_eta;
     p->pad_k = t2->fastener_k;
-    p->pad_eta = tf->pad_eta;
+    p->pad_eta = tf->pad_damping == TF_DAMPING_HYSTERETIC ? tf->pad_eta : 0.0;
+    p->pad_c = tf->pad_damping == TF_DAMPING_VISCOUS ? t2->fastener_c : 0.0;
     p->antisymmetric = tf->vibration == TF_VIBRATION_ANTISYMMETRIC;
     p->sleeper_elements = (size_t)t2->sleeper_elements;
-    p->bed_eta = tf->bed_eta;
+    p->bed_eta = tf->bed_damping == TF_DAMPING_HYSTERETIC ? tf->bed_eta : 0.0;
     p->bed_f1 = tf->bed_rise_from;
     p->bed_f2 = tf->bed_rise_to;
     p->bed_factor = tf->bed_rise;
@@ -255,6 +293,7 @@ int tf_case_track(const rv_tree *tree, const t2_case *t2, const tf_case *tf,
         /* The support per rail seat spread over the half sleeper, as
            track2d's bed. */
         s->bed_k = t2->support_k / half;
+        s->bed_c = tf->bed_damping == TF_DAMPING_VISCOUS ? t2->support_c / half : 0.0;
     }
     p->sleeper_eta = t2->sleeper_material == T2_MATERIAL_ELASTIC ? t2->sleeper_loss : 0.0;
     return RV_OK;

@@ -5,11 +5,12 @@
  * sleeper and its material, the support per rail seat), turned into the
  * periodic bay of tf_track.
  *
- * Damping in the frequency domain is hysteretic: loss factors on the rail,
- * the pad and the bed (the time domain's dashpots, track.fastener.c and
- * track.support.c, are not read), and the sleeper's material — its loss
- * factor, or for a generalized Maxwell sleeper its exact complex modulus
- * E*(ω) at every frequency.
+ * Damping in the frequency domain is hysteretic by default: loss factors
+ * on the rail, the pad and the bed; the pad and the bed may instead be
+ * viscous (trackfreq.pad.damping / bed.damping: viscous), with the time
+ * domain's dashpots track.fastener.c and track.support.c.  The sleeper's
+ * material gives its own: its loss factor, or for a generalized Maxwell
+ * sleeper its exact complex modulus E*(ω) at every frequency.
  */
 #ifndef TF_CASE_H
 #define TF_CASE_H
@@ -17,12 +18,15 @@
 #include "rv_case.h"
 #include "t2_case.h"
 #include "tf_track.h"
+#include "tf_wheel.h"
 
 enum { TF_VIBRATION_SYMMETRIC, TF_VIBRATION_ANTISYMMETRIC };
 enum { TF_AT_SLEEPER, TF_AT_MID_SPAN };
 enum { TF_ROUGH_ISO3095, TF_ROUGH_TABLE };
 enum { TF_FILTER_HERTZ, TF_FILTER_NONE };
 enum { TF_MONOBLOC, TF_BIBLOC };
+enum { TF_DAMPING_HYSTERETIC, TF_DAMPING_VISCOUS };
+enum { TF_WHEEL_RIGID, TF_WHEEL_MODAL };
 
 typedef struct tf_rough_row {
     double wavelength;    /* m */
@@ -36,6 +40,7 @@ typedef struct tf_case {
     int position;         /* TF_AT_*: where the wheel stands */
     long rail_elements;
     double rail_eta, pad_eta, bed_eta;
+    int pad_damping, bed_damping;   /* TF_DAMPING_* */
     double bed_rise, bed_rise_from, bed_rise_to;
     int roughness;        /* TF_ROUGH_* */
     rv_rows rough_rows;   /* of tf_rough_row */
@@ -46,6 +51,8 @@ typedef struct tf_case {
     int design;           /* TF_MONOBLOC, TF_BIBLOC */
     double block_length, block_width, block_height;
     double bar_width, bar_thickness, bar_E, bar_density;
+    int wheel_model;      /* TF_WHEEL_* */
+    rv_rows wheel_modes;  /* of tf_wheel_mode */
 } tf_case;
 
 const rv_schema *tf_case_schema(void);

@@ -23,7 +23,7 @@ void tf_result_free(tf_result *r)
     memset(r, 0, sizeof *r);
 }
 
-static void case_wheel(const t2_case *t2, tf_wheel *w);
+static void case_wheel(const t2_case *t2, const tf_case *tf, tf_wheel *w);
 
 int tf_run(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf_result *r, rv_err *e)
 {
@@ -54,7 +54,7 @@ int tf_run(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf_result 
     r->sleeper_x[0] = 0.0;
     for (j = 0; j < p.sleeper_elements; j++)
         r->sleeper_x[j + 1] = r->sleeper_x[j] + p.sleeper[j].length;
-    case_wheel(t2, &r->wheel);
+    case_wheel(t2, tf, &r->wheel);
     tf_case_frequencies(tf, r->f);
     for (k = 0; k < n; k++) {
         tf_track_sleeper_modulus(t, tf_case_sleeper_modulus(t2, r->f[k]));
@@ -86,14 +86,21 @@ void tf_power_free(tf_power *pw)
     free(pw->sigma);
     free(pw->r_rms);
     free(pw->F_rms);
+    free(pw->v_rail);
+    free(pw->v_sleeper);
+    free(pw->x_along);
+    free(pw->v_along);
     memset(pw, 0, sizeof *pw);
 }
 
 /* The wheelset's share on this rail on the Hertz spring linearised at the
-   static load: dF/dδ = 3/(2G)·Q^(1/3) (track2d's contact.linear.k auto). */
-static void case_wheel(const t2_case *t2, tf_wheel *w)
+   static load: dF/dδ = 3/(2G)·Q^(1/3) (track2d's contact.linear.k auto),
+   with the case's flexible modes when wheel.model is modal. */
+static void case_wheel(const t2_case *t2, const tf_case *tf, tf_wheel *w)
 {
     w->mass = 0.5 * t2->wheelset_mass;
+    w->modes = tf->wheel_model == TF_WHEEL_MODAL ? tf->wheel_modes.rows : NULL;
+    w->n_modes = tf->wheel_model == TF_WHEEL_MODAL ? tf->wheel_modes.n : 0;
     w->k_contact = isnan(t2->linear_k) ? 1.5 / t2_case_hertz_G(t2) * cbrt(t2_case_wheel_load(t2))
                                        : t2->linear_k;
 }
@@ -166,7 +173,7 @@ int tf_sound_power(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf
         (rc = case_roughness(tree, tf, &rough, e)) ||
         (rc = sleeper_base(t2, tf, &rad, &pw->area, e)))
         goto done;
-    case_wheel(t2, &wheel);
+    case_wheel(t2, tf, &wheel);
     if (tf->contact_filter == TF_FILTER_HERTZ &&
         (rc = tf_hertz_radius(t2_case_wheel_load(t2), t2->wheel_radius, tf->rail_head_radius,
                               t2->rail_E, t2->hertz_poisson, &pw->patch_radius, e)))
@@ -185,8 +192,14 @@ int tf_sound_power(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf
     pw->sigma = calloc(na ? na : 1, sizeof *pw->sigma);
     pw->r_rms = calloc(na ? na : 1, sizeof *pw->r_rms);
     pw->F_rms = calloc(na ? na : 1, sizeof *pw->F_rms);
+    pw->v_rail = calloc(na ? na : 1, sizeof *pw->v_rail);
+    pw->v_sleeper = calloc(na ? na : 1, sizeof *pw->v_sleeper);
+    pw->nodes = nn;
+    pw->x_along = malloc(nn * sizeof *pw->x_along);
+    pw->v_along = calloc((na ? na : 1) * nn, sizeof *pw->v_along);
     u = malloc(tf_track_dofs(t) * sizeof *u);
-    if (!pw->fc || !pw->W_ref || !pw->W || !pw->sigma || !pw->r_rms || !pw->F_rms || !u) {
+    if (!pw->fc || !pw->W_ref || !pw->W || !pw->sigma || !pw->r_rms || !pw->F_rms ||
+        !pw->v_rail || !pw->v_sleeper || !pw->x_along || !pw->v_along || !u) {
         rc = rv_fail(e, RV_EIO, "out of memory");
         goto done;
     }
@@ -206,8 +219,9 @@ int tf_sound_power(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf
     }
     if ((rc = tf_excitation_bands(&rough, V, pw->patch_radius, pw->fc, pw->nb, pw->r_rms, e)))
         goto done;
+    memcpy(pw->x_along, x, nn * sizeof *x);
     for (b = 0; b < pw->nb; b++) {
-        double wref = 0.0, wrad = 0.0, f2 = 0.0;
+        double wref = 0.0, wrad = 0.0, f2 = 0.0, vr2 = 0.0, *va2 = pw->v_along + b * nn;
         const long nl = tf->lines_per_band;
         for (l = 0; l < nl; l++) {
             /* Evenly in log f across the band's edges. */
@@ -222,7 +236,10 @@ int tf_sound_power(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf
             for (j = 0; j < nn; j++) {
                 const int d = tf_track_sleeper_w(t, j);
                 v[j] = d >= 0 ? I * om * u[d] * F : 0.0;
+                va2[j] += cabs(v[j]) * cabs(v[j]);
             }
+            vr2 += om * om * cabs(u[tf_track_rail_w(t, load)] * F) *
+                   cabs(u[tf_track_rail_w(t, load)] * F);
             if ((rc = tf_sleeper_power(rad, x, v, nn, p.antisymmetric ? -1 : 1, f,
                                        tf->air_density, tf->sound_speed, &Wr, &W, NULL, e)))
                 goto done;
@@ -238,6 +255,12 @@ int tf_sound_power(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf
             pw->W[b] = amp2 * wrad / (double)nl;
             pw->sigma[b] = pw->W_ref[b] > 0.0 ? pw->W[b] / pw->W_ref[b] : 0.0;
             pw->F_rms[b] = sqrt(0.5 * amp2 * f2 / (double)nl);
+            pw->v_rail[b] = sqrt(0.5 * amp2 * vr2 / (double)nl);
+            /* W_ref = ρcA<v²>: the base's space and time average. */
+            pw->v_sleeper[b] = sqrt(pw->W_ref[b] / (tf->air_density * tf->sound_speed *
+                                                    pw->area));
+            for (j = 0; j < nn; j++)
+                va2[j] = sqrt(0.5 * amp2 * va2[j] / (double)nl);
         }
         Lw[b] = 10.0 * log10(pw->W[b] / 1e-12);
         Lr[b] = 10.0 * log10(pw->W_ref[b] / 1e-12);

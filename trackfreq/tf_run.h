@@ -49,6 +49,11 @@ typedef struct tf_power {
     double *W_ref, *W, *sigma;/* W, W, — */
     double *r_rms;            /* the band's roughness excitation, m */
     double *F_rms;            /* the band's contact force, N */
+    double *v_rail;           /* the rail's velocity at the contact, rms, m/s */
+    double *v_sleeper;        /* the radiating base's, rms over time and area, m/s */
+    size_t nodes;             /* the half sleeper's nodes */
+    double *x_along;          /* their distance from the track centre, m */
+    double *v_along;          /* nb × nodes: the sleeper's rms velocity at each, m/s */
     double Lw_A, Lw_ref_A;    /* A-weighted totals of W and W_ref, dB re 1e-12 W */
     double patch_radius;      /* m (0: no contact filter) */
     double area;              /* the radiating base, m² */

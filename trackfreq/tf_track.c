@@ -21,6 +21,7 @@ typedef struct elem_mats {
     double K[4][4], M[4][4], F[4][4];
     double eta;          /* loss factor of K */
     double bed;          /* bed modulus, N/m² (0: none) */
+    double bed_c;        /* bed dashpot per length, N·s/m² */
 } elem_mats;
 
 struct tf_track {
@@ -52,6 +53,7 @@ static void element(elem_mats *em, double EI, double kGA, double m, double mr2, 
     t2_beam_matrices(&b, Mf, em->F);
     em->eta = eta;
     em->bed = bed;
+    em->bed_c = 0.0;
 }
 
 static int check_params(const tf_track_params *p, rv_err *e)
@@ -72,9 +74,9 @@ static int check_params(const tf_track_params *p, rv_err *e)
     for (j = 0; j < p->sleeper_elements; j++) {
         const tf_sleeper_element *s = &p->sleeper[j];
         if (!(s->length > 0) || !(s->EI > 0) || !(s->kGA > 0) || !(s->m > 0) || s->mr2 < 0 ||
-            s->bed_k < 0)
+            s->bed_k < 0 || s->bed_c < 0)
             return rv_fail(e, RV_EINPUT, "sleeper element %zu needs a length, EI, kGA and mass "
-                           "> 0 and a bed modulus >= 0", j + 1);
+                           "> 0 and a bed modulus and dashpot >= 0", j + 1);
     }
     return RV_OK;
 }
@@ -120,6 +122,7 @@ int tf_track_new(const tf_track_params *p, tf_track **out, rv_err *e)
                 elem_mats *em = &t->el[t->nr + (int)j];
                 const tf_sleeper_element *s = &p->sleeper[j];
                 element(em, s->EI, s->kGA, s->m, s->mr2, s->length, p->sleeper_eta, s->bed_k);
+                em->bed_c = s->bed_c;
                 em->dof[0] = w[j];
                 em->dof[1] = th0;
             }
@@ -224,7 +227,7 @@ static void assemble(tf_track *t, double f)
         /* The foundation: the rail's (uniform) or the sleeper's bed. */
         const double complex bed =
             is_rail ? em->bed * (1.0 + I * p->found_eta)
-                    : em->bed * fac * (1.0 + I * p->bed_eta) + I * w * p->bed_c;
+                    : em->bed * fac * (1.0 + I * p->bed_eta) + I * w * em->bed_c;
         for (a = 0; a < 4; a++) {
             if (em->dof[a] < 0)
                 continue;

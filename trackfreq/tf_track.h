@@ -43,6 +43,7 @@ typedef struct tf_sleeper_element {
     double EI, kGA;      /* N·m², N (at the storage modulus) */
     double m, mr2;       /* kg/m, kg·m */
     double bed_k;        /* bed modulus under it, N/m per m (N/m²) */
+    double bed_c;        /* bed dashpot under it, N·s/m per m */
 } tf_sleeper_element;
 
 typedef struct tf_track_params {
@@ -57,7 +58,7 @@ typedef struct tf_track_params {
     tf_sleeper_element sleeper[TF_SLEEPER_ELEMS_MAX];  /* from the centre out */
     size_t seat_node;            /* sleeper node under the rail seat */
     double sleeper_eta;          /* the sleeper's loss factor */
-    double bed_eta, bed_c;       /* the bed's loss factor and viscous damping per length */
+    double bed_eta;              /* the bed's loss factor */
     double bed_f1, bed_f2, bed_factor; /* the bed modulus times 1 below f1,
                                           bed_factor above f2, linear between
                                           (bed_factor 1: constant) */

@@ -10,7 +10,10 @@
  *      the same condensed bay and solved directly (dense, free ends,
  *      damped), its middle against the periodic bay;
  *   3. the pinned–pinned resonance of the discretely supported rail where
- *      the closed form of a simply supported Timoshenko span puts it.
+ *      the closed form of a simply supported Timoshenko span puts it;
+ *   4. viscous against hysteretic damping: a pad dashpot c and a bed
+ *      dashpot c_b per length equal to the loss factors' ηk/ω0 give, at
+ *      ω0 and only there, the hysteretic track's receptance.
  * e^{iωt}, downward positive, receptance = displacement / force (m/N).
  */
 #include <complex.h>
@@ -300,10 +303,51 @@ static void test_pinned_pinned(void)
     tf_track_free(&t);
 }
 
+static double complex direct_at(const tf_track_params *p, double f)
+{
+    tf_track *t = NULL;
+    rv_err e;
+    double complex w = NAN, *u;
+    rv_err_clear(&e);
+    if (tf_track_new(p, &t, &e) != RV_OK)
+        return NAN;
+    u = malloc(tf_track_dofs(t) * sizeof *u);
+    if (u && tf_track_response(t, f, p->rail_elements / 2, u, &e) == RV_OK)
+        w = u[tf_track_rail_w(t, p->rail_elements / 2)];
+    free(u);
+    tf_track_free(&t);
+    return w;
+}
+
+static void test_viscous_damping(void)
+{
+    const double f0 = 250.0, w0 = 2 * PI * f0;
+    const tf_track_params h = sleeper_params(0);
+    tf_track_params v = h;
+    size_t j;
+    double at, below;
+    v.pad_eta = 0.0;
+    v.pad_c = h.pad_eta * h.pad_k / w0;
+    v.bed_eta = 0.0;
+    for (j = 0; j < v.sleeper_elements; j++)
+        v.sleeper[j].bed_c = h.bed_eta * h.sleeper[j].bed_k / w0;
+    at = cabs(direct_at(&v, f0) - direct_at(&h, f0)) / cabs(direct_at(&h, f0));
+    below = cabs(direct_at(&v, f0 / 3) - direct_at(&h, f0 / 3)) / cabs(direct_at(&h, f0 / 3));
+    /* 1e-10: the same matrix to rounding at ω0; a third of ω0 the dashpots
+       damp a third as much, which moves the receptance by several %. */
+    CHECK("viscous pad and bed with c = eta k / omega0: the hysteretic track's receptance at "
+          "omega0", at < 1e-10, "relative difference %.3g", at);
+    CHECK("viscous damping differs from hysteretic away from omega0", below > 1e-2,
+          "relative difference %.3g at f0/3", below);
+    NOTE("viscous against hysteretic pad and bed: %.2e at %.0f Hz, %.3f at %.0f Hz", at, f0,
+         below, f0 / 3);
+}
+
 int main(void)
 {
     test_beam_on_foundation();
     test_periodic_vs_finite();
     test_pinned_pinned();
+    test_viscous_damping();
     return check_failures ? 1 : 0;
 }
