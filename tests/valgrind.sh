@@ -31,6 +31,12 @@ check "composite sleepers: Maxwell beam sleepers with a closing void, --power" 0
 expect "valgrind: trackfreq mono-bloc, receptance and sound power" 0 "" $VG "$BIN/trackfreq" \
     cases/sleeper-noise.yaml -q --set trackfreq.frequency.count=20 --set trackfreq.lines_per_band=1 \
     --receptance "$tmp/rec.tsv" -o "$tmp/tfp.tsv"
+expect "valgrind: trackfreq viscous damping, a modal wheel, the velocity along the sleeper" 0 "" \
+    $VG "$BIN/trackfreq" cases/sleeper-noise.yaml -q --set trackfreq.frequency.count=20 \
+    --set trackfreq.lines_per_band=1 --set trackfreq.pad.damping=viscous \
+    --set trackfreq.bed.damping=viscous --set trackfreq.wheel.model=modal \
+    --set "trackfreq.wheel.modes=[{frequency: 1 kHz, modal_mass: 200 kg}]" \
+    --sleeper "$tmp/tfs.tsv" -o "$tmp/tfv.tsv"
 expect "valgrind: trackfreq bi-bloc, antisymmetric, a roughness table" 0 "" $VG "$BIN/trackfreq" \
     cases/sleeper-noise-bibloc.yaml -q --set trackfreq.vibration=antisymmetric \
     --set trackfreq.lines_per_band=1 --set trackfreq.roughness.spectrum=table \
