@@ -21,7 +21,8 @@ track:
     model: beam
     length: 2.5 m                # the paper's mono-bloc
     rail_seat: 0.75 m
-    width: 0.2 m                 # with the heights: 247.5 kg, the paper's 250 kg
+    width: 0.2 m                 # the mean width; with the heights: 247.5 kg, the paper's 250 kg
+    base_width: 0.25 m           # a trapezoid, 0.15 m at the top: the base radiates
     height: 0.21 m               # under the rail seat
     height_centre: 0.17 m
     density: 2500 kg/m^3

@@ -131,3 +131,19 @@ expect "modal wheel without modes is refused (exit 3)" 3 "trackfreq.wheel.model:
 expect "viscous pad: its loss factor is named as unread" 0 "trackfreq.pad.loss_factor is not read" \
     "$BIN/trackfreq" cases/sleeper-noise.yaml -o "$tmp/v.tsv" --set trackfreq.pad.damping=viscous \
     --set trackfreq.pad.loss_factor=0.3
+
+# Nielsen's bi-bloc against his mono-bloc (his Figure 12: 83.7 against
+# 82.0 dB(A) reference power with disc-braked wheels, 90.9 against 88.7
+# block-braked; "a 2–3 dB(A) acoustic gain"), both with the bed rising ×10
+# over 0.1–1 kHz as his: the reduction must lie within 1–3.5 dB(A) (the
+# roughness and sections are railvib's documented choices, not his).
+expect "mono-bloc, the bed rising" 0 "" "$BIN/trackfreq" cases/sleeper-noise.yaml -q \
+    --set trackfreq.bed.rise=10 -o "$tmp/mr.tsv"
+expect "bi-bloc, the bed rising" 0 "" "$BIN/trackfreq" cases/sleeper-noise-bibloc.yaml -q \
+    --set trackfreq.bed.rise=10 -o "$tmp/br.tsv"
+lwr() { sed -n 's/^# Lw_ref_A_dB: //p' "$1"; }
+awk -v m="$(lwr "$tmp/mr.tsv")" -v b="$(lwr "$tmp/br.tsv")" 'BEGIN {d = m - b; exit !(d > 1 && d < 3.5)}' &&
+    pass "bi-bloc: its reference power 1-3.5 dB(A) below the mono-bloc's (Nielsen: 1.7-2.2)" ||
+    fail "bi-bloc: its reference power 1-3.5 dB(A) below the mono-bloc's" "mono $(lwr "$tmp/mr.tsv"), bi-bloc $(lwr "$tmp/br.tsv")"
+expect "a base wider than twice the mean width is refused (exit 3)" 3 "track.sleeper.base_width: a base of 0.45 m" \
+    "$BIN/trackfreq" cases/sleeper-noise.yaml --set track.sleeper.base_width=0.45m

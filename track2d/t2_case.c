@@ -86,6 +86,13 @@ static const rv_key keys[] = {
         "chosen: with Table 3's 2.6 m and 230 mm it gives the type-III "
         "sleeper's 338 kg (the composite-sleeper paper's 0.3 m is the base's "
         "width, which would make it 448 kg)"),
+    NUM("track.sleeper.base_width", sleeper_base_width, RV_D_LENGTH, 0, 2, POS | RV_KEY_AUTO,
+        "auto", "m",
+        "beam: width of the sleeper's base, for a trapezoidal section of mean width "
+        "track.sleeper.width (its top 2·width − base_width): the section's second moment, "
+        "and the area trackfreq radiates from (auto: track.sleeper.width, a rectangle)",
+        "a rectangle by default; concrete sleepers are trapezoidal (the composite-sleeper "
+        "paper's 0.3 m base)"),
     NUM("track.sleeper.height", sleeper_height, RV_D_LENGTH, 0, 2, POS, "0.23 m", "m",
         "beam: section height from the rail seat to the end",
         "the composite-sleeper paper, Table 3 (type III)"),
@@ -596,6 +603,15 @@ static int resolve_sleeper(const rv_tree *t, t2_case *c, rv_err *e)
                                "track (0 to %ld)", c->power_sleeper, c->sleepers - 1);
     if (isnan(c->sleeper_height_centre))
         c->sleeper_height_centre = c->sleeper_height;
+    if (isnan(c->sleeper_base_width))
+        c->sleeper_base_width = c->sleeper_width;
+    if (!(c->sleeper_base_width < 2.0 * c->sleeper_width))
+        return rv_case_fail_at(t, rv_case_written(t, "track.sleeper.base_width",
+                                                  "track.sleeper.width"), e,
+                               "a base of %g m and a mean width of %g m leave the section no "
+                               "top (2·width − base_width = %g m): the base must be narrower "
+                               "than twice the mean width", c->sleeper_base_width,
+                               c->sleeper_width, 2.0 * c->sleeper_width - c->sleeper_base_width);
     if (c->sleeper_model == T2_SLEEPER_BEAM && !(c->sleeper_seat < 0.5 * c->sleeper_length))
         return rv_case_fail_at(t, rv_case_written(t, "track.sleeper.rail_seat",
                                                   "track.sleeper.length"), e,

@@ -42,6 +42,7 @@ typedef struct t2_case {
     /* Flexible half sleeper (track.sleeper.model beam). */
     int sleeper_model;     /* T2_SLEEPER_* */
     double sleeper_length, sleeper_seat, sleeper_width, sleeper_height;
+    double sleeper_base_width;   /* the trapezoid's base (sleeper_width its mean) */
     double sleeper_height_centre;  /* NaN = auto (sleeper_height) */
     double sleeper_density, sleeper_poisson, sleeper_shear_coef;
     long sleeper_elements;

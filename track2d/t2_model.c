@@ -93,8 +93,17 @@ void t2_sleeper_section(const t2_case *c, double x, double *A, double *I)
                    ? c->sleeper_height
                    : c->sleeper_height_centre +
                          (c->sleeper_height - c->sleeper_height_centre) * x / c->sleeper_seat;
-    *A = c->sleeper_width * h;
-    *I = c->sleeper_width * h * h * h / 12.0;
+    /* A trapezoid of base b and top t = 2w − b (w the mean width): area
+       w·h, second moment about its centroid h³(b² + 4bt + t²)/(36(b + t)),
+       w·h³/12 for a rectangle (b = t = w: the same bytes as before). */
+    const double w = c->sleeper_width, b = c->sleeper_base_width;
+    *A = w * h;
+    if (b == w) {
+        *I = w * h * h * h / 12.0;
+    } else {
+        const double t = 2.0 * w - b;
+        *I = h * h * h * (b * b + 4.0 * b * t + t * t) / (36.0 * (b + t));
+    }
 }
 
 int t2_sleeper_nodes(const t2_case *c, double *x)

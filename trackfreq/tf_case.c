@@ -53,6 +53,14 @@ static const rv_key keys[] = {
          "plus iωc with the dashpot track.support.c spread like the stiffness",
          "Nielsen (viscous or hysteretic ballast); hysteretic by default, as his sound power "
          "runs"),
+    NUM("trackfreq.bed.centre_length", bed_centre_length, RV_D_LENGTH, 0, 10, 0, "0 m", "m",
+        "mono-bloc: the length of the sleeper's centre section whose bed is weaker "
+        "(bed.centre_factor); 0: a uniform bed", "Nielsen (the centre section \"normally is "
+        "supported by reduced stiffness due to ballast tamping\"); uniform by default, as "
+        "he gives no values"),
+    NUM("trackfreq.bed.centre_factor", bed_centre_factor, RV_D_NONE, 0, 1, 0, "1", "—",
+        "mono-bloc: the bed modulus under the centre section relative to the rest; the "
+        "support per rail seat (track.support.k) is kept, redistributed", "—"),
     NUM("trackfreq.bed.rise", bed_rise, RV_D_NONE, 0, 100, POS, "1", "—",
         "the bed modulus's factor at bed.rise_to and above, rising linearly from 1 at "
         "bed.rise_from (1: constant)",
@@ -254,8 +262,7 @@ int tf_case_track(const rv_tree *tree, const t2_case *t2, const tf_case *tf,
     const double E = t2->sleeper_material == T2_MATERIAL_MAXWELL ? t2->maxwell.E_inf
                                                                  : t2->sleeper_E;
     const double G = E / (2.0 * (1.0 + t2->sleeper_poisson));
-    const double half = 0.5 * t2->sleeper_length;
-    double x[TF_SLEEPER_ELEMS_MAX + 1];
+    double x[TF_SLEEPER_ELEMS_MAX + 1], weight[TF_SLEEPER_ELEMS_MAX], weighted = 0.0;
     size_t j;
     memset(p, 0, sizeof *p);
     if (t2->sleeper_model != T2_SLEEPER_BEAM)
@@ -282,6 +289,19 @@ int tf_case_track(const rv_tree *tree, const t2_case *t2, const tf_case *tf,
         return bibloc_track(tree, t2, tf, p, e);
     p->seat_node = (size_t)t2_sleeper_nodes(t2, x);
     for (j = 0; j < p->sleeper_elements; j++) {
+        /* The bed's weight under each element: bed.centre_factor within
+           the centre section, 1 elsewhere, scaled below so that the half
+           sleeper's bed adds up to the support per rail seat. */
+        const double mid = 0.5 * (x[j] + x[j + 1]);
+        weight[j] = mid < 0.5 * tf->bed_centre_length ? tf->bed_centre_factor : 1.0;
+        weighted += weight[j] * (x[j + 1] - x[j]);
+    }
+    if (!(weighted > 0.0))
+        return rv_case_fail_at(tree, "trackfreq.bed.centre_length", e, "a centre section of "
+                               "%g m with bed.centre_factor %g leaves the sleeper no bed: "
+                               "shorten it or raise the factor", tf->bed_centre_length,
+                               tf->bed_centre_factor);
+    for (j = 0; j < p->sleeper_elements; j++) {
         tf_sleeper_element *s = &p->sleeper[j];
         double A, Iz;
         t2_sleeper_section(t2, 0.5 * (x[j] + x[j + 1]), &A, &Iz);
@@ -291,9 +311,10 @@ int tf_case_track(const rv_tree *tree, const t2_case *t2, const tf_case *tf,
         s->m = t2->sleeper_density * A;
         s->mr2 = t2->sleeper_density * Iz;
         /* The support per rail seat spread over the half sleeper, as
-           track2d's bed. */
-        s->bed_k = t2->support_k / half;
-        s->bed_c = tf->bed_damping == TF_DAMPING_VISCOUS ? t2->support_c / half : 0.0;
+           track2d's bed (uniformly unless a centre section is weaker). */
+        s->bed_k = t2->support_k * weight[j] / weighted;
+        s->bed_c = tf->bed_damping == TF_DAMPING_VISCOUS ? t2->support_c * weight[j] / weighted
+                                                         : 0.0;
     }
     p->sleeper_eta = t2->sleeper_material == T2_MATERIAL_ELASTIC ? t2->sleeper_loss : 0.0;
     return RV_OK;

@@ -42,6 +42,7 @@ typedef struct tf_case {
     double rail_eta, pad_eta, bed_eta;
     int pad_damping, bed_damping;   /* TF_DAMPING_* */
     double bed_rise, bed_rise_from, bed_rise_to;
+    double bed_centre_length, bed_centre_factor;
     int roughness;        /* TF_ROUGH_* */
     rv_rows rough_rows;   /* of tf_rough_row */
     int contact_filter;   /* TF_FILTER_* */

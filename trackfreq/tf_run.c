@@ -114,7 +114,9 @@ static int sleeper_base(const t2_case *t2, const tf_case *tf, tf_radiator **rad,
     tf_surface s;
     size_t nl, nw;
     int rc;
-    const double width = tf->design == TF_BIBLOC ? tf->block_width : t2->sleeper_width;
+    /* The mono-bloc radiates from its base (Nielsen's projected area as
+       seen from above: the widest part of a trapezoidal section). */
+    const double width = tf->design == TF_BIBLOC ? tf->block_width : t2->sleeper_base_width;
     memset(&s, 0, sizeof s);
     if ((rc = tf_cells_for(width, tf->f_max, tf->sound_speed, &nw, e)))
         return rc;

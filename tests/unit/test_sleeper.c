@@ -16,7 +16,9 @@
  *     irregularity, ten_dof vehicle, ballast masses, a closing void,
  *     composite Maxwell sleepers and elastic concrete ones): the work of the
  *     wheels on the rail equals what every dashpot, voided support and
- *     Maxwell branch took plus what the track holds at the end.
+ *     Maxwell branch took plus what the track holds at the end;
+ *   - a trapezoidal section (track.sleeper.base_width): area and second
+ *     moment against the trapezoid integrated in strips here.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -346,8 +348,47 @@ static void test_power_parseval(void)
     t2_case_free(&c);
 }
 
+/* The trapezoid of base b, top t, height h, in 20 000 strips: its area and
+   its second moment about its own centroid. */
+static void trapezoid_strips(double b, double t, double h, double *A, double *I)
+{
+    const int n = 20000;
+    double a = 0.0, s1 = 0.0, s2 = 0.0;
+    int k;
+    for (k = 0; k < n; k++) {
+        const double y = (k + 0.5) * h / n, w = b + (t - b) * y / h, dA = w * h / n;
+        a += dA;
+        s1 += y * dA;
+        s2 += y * y * dA;
+    }
+    *A = a;
+    *I = s2 - s1 * s1 / a;
+}
+
+static void test_trapezoid(void)
+{
+    t2_case c;
+    const char *sets[] = {"track.sleeper.model=beam", "track.sleeper.width=0.2 m",
+                          "track.sleeper.base_width=0.25 m", "track.sleeper.height=0.21 m",
+                          "track.sleeper.height_centre=0.17 m"};
+    double A, I, As, Is;
+    memset(&c, 0, sizeof c);
+    tu_case(&c, "{}", sets, 5);
+    /* At the rail seat: h = 0.21 m, base 0.25, top 0.15. */
+    t2_sleeper_section(&c, 1.0, &A, &I);
+    trapezoid_strips(0.25, 0.15, 0.21, &As, &Is);
+    /* 1e-6: midpoint strips integrate y² to (1/n)² = 2.5e-9. */
+    CHECK_REL("trapezoidal sleeper: the section's area = the strips'", A, As, 1e-6);
+    CHECK_REL("trapezoidal sleeper: its second moment = the strips' about their centroid", I, Is,
+              1e-6);
+    NOTE("trapezoid 0.25/0.15 x 0.21 m: I = %.6e m^4 (a 0.2 m rectangle's %.6e)", I,
+         0.2 * pow(0.21, 3) / 12);
+    t2_case_free(&c);
+}
+
 int main(void)
 {
+    test_trapezoid();
     test_power_parseval();
     test_free_free();
     test_rigid_limit();
