@@ -147,3 +147,24 @@ awk -v m="$(lwr "$tmp/mr.tsv")" -v b="$(lwr "$tmp/br.tsv")" 'BEGIN {d = m - b; e
     fail "bi-bloc: its reference power 1-3.5 dB(A) below the mono-bloc's" "mono $(lwr "$tmp/mr.tsv"), bi-bloc $(lwr "$tmp/br.tsv")"
 expect "a base wider than twice the mean width is refused (exit 3)" 3 "track.sleeper.base_width: a base of 0.45 m" \
     "$BIN/trackfreq" cases/sleeper-noise.yaml --set track.sleeper.base_width=0.45m
+
+# A weaker centre section keeps the support per rail seat: on a rigid
+# sleeper (E = 1e14 Pa) the quasi-static receptance at 0.5 Hz depends on the
+# bed's total only, so a centre of 0.8 m at a fifth of the modulus leaves
+# it within 1e-4 (measured 1.2e-5: the stiff sleeper's residual bending);
+# the flexible sleeper, bending over its weak centre, moves by 1.7 %.
+rec05() {
+    "$BIN/trackfreq" cases/sleeper-noise.yaml -q --set trackfreq.frequency.min=0.5Hz \
+        --set trackfreq.bed.centre_length=0.8m --set trackfreq.frequency.count=2 "$@" \
+        --receptance - -o /dev/null | awk -F'\t' '!/^#/ && $1 != "f_Hz" {print $2; exit}'
+}
+r1=$(rec05 --set track.sleeper.E=1e14Pa --set trackfreq.bed.centre_factor=1)
+r2=$(rec05 --set track.sleeper.E=1e14Pa --set trackfreq.bed.centre_factor=0.2)
+f1=$(rec05 --set trackfreq.bed.centre_factor=1)
+f2=$(rec05 --set trackfreq.bed.centre_factor=0.2)
+awk -v a="$r1" -v b="$r2" -v c="$f1" -v d="$f2" 'BEGIN {x = b / a - 1; y = d / c - 1
+    if (x < 0) x = -x; if (y < 0) y = -y; exit !(x < 1e-4 && y > 1e-2)}' &&
+    pass "bed centre section: the support per rail seat kept (rigid sleeper, 1e-4)" ||
+    fail "bed centre section: the support per rail seat kept" "rigid $r1 $r2, flexible $f1 $f2"
+expect "a bi-bloc names the centre section as unread" 0 "trackfreq.bed.centre_length is not read by a bi-bloc" \
+    "$BIN/trackfreq" cases/sleeper-noise-bibloc.yaml -o "$tmp/bc.tsv" --set trackfreq.bed.centre_length=0.5m

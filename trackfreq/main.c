@@ -161,10 +161,15 @@ static void check_unread_keys(const rv_cli *cli, const rv_tree *tree, const tf_c
                                   "wheel.model: modal"},
         {"trackfreq.bibloc", "is not read by a mono-bloc sleeper: set "
                              "trackfreq.sleeper.design: bibloc"},
+        {"trackfreq.bed.centre_length", "is not read by a bi-bloc sleeper (its bar rests on "
+                                        "no ballast)"},
+        {"trackfreq.bed.centre_factor", "is not read by a bi-bloc sleeper (its bar rests on "
+                                        "no ballast)"},
     };
     const int unread[] = {tf->pad_damping == TF_DAMPING_VISCOUS,
                           tf->bed_damping == TF_DAMPING_VISCOUS,
-                          tf->wheel_model == TF_WHEEL_RIGID, tf->design == TF_MONOBLOC};
+                          tf->wheel_model == TF_WHEEL_RIGID, tf->design == TF_MONOBLOC,
+                          tf->design == TF_BIBLOC, tf->design == TF_BIBLOC};
     size_t i;
     for (i = 0; i < sizeof rules / sizeof rules[0]; i++) {
         const rv_node *n = rv_tree_get(tree, rules[i].path);
