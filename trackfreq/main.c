@@ -67,19 +67,17 @@ static int write_receptance(rv_out *o, const t2_case *t2, const tf_case *tf,
                             const tf_result *r, rv_err *e)
 {
     FILE *f = o->f;
-    size_t k;
+    size_t k, seat = 0, j;
+    /* The rail seat's node: the mesh's node at track.sleeper.rail_seat. */
+    for (j = 0; j < r->sleeper_nodes; j++)
+        if (fabs(r->sleeper_x[j] - t2->sleeper_seat) < 1e-9)
+            seat = j;
     common_header(f, "railvib-receptance", t2, tf);
     fprintf(f, "# rows: %zu\n", r->n);
     fputs("f_Hz\tabs_m_N\tphase_rad\ttransfer_abs_m_N\ttransfer_phase_rad\tseat_abs_m_N\t"
           "contact_abs_N_m\n", f);
     for (k = 0; k < r->n; k++) {
-        size_t seat = 0, j;
         double row[7];
-        /* The rail seat's node: the one of the largest deflection is not it;
-           take it from the mesh (the node at track.sleeper.rail_seat). */
-        for (j = 0; j < r->sleeper_nodes; j++)
-            if (fabs(r->sleeper_x[j] - t2->sleeper_seat) < 1e-9)
-                seat = j;
         row[0] = r->f[k];
         row[1] = cabs(r->direct[k]);
         row[2] = carg(r->direct[k]);
