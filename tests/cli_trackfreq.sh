@@ -168,3 +168,22 @@ awk -v a="$r1" -v b="$r2" -v c="$f1" -v d="$f2" 'BEGIN {x = b / a - 1; y = d / c
     fail "bed centre section: the support per rail seat kept" "rigid $r1 $r2, flexible $f1 $f2"
 expect "a bi-bloc names the centre section as unread" 0 "trackfreq.bed.centre_length is not read by a bi-bloc" \
     "$BIN/trackfreq" cases/sleeper-noise-bibloc.yaml -o "$tmp/bc.tsv" --set trackfreq.bed.centre_length=0.5m
+
+# Nielsen's parametric conclusions, as trends of the reference power (the
+# bed rising as his): "low rail pad stiffness isolates the sleepers from the
+# rails", "a high ballast bed modulus reduces sleeper vibration amplitudes",
+# and ballast damping lowers it too.  Each a factor of 4 apart; the change
+# must exceed 3 dB(A) in the published direction (measured 10.0, −7.2 and
+# −7.1 dB(A)).
+lw_at() {
+    "$BIN/trackfreq" cases/sleeper-noise.yaml -q --set trackfreq.bed.rise=10 --set "$1" |
+        sed -n 's/^# Lw_ref_A_dB: //p'
+}
+trend() {  # name low-setting high-setting sign(+1: louder when higher)
+    lo=$(lw_at "$2"); hi=$(lw_at "$3")
+    awk -v lo="$lo" -v hi="$hi" -v s="$4" 'BEGIN {exit !(s * (hi - lo) > 3)}' &&
+        pass "Nielsen's trend: $1" || fail "Nielsen's trend: $1" "$2: $lo dB(A), $3: $hi dB(A)"
+}
+trend "a stiffer pad, a louder sleeper" "track.fastener.k=40 MN/m" "track.fastener.k=160 MN/m" 1
+trend "a stiffer ballast, a quieter sleeper" "track.support.k=40 MN/m" "track.support.k=160 MN/m" -1
+trend "a more damped ballast, a quieter sleeper" "trackfreq.bed.loss_factor=0.5" "trackfreq.bed.loss_factor=2" -1
