@@ -15,6 +15,7 @@
 #include "pl_metrics.h"
 #include "pl_table.h"
 #include "pl_proc.h"
+#include "pl_stage.h"
 #include "rv_case.h"
 #include "rv_cli.h"
 #include "rv_esc.h"
@@ -284,6 +285,8 @@ static int load_sweep(const rv_cli *cli, const char *path, int warn, int jobs, i
         rc = pl_sweep_check(s, &pr, e);
         rv_progress_end(&pr);
     }
+    if (rc == RV_OK)
+        rc = pl_stage_check_sweep(s, e);
     if (rc)
         pl_sweep_free(s);
     /* A sweep and its emitted jobs compute them once.  The first said in

@@ -12,6 +12,7 @@
 #include "pl_metrics.h"
 #include "pl_power.h"
 #include "pl_report.h"
+#include "pl_sound.h"
 #include "pl_stage.h"
 #include "pl_table.h"
 #include "rv_esc.h"
@@ -43,6 +44,11 @@ void pl_results_free(pl_results *r)
             rv_power_flow_free(&r->power[i]);
     free(r->power);
     free(r->has_power);
+    if (r->sound)
+        for (i = 0; i < r->n_runs; i++)
+            pl_sound_free(&r->sound[i]);
+    free(r->sound);
+    free(r->has_sound);
     if (r->hist)
         for (i = 0; i < r->n_runs; i++)
             pl_history_free(&r->hist[i]);
@@ -150,14 +156,10 @@ static int read_ppv(pl_folder *fo, size_t r, double **dist, double **ppv, double
 /* "# voids_closed: k/n" of run r's load record, read from its header
    lines here (the record reader ignores a key it does not know); -1 when
    the record does not say (made by an earlier track2d). */
-static void read_voids_closed(pl_folder *fo, size_t r, long *voids, long *closed)
+static void read_voids_closed(FILE *f, long *voids, long *closed)
 {
     char line[256];
-    FILE *f;
-    rv_err ignored;
     *voids = *closed = -1;
-    if (pl_folder_read_run(fo, r, "load.tsv", &f, &ignored) != RV_OK)
-        return;
     while (fgets(line, sizeof line, f) && line[0] == '#') {
         long k, n;
         char end;
@@ -168,25 +170,47 @@ static void read_voids_closed(pl_folder *fo, size_t r, long *voids, long *closed
             break;
         }
     }
-    fclose(f);
+    rewind(f);
 }
 
 /* Record name of run r, when it is one the pipeline reads itself (by its
-   format line): a signals record's header into res (its rows are not
-   kept), a power-flow record whole. */
-static int read_kept(pl_folder *fo, size_t r, const char *name, pl_results *res, rv_err *e)
+   format line): a load record's peak force and displacement and its voids
+   closed, a signals record's header into res (its rows are not kept), a
+   power-flow record whole, a sound power or receptance record's columns
+   (pl_sound.h). */
+static int read_kept(pl_folder *fo, size_t r, const char *name, int required, pl_results *res,
+                     rv_err *e)
 {
     char first[128], path[4200];
     FILE *f;
-    int rc, kind;
+    int rc, kind, sound;
     if (!pl_folder_run_has(fo, r, name))
         return RV_OK;
     if ((rc = pl_folder_read_run(fo, r, name, &f, e)))
         return rc;
     kind = fgets(first, sizeof first, f) ? rv_record_kind(first) : RV_RECORD_UNKNOWN;
+    sound = kind == RV_RECORD_UNKNOWN ? pl_sound_kind(first) : 0;
     rewind(f);
     pl_folder_run_path(fo, r, name, path, sizeof path);
-    if (kind == RV_RECORD_SIGNALS) {
+    if (required && kind == RV_RECORD_UNKNOWN && !sound) {
+        rc = rv_fail(e, RV_EINPUT, "%s:1: not a record of railvib's (its # format: line is "
+                     "missing or unknown)", path);
+    } else if (kind == RV_RECORD_LOAD) {
+        rv_load l;
+        read_voids_closed(f, &res->voids[r], &res->voids_closed[r]);
+        if ((rc = rv_load_read(f, path, &l, e)) == RV_OK) {
+            res->peak_force[r] = l.h.peak_force_N;
+            res->peak_disp[r] = l.h.peak_sleeper_displacement_m;
+            rv_load_free(&l);
+        }
+    } else if (sound) {
+        rc = sound == 1 ? pl_sound_read_power(f, path, &res->sound[r], e)
+                        : pl_sound_read_receptance(f, path, &res->sound[r], e);
+        if (rc == RV_OK && sound == 1) {
+            res->has_sound[r] = 1;
+            res->n_sound++;
+        }
+    } else if (kind == RV_RECORD_SIGNALS) {
         rv_signals sg;
         if ((rc = rv_signals_read(f, path, &sg, e)) == RV_OK) {
             res->signals[r] = sg.h;
@@ -204,15 +228,27 @@ static int read_kept(pl_folder *fo, size_t r, const char *name, pl_results *res,
     return rc;
 }
 
-/* The records run r's stage keeps that the pipeline reads itself (a
-   ground stage's input is its program's to read). */
+/* The records run r's stage keeps that the pipeline reads itself: the
+   primary one (a load record: the tables take the peak force from it),
+   and the others when no ground stage follows (a ground stage's input is
+   its program's to read). */
 static int read_records(pl_folder *fo, size_t r, const pl_stage *g, pl_results *res,
                         rv_err *e)
 {
     size_t k;
-    int rc = RV_OK;
+    int rc;
+    FILE *f;
+    /* a run without its primary record is not complete: the reader says so */
+    if (!pl_folder_run_has(fo, r, g->primary.name)) {
+        if ((rc = pl_folder_read_run(fo, r, g->primary.name, &f, e)) == RV_OK) {
+            fclose(f);
+            rc = rv_fail(e, RV_EIO, "runs/%04zu/%s is missing", r + 1, g->primary.name);
+        }
+        return rc;
+    }
+    rc = read_kept(fo, r, g->primary.name, 1, res, e);
     for (k = 0; !g->program && rc == RV_OK && k < PL_STAGE_KEPT && g->kept[k].name; k++)
-        rc = read_kept(fo, r, g->kept[k].name, res, e);
+        rc = read_kept(fo, r, g->kept[k].name, 0, res, e);
     return rc;
 }
 
@@ -234,9 +270,11 @@ int pl_collect(const pl_sweep *s, pl_folder *fo, const pl_run_status *st,
     res->has_signals = calloc(s->n_runs + 1, sizeof *res->has_signals);
     res->power = calloc(s->n_runs + 1, sizeof *res->power);
     res->has_power = calloc(s->n_runs + 1, sizeof *res->has_power);
+    res->sound = calloc(s->n_runs + 1, sizeof *res->sound);
+    res->has_sound = calloc(s->n_runs + 1, sizeof *res->has_sound);
     if (!res->peak_force || !res->peak_disp || !res->stage || !res->hist || !res->metrics ||
         !res->voids || !res->voids_closed || !res->signals || !res->has_signals ||
-        !res->power || !res->has_power)
+        !res->power || !res->has_power || !res->sound || !res->has_sound)
         return rv_fail(e, RV_EIO, "out of memory");
     if ((rc = pl_assess_cfg_read(s, &res->assess, e)))
         return rc;
@@ -244,7 +282,6 @@ int pl_collect(const pl_sweep *s, pl_folder *fo, const pl_run_status *st,
         char path[4200];
         double *dist, *ppv, *comp, *fd;
         size_t n;
-        rv_load l;
         FILE *f;
         const pl_stage *g;
         res->peak_force[r] = res->peak_disp[r] = NAN;
@@ -252,17 +289,6 @@ int pl_collect(const pl_sweep *s, pl_folder *fo, const pl_run_status *st,
         rv_progress_add(pr, 1.0);
         if (st[r].state == PL_RUN_FAILED)
             continue;
-        read_voids_closed(fo, r, &res->voids[r], &res->voids_closed[r]);
-        pl_folder_run_path(fo, r, "load.tsv", path, sizeof path);
-        if ((rc = pl_folder_read_run(fo, r, "load.tsv", &f, e)))
-            break;
-        rc = rv_load_read(f, path, &l, e);
-        fclose(f);
-        if (rc)
-            break;
-        res->peak_force[r] = l.h.peak_force_N;
-        res->peak_disp[r] = l.h.peak_sleeper_displacement_m;
-        rv_load_free(&l);
         if ((rc = pl_stage_of_run(s, r, &g, e)) || (rc = read_records(fo, r, g, res, e)))
             break;
         /* A run without a ground stage has no PPV table: its stage is
@@ -989,6 +1015,11 @@ static void value_words(const pl_axis *ax, size_t i, char *buf, size_t size)
             snprintf(buf, size, "ground model %s", label);
         return;
     }
+    /* A run's name is its label, said as written. */
+    if (strcmp(ax->path, "name") == 0) {
+        snprintf(buf, size, "%s", label);
+        return;
+    }
     if (!ax->numeric || isnan(si)) {
         snprintf(buf, size, "%s = %s", ax->path, label);
         return;
@@ -1036,6 +1067,18 @@ void pl_run_words(const pl_sweep *s, size_t r, const int *mask, char *buf, size_
         else
             used += (size_t)snprintf(buf + used, size - used, "%s%s", used ? ", " : "", w);
     }
+}
+
+void pl_run_legend(const pl_sweep *s, size_t r, int skip, char *buf, size_t size)
+{
+    int mask[PL_MAX_PATHS], named = 0;
+    size_t a;
+    for (a = 0; a < s->n_axes; a++)
+        named |= (int)a != skip && strcmp(s->axes[a].path, "name") == 0;
+    for (a = 0; a < PL_MAX_PATHS; a++)
+        mask[a] = (int)a != skip && a < s->n_axes &&
+                  (!named || strcmp(s->axes[a].path, "name") == 0);
+    pl_run_words(s, r, mask, buf, size);
 }
 
 /* An axis title for swept path ax: what it is and its unit. */
@@ -1993,6 +2036,8 @@ int pl_write_outputs(const pl_sweep *s, const pl_results *res, pl_batch *b,
         rc = pl_detector_write(s, res->signals, res->has_signals, b, e);
     if (rc == RV_OK && res->n_power)
         rc = pl_power_write(s, res->power, res->has_power, b, e);
+    if (rc == RV_OK && res->n_sound)
+        rc = pl_sound_write(s, res->sound, res->has_sound, b, e);
     if (rc == RV_OK && res->metrics && res->n_rec) {
         FILE *met;
         if ((rc = pl_batch_table(b, "metrics.tsv", &met, e)) == RV_OK)
@@ -2065,7 +2110,7 @@ int pl_write_outputs(const pl_sweep *s, const pl_results *res, pl_batch *b,
         rc = pl_assess_write(s, res, b, st, title, e);
     step(b, "report");
     /* Last: the report gathers the tables and plots above. */
-    if (rc == RV_OK && (res->n_rec > 0 || res->n_signals || res->n_power))
+    if (rc == RV_OK && (res->n_rec > 0 || res->n_signals || res->n_power || res->n_sound))
         rc = pl_report_write(s, res, b, title, e);
     step(b, NULL);
     free(fits);

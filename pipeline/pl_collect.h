@@ -34,6 +34,11 @@ typedef struct pl_results {
                                           (track2d --power), if has_power */
     unsigned char *has_power;
     size_t n_power;                    /* runs that have one */
+    struct pl_sound *sound;            /* per run, its sound power and
+                                          receptance records (trackfreq), if
+                                          has_sound */
+    unsigned char *has_sound;
+    size_t n_sound;                    /* runs that have one */
 } pl_results;
 
 /* What made the results, into buf: the one stage's label, or the short
@@ -62,6 +67,15 @@ void pl_num_label(const double *all, size_t n, size_t k, char *buf, size_t size)
 /* Run r's values of the swept paths with mask[a] set, in words ("1
    unsupported sleeper, 2 mm void, 100 km/h"), for legends and tables. */
 void pl_run_words(const pl_sweep *s, size_t r, const int *mask, char *buf, size_t size);
+
+/*
+ * Run r's swept values in words for a legend, every path but axis skip
+ * (−1: none; "" when nothing is left).  A sweep that names its runs
+ * (`name` among the paths left: a comparison of sleepers differs in a
+ * handful of keys at once) is told by the names alone, which a legend can
+ * hold; the tables keep every value.
+ */
+void pl_run_legend(const pl_sweep *s, size_t r, int skip, char *buf, size_t size);
 
 /* Write "\t" and v (shortest exact form), or "\tNA" for NaN. */
 void pl_put_num(FILE *f, double v);

@@ -48,10 +48,12 @@ int pl_bindir(char *buf, size_t size, rv_err *e)
     return RV_OK;
 }
 
-/* What the stages write in a run folder; log.txt last. */
-static const char *const run_outputs[] = {"load.tsv",    "forces.tsv",   "signals.tsv",
-                                          "power.tsv",   "ppv.tsv",      "surface.tsv",
-                                          "velocity.tsv", "log.txt"};
+/* What the stages write in a run folder (the track records of every
+   stage of pl_stage.c, then the ground stages' tables); log.txt last. */
+static const char *const run_outputs[] = {"load.tsv",        "forces.tsv",     "signals.tsv",
+                                          "power.tsv",       "sound-power.tsv",
+                                          "receptance.tsv",  "ppv.tsv",        "surface.tsv",
+                                          "velocity.tsv",    "log.txt"};
 #define N_RUN_OUTPUTS (sizeof run_outputs / sizeof run_outputs[0])
 /* Those the ground stage writes (a run without one has none of them). */
 static const char *const ground_outputs[] = {"ppv.tsv", "surface.tsv", "velocity.tsv"};
@@ -80,25 +82,24 @@ static int is_regular(int dfd, const char *name)
     return fstatat(dfd, name, &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode);
 }
 
-/* Whether a run on ground stage g has output name: a track record other
-   than the load record only for the stage that reads it (the load record
-   every run has: the tables take the peak force from it), the ground
-   stage's tables only when it has a program. */
+/* Whether a run on stage g has output name: a track record only for the
+   stage whose track program writes it, the ground stage's tables only
+   when it has a program. */
 static int stage_writes(const pl_stage *g, const char *name)
 {
     size_t i;
     for (i = 0; i < sizeof ground_outputs / sizeof ground_outputs[0]; i++)
         if (strcmp(name, ground_outputs[i]) == 0)
             return g->program != NULL;
-    return !pl_stage_extra_record(name) || pl_stage_keeps(g, name);
+    return !pl_stage_track_record(name) || pl_stage_keeps(g, name);
 }
 
-/* Whether run r (on stage g) has what its track stage writes: the load
+/* Whether run r (on stage g) has what its track stage writes: the primary
    record and every record its stage keeps. */
 static int track_done(pl_folder *f, size_t r, const pl_stage *g)
 {
     size_t k;
-    if (!pl_folder_run_has(f, r, "load.tsv"))
+    if (!pl_folder_run_has(f, r, g->primary.name))
         return 0;
     for (k = 0; k < PL_STAGE_KEPT && g->kept[k].name; k++)
         if (!pl_folder_run_has(f, r, g->kept[k].name))
@@ -306,7 +307,8 @@ static int prepare(const pl_sweep *s, pl_folder *f, size_t r, int *unchanged,
    ground stage did not fail in the track stage that wrote its record). */
 static int is_stage_note(const char *line)
 {
-    static const char *const progs[] = {"track2d: ", "ground2d: ", "ground3d: "};
+    static const char *const progs[] = {"track2d: ", "trackfreq: ", "ground2d: ",
+                                        "ground3d: "};
     size_t i;
     for (i = 0; i < sizeof progs / sizeof progs[0]; i++) {
         size_t n = strlen(progs[i]);
@@ -361,10 +363,10 @@ static int write_spec(const pl_sweep *s, pl_folder *f, rv_err *e)
     return rv_out_commit(&o, e);
 }
 
-/* One stage's command: program, case, then option/file pairs (NULL-ended),
-   and its stderr appended to the log. */
+/* One stage's command: program, case, then option/file pairs (NULL-ended)
+   and a flag (NULL: none), and its stderr appended to the log. */
 static void emit_stage(FILE *out, const char *bindir, const char *prog, const char *rd,
-                       const char *lock, const char *const *words)
+                       const char *lock, const char *const *words, const char *flag)
 {
     char p[8400];
     size_t k;
@@ -378,6 +380,8 @@ static void emit_stage(FILE *out, const char *bindir, const char *prog, const ch
         snprintf(p, sizeof p, "%s/%s", rd, words[k + 1]);
         rv_esc_shell(out, p);
     }
+    if (flag)
+        fprintf(out, " %s", flag);
     /* The job holds the folder's lock shared while it runs: no pipeline
        tidies, merges or re-emits the folder under it. */
     fputs(" --no-follow --no-progress --lock ", out);
@@ -620,11 +624,13 @@ static void stage_job(pl_job *j, const char *bindir, const char *prog, size_t r)
 
 static void track_job(pl_job *j, const char *bindir, size_t r, const pl_stage *g)
 {
-    const char *words[2 + 2 * PL_STAGE_KEPT];
+    const char *words[PL_STAGE_WORDS];
     size_t k, n = pl_stage_track_words(g, words, sizeof words / sizeof words[0]);
-    stage_job(j, bindir, "track2d", r);
+    stage_job(j, bindir, g->track, r);
     for (k = 0; k < n; k++)
         job_word(j, "%s", words[k]);
+    if (g->track_flag)
+        job_word(j, "%s", g->track_flag);
     job_word(j, "--no-follow");
     job_word(j, "--no-progress");
 }
@@ -979,6 +985,7 @@ int pl_exec_runs(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
 {
     int *tracked = calloc(s->n_runs + 1, sizeof *tracked);
     pl_job *js = calloc(s->n_runs + 1, sizeof *js);
+    const char *what = "track2d";
     size_t r, n = 0;
     int rc;
     memset(st, 0, s->n_runs * sizeof *st);
@@ -989,13 +996,15 @@ int pl_exec_runs(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
     }
     if ((rc = write_spec(s, f, e)))
         goto done;
-    /* The track stage of every run whose case changed or lacks its load. */
+    /* The track stage of every run whose case changed or lacks its record. */
     for (r = 0; r < s->n_runs && rc == RV_OK; r++) {
         const pl_stage *g;
         int unchanged = 0;
         if ((rc = pl_stage_of_run(s, r, &g, e)) ||
             (rc = prepare(s, f, r, &unchanged, st[r].edited, sizeof st[r].edited, e)))
             break;
+        /* the progress names the program (one a sweep: pl_stage_check_sweep) */
+        what = g->track;
         if (is_copy(s, r))
             continue;
         if (unchanged && track_done(f, r, g))
@@ -1004,7 +1013,7 @@ int pl_exec_runs(const pl_sweep *s, pl_folder *f, const char *bindir, int jobs,
         track_job(&js[n++], bindir, r, g);
     }
     if (rc == RV_OK)
-        rc = run_jobs(f, js, n, jobs, progress, "track2d", e);
+        rc = run_jobs(f, js, n, jobs, progress, what, e);
     note_failures(f, js, n, st);
     if (rc == RV_OK)
         rc = run_grounds(s, f, bindir, jobs, reuse, progress, tracked, st, e);
@@ -1064,12 +1073,12 @@ static void emit_pipeline_job(FILE *out, const char *bindir, const pl_folder *f,
 static void emit_track(FILE *out, const char *bindir, const pl_folder *f, const char *lock,
                        size_t r, const pl_stage *g)
 {
-    const char *track[2 + 2 * PL_STAGE_KEPT + 1];
+    const char *track[PL_STAGE_WORDS + 1];
     char rd[4200];
     /* NULL-ended, as emit_stage reads it */
     track[pl_stage_track_words(g, track, sizeof track / sizeof track[0] - 1)] = NULL;
     snprintf(rd, sizeof rd, "%s/runs/%04zu", f->abs, r + 1);
-    emit_stage(out, bindir, "track2d", rd, lock, track);
+    emit_stage(out, bindir, g->track, rd, lock, track, g->track_flag);
     fputc('\n', out);
 }
 

@@ -68,7 +68,9 @@ static const char *const batch_tables[] = {"runs.tsv", "regression.tsv", "regres
                                            "assessment.md", "metrics.tsv",
                                            "levels.tsv", "criteria.tsv", "setback.tsv",
                                            "summary.md", "report.md", "report.html",
-                                           "detector.tsv", "power-flow.tsv"};
+                                           "detector.tsv", "power-flow.tsv",
+                                           "sound-power.tsv", "sound-power-bands.tsv",
+                                           "sound-power-regression.tsv"};
 
 static int is_batch_table(const char *name)
 {

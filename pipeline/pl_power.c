@@ -54,9 +54,7 @@ char pl_power_signed_level(double P, double *level)
     return P < 0.0 ? '-' : '+';
 }
 
-/* The band index of centre f (10·log10 f rounded): the same band whether
-   a record gives the exact centre 10^(b/10) or the nominal one. */
-static int band_of(double f)
+int pl_power_band(double f)
 {
     return (int)floor(10.0 * log10(f) + 0.5);
 }
@@ -69,29 +67,12 @@ static void nominal(int b, char *buf, size_t size)
     snprintf(buf, size, "%g", mant[b - 10 * d] * pow(10.0, d));
 }
 
-/*
- * Run r's swept values in words ("" when nothing is swept).  A sweep that
- * names its runs (`name` among the swept paths: a comparison of sleepers
- * differs in a handful of keys at once) is told by the names alone, which a
- * legend can hold; the tables keep every value.
- */
-static void run_words(const pl_sweep *s, size_t r, char *buf, size_t size)
-{
-    int mask[PL_MAX_PATHS], named = 0;
-    size_t a;
-    for (a = 0; a < s->n_axes; a++)
-        named |= strcmp(s->axes[a].path, "name") == 0;
-    for (a = 0; a < PL_MAX_PATHS; a++)
-        mask[a] = !named || (a < s->n_axes && strcmp(s->axes[a].path, "name") == 0);
-    pl_run_words(s, r, mask, buf, size);
-}
-
 /* The row of band b in record p, or -1. */
 static long row_of(const rv_power_flow *p, int b)
 {
     size_t i;
     for (i = 0; i < p->n; i++)
-        if (band_of(p->x[i * p->cols]) == b)
+        if (pl_power_band(p->x[i * p->cols]) == b)
             return (long)i;
     return -1;
 }
@@ -145,7 +126,7 @@ static int all_bands(const pl_sweep *s, const rv_power_flow *pw, const unsigned 
         return rv_fail(e, RV_EIO, "out of memory");
     for (r = 0; r < s->n_runs; r++)
         for (i = 0; has[r] && i < pw[r].n; i++) {
-            int b = band_of(pw[r].x[i * pw[r].cols]);
+            int b = pl_power_band(pw[r].x[i * pw[r].cols]);
             for (j = *n; j > 0 && (*bands)[j - 1] > b; j--)
                 ;
             if (j > 0 && (*bands)[j - 1] == b)
@@ -205,7 +186,7 @@ static int fig_layer(const pl_sweep *s, const rv_power_flow *pw, const unsigned 
     for (r = 0; r < s->n_runs; r++)
         if (has[r]) {
             char words[1200], leg[1300];
-            run_words(s, r, words, sizeof words);
+            pl_run_legend(s, r, -1, words, sizeof words);
             snprintf(leg, sizeof leg, "run %zu%s%s", r + 1, *words ? ": " : "", words);
             pl_fig_label(l, "series", leg);
             fprintf(d, "\tL_run%04zu_dB\tneg_run%04zu", r + 1, r + 1);
@@ -292,7 +273,7 @@ static int fig_along(const pl_sweep *s, const rv_power_flow *pw, const unsigned 
         char words[1200], title[1300];
         size_t k;
         r = drawn[q];
-        run_words(s, r, words, sizeof words);
+        pl_run_legend(s, r, -1, words, sizeof words);
         snprintf(title, sizeof title, "run %zu%s%s", r + 1, *words ? ": " : "", words);
         pl_fig_label(l, "panel", title);
         /* gnuplot's index: blocks apart by two blank lines */
@@ -398,7 +379,7 @@ void pl_power_markdown(const pl_sweep *s, const rv_power_flow *pw, const unsigne
     fputc('\n', md);
     for (r = 0; r < s->n_runs; r++) {
         char words[2048];
-        run_words(s, r, words, sizeof words);
+        pl_run_legend(s, r, -1, words, sizeof words);
         fprintf(md, "| %zu | ", r + 1);
         rv_esc_markdown(md, *words ? words : "—");
         fputs(" |", md);
@@ -427,7 +408,7 @@ void pl_power_markdown(const pl_sweep *s, const rv_power_flow *pw, const unsigne
             char nom[32];
             double L;
             char sign = pl_power_signed_level(p0->x[i * p0->cols + 1 + k], &L);
-            int band = band_of(p0->x[i * p0->cols]);
+            int band = pl_power_band(p0->x[i * p0->cols]);
             nominal(band, nom, sizeof nom);
             fprintf(md, "| %s |", nom);
             if (isnan(L))

@@ -40,6 +40,10 @@
  */
 char pl_power_signed_level(double P, double *level);
 
+/* The band index of centre f (10·log10 f rounded): the same band whether
+   a record gives the exact centre 10^(b/10) or the nominal one. */
+int pl_power_band(double f);
+
 /*
  * power-flow.tsv and the figures into batch b (nothing when no run has a
  * power-flow record): pw[r] is run r's record when has[r].

@@ -7,6 +7,7 @@
 #include "pl_assess.h"
 #include "pl_detector.h"
 #include "pl_power.h"
+#include "pl_sound.h"
 #include "pl_stage.h"
 #include "rv_case.h"
 #include "rv_cli.h"
@@ -434,7 +435,8 @@ static void case_table(FILE *f, const pl_sweep *s)
 static int in_report(const char *fig, const char *nearest)
 {
     static const char *const kinds[] = {"ppv_vs_distance", "level_vs_distance_", "velocity_",
-                                        "bands_", "detector-", "power-"};
+                                        "bands_", "detector-", "power-", "receptance",
+                                        "contact-force", "sound-power-", "lw_a_vs_"};
     size_t i;
     for (i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
         if (strncmp(fig, kinds[i], strlen(kinds[i])) == 0)
@@ -538,9 +540,10 @@ static int write_md(FILE *f, const pl_sweep *s, const pl_results *res, pl_batch 
     int rc;
     int detector = res->n_signals &&
                    pl_detector_applies(res->signals, res->has_signals, res->n_runs);
-    fputs(res->n_rec ? "# Vibration report: " : detector || !res->n_power
-                                                    ? "# Detector report: "
-                                                    : "# Power-flow report: ", f);
+    fputs(res->n_rec     ? "# Vibration report: "
+          : res->n_sound ? "# Sound power report: "
+          : detector || !res->n_power ? "# Detector report: "
+                                      : "# Power-flow report: ", f);
     rv_esc_markdown(f, title);
     fprintf(f, "\n\nrailvib %s · %zu runs · ", RV_VERSION, s->n_runs);
     if (res->n_rec) {
@@ -552,7 +555,11 @@ static int write_md(FILE *f, const pl_sweep *s, const pl_results *res, pl_batch 
         fputs("no ground stage, so no vibration at a receiver.", f);
     }
     fputs("\n\n## The model and its limits\n\n", f);
-    track_model_line(f, s);
+    /* track2d's model, unless every run is another track program's */
+    for (i = 0, q = 0; i < res->n_runs; i++)
+        q |= res->stage && res->stage[i] && strcmp(res->stage[i]->track, "track2d") == 0;
+    if (q)
+        track_model_line(f, s);
     for (i = 0; i < res->n_runs; i++) {
         if (!res->stage || !res->stage[i])
             continue;
@@ -564,8 +571,8 @@ static int write_md(FILE *f, const pl_sweep *s, const pl_results *res, pl_batch 
             count[q]++;
     }
     for (q = 0; q < n_seen; q++)
-        fprintf(f, "- **Ground, %zu run%s:** %s. %s\n", count[q], count[q] == 1 ? "" : "s",
-                seen[q]->label, seen[q]->caveat);
+        fprintf(f, "- **%s, %zu run%s:** %s. %s\n", seen[q]->role, count[q],
+                count[q] == 1 ? "" : "s", seen[q]->label, seen[q]->caveat);
     fputs("\n", f);
     if (res->n_rec) {
         pl_assess_preamble(f, res, 0);
@@ -587,6 +594,8 @@ static int write_md(FILE *f, const pl_sweep *s, const pl_results *res, pl_batch 
               "so no detector.tsv.\n", f);
     if (res->n_power)
         pl_power_markdown(s, res->power, res->has_power, f);
+    if (res->n_sound)
+        pl_sound_markdown(s, res->sound, res->has_sound, f);
     fputs("\n## Figures\n\n", f);
     if ((rc = figures(f, res, b, e)))
         return rc;
@@ -599,6 +608,8 @@ static int write_md(FILE *f, const pl_sweep *s, const pl_results *res, pl_batch 
         fputs("\nThe tables behind this report: runs.tsv", f);
     fputs(detector ? ", detector.tsv" : "", f);
     fputs(res->n_power ? ", power-flow.tsv" : "", f);
+    fputs(res->n_sound ? ", sound-power.tsv, sound-power-bands.tsv, "
+                         "sound-power-regression.tsv" : "", f);
     fputs("; every figure is also a PNG in plots/.\n", f);
     return RV_OK;
 }
@@ -610,7 +621,7 @@ int pl_report_write(const pl_sweep *s, const pl_results *res, pl_batch *b, const
     char *text;
     size_t len;
     int rc;
-    if (!res->n_rec && !res->n_signals && !res->n_power)
+    if (!res->n_rec && !res->n_signals && !res->n_power && !res->n_sound)
         return RV_OK;
     if ((rc = pl_batch_table(b, "report.md", &md, e)))
         return rc;

@@ -1,13 +1,15 @@
 /*
- * pl_stage — the ground stages a sweep can run, in one table: which
- * program, which track2d record it reads, the records its runs keep (with
- * the track2d options that write them), what its PPV table's `# method:`
- * line says, how tables and plots name it, and what its absolute levels
- * mean.  A run's stage is its case's ground.model; a sweep over
- * ground.model runs each, side by side.  One row has no program
- * (ground.model none): its runs end with the track stage, keeping the
- * signals and power-flow records the pipeline reads itself.  The pipeline
- * knows the stages only through this table.
+ * pl_stage — the stages a sweep can run, in one table: which track program
+ * (track2d, or trackfreq for a case with a `trackfreq` section), the
+ * records it writes with their options, which ground program follows and
+ * which record it reads, what its PPV table's `# method:` line says, how
+ * tables and plots name it, and what its absolute levels mean.  A run's
+ * stage is that of the first top-level section of its case a row names
+ * (trackfreq), else that of its ground.model; a sweep over ground.model
+ * runs each, side by side.  Rows without a ground program end with the
+ * track stage, keeping records the pipeline reads itself (signals, power
+ * flow, sound power, receptance).  The pipeline knows the stages only
+ * through this table.
  */
 #ifndef PL_STAGE_H
 #define PL_STAGE_H
@@ -16,8 +18,8 @@
 
 typedef struct pl_reuse pl_reuse;   /* pl_ground.h */
 
-/* A record track2d writes into a run's folder besides the load record
-   every run has (-o load.tsv), and the option that makes it write it. */
+/* A record the track program writes into a run's folder, and the option
+   that makes it write it. */
 typedef struct pl_kept_record {
     const char *name;          /* NULL: no more */
     const char *option;
@@ -26,20 +28,29 @@ typedef struct pl_kept_record {
 #define PL_STAGE_KEPT 2
 
 typedef struct pl_stage {
-    int model;                 /* RV_GROUND_* */
+    int model;                 /* RV_GROUND_* (-1: chosen by section) */
+    const char *section;       /* a top-level case section that makes a run
+                                  this stage's, whatever its ground.model
+                                  (NULL: chosen by ground.model) */
+    const char *track;         /* the track program */
+    pl_kept_record primary;    /* the record every run of the stage has
+                                  (the one -o writes) */
+    const char *track_flag;    /* one more word for the track program
+                                  (NULL: none) */
     const char *program;       /* in the program folder; NULL: no ground
                                   stage (no ground job, PPV table, plan or
                                   response: the run is its track stage) */
     const char *record;        /* the record it reads from the run's folder
                                   (NULL with no program) */
     pl_kept_record kept[PL_STAGE_KEPT];  /* what its runs' track stage
-                                  writes besides the load record: the
+                                  writes besides the primary record: the
                                   record the ground stage reads, or with
                                   no program the records the pipeline
                                   reads itself (pl_collect) */
     const char *method;        /* how its PPV table's "# method:" starts */
     const char *own_line, *own_value;  /* the header line and value of a table
                                           the stage made without a response */
+    const char *role;          /* what the report calls the stage ("Ground") */
     const char *label;         /* for titles and tables */
     const char *short_label;   /* for a title naming several stages */
     const char *caveat;        /* what its absolute levels are, for reports */
@@ -57,19 +68,27 @@ const pl_stage *pl_stage_of_method(const char *method);
    table's order, joined with " and " into buf: what a title names. */
 void pl_stage_names(const pl_stage *const *seen, size_t n, char *buf, size_t size);
 
-/* Whether name is a record some stage has track2d write besides the load
-   record every run has (forces.tsv, signals.tsv, power.tsv). */
-int pl_stage_extra_record(const char *name);
+/* Whether name is a record the track program of some stage writes
+   (load.tsv, forces.tsv, signals.tsv, power.tsv, sound-power.tsv,
+   receptance.tsv). */
+int pl_stage_track_record(const char *name);
 
-/* Whether stage g's runs keep record name (one of its kept). */
+/* Whether stage g's runs keep record name (its primary or a kept one). */
 int pl_stage_keeps(const pl_stage *g, const char *name);
 
-/* track2d's words for the records of stage g: "-o load.tsv", then option
-   and name of each kept record, into words[0..max) (max >= 2 + 2 ·
-   PL_STAGE_KEPT); returns how many. */
+/* The track program's option/record pairs for stage g: "-o" and the
+   primary record, then option and name of each kept record, into
+   words[0..max) (max >= PL_STAGE_WORDS); returns how many (track_flag,
+   a word alone, is the caller's). */
+#define PL_STAGE_WORDS (2 + 2 * PL_STAGE_KEPT)
 size_t pl_stage_track_words(const pl_stage *g, const char **words, size_t max);
 
-/* The stage of run r (its case's ground.model). */
+/* The stage of run r (the section its case has, else its ground.model). */
 int pl_stage_of_run(const pl_sweep *s, size_t r, const pl_stage **stage, rv_err *e);
+
+/* Every run of sweep s on the same track program: one sweep runs one
+   (trackfreq's runs and track2d's share no table); else RV_EINPUT naming
+   a run of each. */
+int pl_stage_check_sweep(const pl_sweep *s, rv_err *e);
 
 #endif
