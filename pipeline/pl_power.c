@@ -59,8 +59,7 @@ int pl_power_band(double f)
     return (int)floor(10.0 * log10(f) + 0.5);
 }
 
-/* Band b's nominal centre as ISO 266 names it ("31.5"). */
-static void nominal(int b, char *buf, size_t size)
+void pl_power_band_name(int b, char *buf, size_t size)
 {
     static const double mant[10] = {1, 1.25, 1.6, 2, 2.5, 3.15, 4, 5, 6.3, 8};
     int d = b >= 0 ? b / 10 : -((-b + 9) / 10);
@@ -263,7 +262,7 @@ static int fig_along(const pl_sweep *s, const rv_power_flow *pw, const unsigned 
     for (q = 0; q < N_ALONG; q++)
         if (use[q]) {
             char nom[32], leg[64];
-            nominal(along_bands[q], nom, sizeof nom);
+            pl_power_band_name(along_bands[q], nom, sizeof nom);
             snprintf(leg, sizeof leg, "%s Hz", nom);
             pl_fig_label(l, "series", leg);
             fprintf(d, "\tL_%sHz_dB\tneg_%sHz", nom, nom);
@@ -409,7 +408,7 @@ void pl_power_markdown(const pl_sweep *s, const rv_power_flow *pw, const unsigne
             double L;
             char sign = pl_power_signed_level(p0->x[i * p0->cols + 1 + k], &L);
             int band = pl_power_band(p0->x[i * p0->cols]);
-            nominal(band, nom, sizeof nom);
+            pl_power_band_name(band, nom, sizeof nom);
             fprintf(md, "| %s |", nom);
             if (isnan(L))
                 fputs(" — |", md);

@@ -44,6 +44,9 @@ char pl_power_signed_level(double P, double *level);
    a record gives the exact centre 10^(b/10) or the nominal one. */
 int pl_power_band(double f);
 
+/* Band b's nominal centre as ISO 266 names it ("31.5"). */
+void pl_power_band_name(int b, char *buf, size_t size);
+
 /*
  * power-flow.tsv and the figures into batch b (nothing when no run has a
  * power-flow record): pw[r] is run r's record when has[r].

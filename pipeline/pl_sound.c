@@ -684,7 +684,7 @@ int pl_sound_write(const pl_sweep *s, const pl_sound *snd, const unsigned char *
 void pl_sound_markdown(const pl_sweep *s, const pl_sound *snd, const unsigned char *has,
                        FILE *md)
 {
-    size_t r, A;
+    size_t r, A, ref;
     pl_fit fits[PL_N_MODELS];
     rv_err quiet;
     fputs("\n## Sound power of the sleeper\n\n", md);
@@ -696,21 +696,24 @@ void pl_sound_markdown(const pl_sweep *s, const pl_sound *snd, const unsigned ch
           "one-third-octave bands, with their A-weighted totals (dB(A) re 1e-12 W). "
           "The numbers are in sound-power.tsv, the band levels side by side in "
           "sound-power-bands.tsv.\n\n", md);
-    fputs("| run | values | Lw_A [dB(A)] | Lw_ref,A [dB(A)] | loudest band [Hz] | its Lw [dB] "
-          "|\n|---|---|---:|---:|---:|---:|\n", md);
+    for (ref = 0; ref < s->n_runs && !has[ref]; ref++)
+        ;
+    fprintf(md, "| run | values | Lw_A [dB(A)] | Lw_A − run %zu's [dB(A)] | Lw_ref,A [dB(A)] | "
+            "loudest band [Hz] | its Lw [dB] |\n|---|---|---:|---:|---:|---:|---:|\n", ref + 1);
     for (r = 0; r < s->n_runs; r++) {
-        char words[2048];
+        char words[2048], band[32];
         double at, max;
         pl_run_legend(s, r, -1, words, sizeof words);
         fprintf(md, "| %zu | ", r + 1);
         rv_esc_markdown(md, *words ? words : "—");
         if (!has[r]) {
-            fputs(" | — | — | — | — |\n", md);
+            fputs(" | — | — | — | — | — |\n", md);
             continue;
         }
         loudest(snd[r].lw, snd[r].f_c, snd[r].n_bands, &at, &max);
-        fprintf(md, " | %.1f | %.1f | %.0f | %.1f |\n", snd[r].lw_a_dB, snd[r].lw_ref_a_dB,
-                at, max);
+        pl_power_band_name(pl_power_band(at), band, sizeof band);
+        fprintf(md, " | %.1f | %+.1f | %.1f | %s | %.1f |\n", snd[r].lw_a_dB,
+                snd[r].lw_a_dB - snd[ref].lw_a_dB, snd[r].lw_ref_a_dB, band, max);
     }
     for (A = 0; A < s->n_axes; A++) {
         char unit[300];

@@ -13,6 +13,7 @@
 #include "rv_progress.h"
 #include "rv_schemas.h"
 #include "t2_case.h"
+#include "tf_case.h"
 
 void pl_sweep_free(pl_sweep *s)
 {
@@ -567,6 +568,14 @@ static int run_case(const pl_sweep *s, size_t r, char **out, uint64_t raw[2],
     if (rc == RV_OK) {
         rc = rv_ground_load(t, &gc, e);
         rv_ground_free(&gc);
+    }
+    /* A trackfreq run's section too (its enumerations and ranges), so a
+       wrong value fails here, with its place in the sweep file. */
+    if (rc == RV_OK && rv_tree_get(t, "trackfreq")) {
+        tf_case fc;
+        memset(&fc, 0, sizeof fc);
+        rc = tf_case_load(t, &fc, e);
+        tf_case_free(&fc);
     }
     if (rc == RV_OK)
         rc = tree_text(t, &text, e);
