@@ -63,6 +63,7 @@ else
     echo "cli_power sh tests/cli_power.sh" >>"$list"
     echo "cli_sleeper sh tests/cli_sleeper.sh" >>"$list"
     echo "cli_trackfreq sh tests/cli_trackfreq.sh" >>"$list"
+    echo "cli_pipetf sh tests/cli_pipetf.sh" >>"$list"
     echo "cli sh tests/cli.sh" >>"$list"
     echo "cli_ground2d_limits sh tests/cli_ground2d_limits.sh" >>"$list"
     echo "cli_progress sh tests/cli_progress.sh" >>"$list"

@@ -99,6 +99,14 @@ ground: {receivers: [3 m, 6 m], width: 12 m, depth: 12 m, mesh: {max_frequency: 
 YAML
 checkp "pipeline sweep over both ground stages" 0 "$tmp/sw3.yaml" -o "$tmp/sw3" -j 2
 checkp "pipeline resumes both ground stages" 0 "$tmp/sw3.yaml" -o "$tmp/sw3" -j 2
+# trackfreq runs (a case with a trackfreq section): the sound-power tables,
+# the fit and the figures
+cat >"$tmp/tf.yaml" <<YAML
+base: $(pwd)/cases/sleeper-noise.yaml
+sweep: {track.fastener.k: [40 MN/m, 80 MN/m, 160 MN/m]}
+trackfreq: {frequency: {count: 40}}
+YAML
+checkp "pipeline sweep of trackfreq runs" 0 "$tmp/tf.yaml" -o "$tmp/tf" -j 2
 # the refusals of the output folder (docs/security.md)
 mkdir "$tmp/own" && echo mine >"$tmp/own/notes.txt"
 checkp "pipeline into a folder that is not a sweep folder" 2 "$tmp/sw.yaml" -o "$tmp/own"
