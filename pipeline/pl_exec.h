@@ -1,7 +1,10 @@
 /*
  * pl_exec — runs a sweep's stages: for each run a folder DIR/runs/NNNN with
- * its resolved case.yaml, then `track2d case.yaml -o load.tsv` (and
- * `--forces forces.tsv` for ground3d) and the run's ground stage
+ * its resolved case.yaml, then its track program as its stage's row says
+ * (`track2d case.yaml -o load.tsv`, with `--forces forces.tsv` for
+ * ground3d; `trackfreq case.yaml -o sound-power.tsv --receptance
+ * receptance.tsv -q` for a case with a trackfreq section) and the run's
+ * ground stage, if any
  * (pl_stage.h), e.g. `ground2d case.yaml --load load.tsv [--response R] -o ppv.tsv --history
  * velocity.tsv --surface surface.tsv`, up to `jobs` programs at a time.
  * Programs are spawned with argument vectors (no shell) inside their run's
