@@ -1,0 +1,141 @@
+/*
+ * pl_sound, the pipeline's reading of trackfreq's records and its fit of
+ * the sound power against a swept path, against truths it does not
+ * compute:
+ *   - a record's columns found by name whatever their order, a column
+ *     added at the end (as trackfreq may add) skipped, the header totals
+ *     read to the last digit; a missing column or total refused with the
+ *     file and line;
+ *   - Lw_A = a + b·ln x through points made from known a and b, exact to
+ *     round-off, the logarithmic family chosen when every x is positive and
+ *     the linear one when not; with scatter, b the closed-form least
+ *     squares slope on ln x;
+ *   - the receptance's peak.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "pl_sound.h"
+
+/* text as a stream to read */
+static FILE *stream(const char *text)
+{
+    FILE *f = tmpfile();
+    if (f) {
+        fputs(text, f);
+        rewind(f);
+    }
+    return f;
+}
+
+int main(void)
+{
+    pl_sound p;
+    rv_err e;
+    FILE *f;
+    int rc;
+    rv_err_clear(&e);
+    memset(&p, 0, sizeof p);
+
+    /* 1. Columns by name: Lw_dB before f_c_Hz, a later column at the end. */
+    f = stream("# format: railvib-sleeper-power 1\n# Lw_A_dB: 86.29157574263041\n"
+               "# Lw_ref_A_dB: 87.98399832713264\n# bands: 2\n"
+               "Lw_dB\tsigma\tf_c_Hz\tforce_rms_N\trail_velocity_rms_m_s\n"
+               "79.5\t0.1\t80\t805.5\t1e-3\n80.25\t0.2\t100\t512\t2e-3\n");
+    rv_err_clear(&e);
+    rc = f ? pl_sound_read_power(f, "p.tsv", &p, &e) : RV_EIO;
+    if (f)
+        fclose(f);
+    CHECK("sound: a sleeper-power record read by its columns' names", rc == RV_OK &&
+          p.n_bands == 2 && p.f_c[0] == 80 && p.f_c[1] == 100 && p.lw[0] == 79.5 &&
+          p.lw[1] == 80.25 && p.force[0] == 805.5 && p.force[1] == 512,
+          "rc %d (%s), %zu bands", rc, e.msg, p.n_bands);
+    CHECK("sound: the record's # Lw_A_dB: and # Lw_ref_A_dB: to the last digit",
+          rc == RV_OK && p.lw_a_dB == 86.29157574263041 && p.lw_ref_a_dB == 87.98399832713264,
+          "%.17g %.17g", p.lw_a_dB, p.lw_ref_a_dB);
+    CHECK("sound: the format lines known", pl_sound_kind("# format: railvib-sleeper-power 1\n") == 1 &&
+          pl_sound_kind("# format: railvib-receptance 1\n") == 2 &&
+          pl_sound_kind("# format: railvib-load 1\n") == 0, "kinds");
+
+    /* 2. The receptance's peak: the largest magnitude, at its frequency. */
+    f = stream("# format: railvib-receptance 1\nf_Hz\tphase_rad\tabs_m_N\tseat_abs_m_N\n"
+               "20\t-0.3\t9e-9\t1\n105\t-0.7\t1.1e-8\t9\n268\t-1\t9.4e-9\t2\n");
+    rc = f ? pl_sound_read_receptance(f, "r.tsv", &p, &e) : RV_EIO;
+    if (f)
+        fclose(f);
+    {
+        double fp, ap;
+        pl_sound_peak(&p, &fp, &ap);
+        CHECK("sound: the receptance's peak (105 Hz, 1.1e-8 m/N), other columns ignored",
+              rc == RV_OK && p.n_freq == 3 && fp == 105 && ap == 1.1e-8 && p.rec_phase[1] == -0.7,
+              "rc %d (%s): %g Hz %g", rc, e.msg, fp, ap);
+    }
+    pl_sound_free(&p);
+
+    /* 3. Refusals name the file and line. */
+    f = stream("# format: railvib-sleeper-power 1\n# Lw_A_dB: 80\n# Lw_ref_A_dB: 81\n"
+               "f_c_Hz\tforce_rms_N\n80\t1\n");
+    rv_err_clear(&e);
+    rc = f ? pl_sound_read_power(f, "p.tsv", &p, &e) : RV_EIO;
+    if (f)
+        fclose(f);
+    CHECK("sound: a record without Lw_dB refused with its place", rc == RV_EINPUT &&
+          strstr(e.msg, "p.tsv:4: no column Lw_dB"), "rc %d: %s", rc, e.msg);
+    pl_sound_free(&p);
+    f = stream("# format: railvib-sleeper-power 1\n# Lw_ref_A_dB: 81\n"
+               "f_c_Hz\tLw_dB\tforce_rms_N\n80\t70\t1\n");
+    rv_err_clear(&e);
+    rc = f ? pl_sound_read_power(f, "p.tsv", &p, &e) : RV_EIO;
+    if (f)
+        fclose(f);
+    CHECK("sound: a record without # Lw_A_dB: refused", rc == RV_EINPUT &&
+          strstr(e.msg, "no # Lw_A_dB: line"), "rc %d: %s", rc, e.msg);
+    pl_sound_free(&p);
+    f = stream("# format: railvib-sleeper-power 1\n# Lw_A_dB: 80\n# Lw_ref_A_dB: 81\n"
+               "f_c_Hz\tLw_dB\tforce_rms_N\n80\tinf\t1\n");
+    rv_err_clear(&e);
+    rc = f ? pl_sound_read_power(f, "p.tsv", &p, &e) : RV_EIO;
+    if (f)
+        fclose(f);
+    CHECK("sound: a value that is not a finite number refused with its line", rc == RV_EINPUT &&
+          strstr(e.msg, "p.tsv:5: Lw_dB is not a finite number"), "rc %d: %s", rc, e.msg);
+    pl_sound_free(&p);
+
+    /* 4. The fit: exact points of a + b ln x, then scatter. */
+    {
+        const double x[] = {40, 80, 160, 320}, a = 48.3, b = 7.4;
+        const double noise[] = {0.3, -0.2, -0.25, 0.15};
+        double y[4], u[4], su = 0, sy = 0, suu = 0, suy = 0, slope;
+        pl_fit fits[PL_N_MODELS];
+        size_t i;
+        for (i = 0; i < 4; i++)
+            y[i] = a + b * log(x[i]);
+        rc = pl_sound_fit(x, y, 4, -1, fits, &e);
+        CHECK("sound: Lw_A = a + b ln x through exact points (1e-12), logarithmic the family",
+              rc == RV_OK && fits[PL_LOGARITHMIC].best && !fits[PL_LINEAR].best &&
+              fabs(fits[PL_LOGARITHMIC].par[1] - b) < 1e-12 * b &&
+              fabs(fits[PL_LOGARITHMIC].par[0] - a) < 1e-12 * a,
+              "rc %d: a %.15g b %.15g", rc, fits[PL_LOGARITHMIC].par[0],
+              fits[PL_LOGARITHMIC].par[1]);
+        for (i = 0; i < 4; i++) {
+            y[i] += noise[i];
+            u[i] = log(x[i]);
+            su += u[i];
+            sy += y[i];
+            suu += u[i] * u[i];
+            suy += u[i] * y[i];
+        }
+        slope = (4 * suy - su * sy) / (4 * suu - su * su);
+        rc = pl_sound_fit(x, y, 4, -1, fits, &e);
+        CHECK_REL("sound: with scatter, b the closed-form least-squares slope on ln x",
+                  rc == RV_OK ? fits[PL_LOGARITHMIC].par[1] : NAN, slope, 1e-12);
+        {
+            const double xn[] = {-1, 0, 1, 2};
+            rc = pl_sound_fit(xn, y, 4, -1, fits, &e);
+            CHECK("sound: a path with x <= 0 is fitted linear", rc == RV_OK &&
+                  fits[PL_LINEAR].best && !fits[PL_LOGARITHMIC].ok, "rc %d", rc);
+        }
+    }
+    return check_exit();
+}
