@@ -59,6 +59,19 @@ int pl_power_band(double f)
     return (int)floor(10.0 * log10(f) + 0.5);
 }
 
+void pl_power_band_add(int *bands, size_t *n, double f)
+{
+    int b = pl_power_band(f);
+    size_t j;
+    for (j = *n; j > 0 && bands[j - 1] > b; j--)
+        ;
+    if (j > 0 && bands[j - 1] == b)
+        return;
+    memmove(bands + j + 1, bands + j, (*n - j) * sizeof *bands);
+    bands[j] = b;
+    (*n)++;
+}
+
 void pl_power_band_name(int b, char *buf, size_t size)
 {
     static const double mant[10] = {1, 1.25, 1.6, 2, 2.5, 3.15, 4, 5, 6.3, 8};
@@ -116,7 +129,7 @@ static void write_table(const pl_sweep *s, const rv_power_flow *pw, const unsign
 static int all_bands(const pl_sweep *s, const rv_power_flow *pw, const unsigned char *has,
                      int **bands, size_t *n, rv_err *e)
 {
-    size_t r, i, cap = 0, j;
+    size_t r, i, cap = 0;
     *bands = NULL;
     *n = 0;
     for (r = 0; r < s->n_runs; r++)
@@ -124,16 +137,8 @@ static int all_bands(const pl_sweep *s, const rv_power_flow *pw, const unsigned 
     if (!(*bands = malloc((cap + 1) * sizeof **bands)))
         return rv_fail(e, RV_EIO, "out of memory");
     for (r = 0; r < s->n_runs; r++)
-        for (i = 0; has[r] && i < pw[r].n; i++) {
-            int b = pl_power_band(pw[r].x[i * pw[r].cols]);
-            for (j = *n; j > 0 && (*bands)[j - 1] > b; j--)
-                ;
-            if (j > 0 && (*bands)[j - 1] == b)
-                continue;
-            memmove(*bands + j + 1, *bands + j, (*n - j) * sizeof **bands);
-            (*bands)[j] = b;
-            (*n)++;
-        }
+        for (i = 0; has[r] && i < pw[r].n; i++)
+            pl_power_band_add(*bands, n, pw[r].x[i * pw[r].cols]);
     return RV_OK;
 }
 

@@ -44,6 +44,10 @@ char pl_power_signed_level(double P, double *level);
    a record gives the exact centre 10^(b/10) or the nominal one. */
 int pl_power_band(double f);
 
+/* Add the band of centre f to the sorted set bands[0..*n) (room for one
+   more), unless it is there. */
+void pl_power_band_add(int *bands, size_t *n, double f);
+
 /* Band b's nominal centre as ISO 266 names it ("31.5"). */
 void pl_power_band_name(int b, char *buf, size_t size);
 

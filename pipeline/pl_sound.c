@@ -343,23 +343,15 @@ static void write_summary(const pl_sweep *s, const pl_sound *snd, const unsigned
 static int all_bands(const pl_sweep *s, const pl_sound *snd, const unsigned char *has,
                      int **bands, size_t *n, rv_err *e)
 {
-    size_t r, i, cap = 0, j;
+    size_t r, i, cap = 0;
     *n = 0;
     for (r = 0; r < s->n_runs; r++)
         cap += has[r] ? snd[r].n_bands : 0;
     if (!(*bands = malloc((cap + 1) * sizeof **bands)))
         return rv_fail(e, RV_EIO, "out of memory");
     for (r = 0; r < s->n_runs; r++)
-        for (i = 0; has[r] && i < snd[r].n_bands; i++) {
-            int b = pl_power_band(snd[r].f_c[i]);
-            for (j = *n; j > 0 && (*bands)[j - 1] > b; j--)
-                ;
-            if (j > 0 && (*bands)[j - 1] == b)
-                continue;
-            memmove(*bands + j + 1, *bands + j, (*n - j) * sizeof **bands);
-            (*bands)[j] = b;
-            (*n)++;
-        }
+        for (i = 0; has[r] && i < snd[r].n_bands; i++)
+            pl_power_band_add(*bands, n, snd[r].f_c[i]);
     return RV_OK;
 }
 

@@ -29,6 +29,19 @@ static FILE *stream(const char *text)
     return f;
 }
 
+/* Read a sound power record from text into *p (freed first). */
+static int read_power(const char *text, pl_sound *p, rv_err *e)
+{
+    FILE *f = stream(text);
+    int rc;
+    pl_sound_free(p);
+    rv_err_clear(e);
+    rc = f ? pl_sound_read_power(f, "p.tsv", p, e) : RV_EIO;
+    if (f)
+        fclose(f);
+    return rc;
+}
+
 int main(void)
 {
     pl_sound p;
@@ -39,14 +52,10 @@ int main(void)
     memset(&p, 0, sizeof p);
 
     /* 1. Columns by name: Lw_dB before f_c_Hz, a later column at the end. */
-    f = stream("# format: railvib-sleeper-power 1\n# Lw_A_dB: 86.29157574263041\n"
+    rc = read_power("# format: railvib-sleeper-power 1\n# Lw_A_dB: 86.29157574263041\n"
                "# Lw_ref_A_dB: 87.98399832713264\n# bands: 2\n"
                "Lw_dB\tsigma\tf_c_Hz\tforce_rms_N\trail_velocity_rms_m_s\n"
-               "79.5\t0.1\t80\t805.5\t1e-3\n80.25\t0.2\t100\t512\t2e-3\n");
-    rv_err_clear(&e);
-    rc = f ? pl_sound_read_power(f, "p.tsv", &p, &e) : RV_EIO;
-    if (f)
-        fclose(f);
+               "79.5\t0.1\t80\t805.5\t1e-3\n80.25\t0.2\t100\t512\t2e-3\n", &p, &e);
     CHECK("sound: a sleeper-power record read by its columns' names", rc == RV_OK &&
           p.n_bands == 2 && p.f_c[0] == 80 && p.f_c[1] == 100 && p.lw[0] == 79.5 &&
           p.lw[1] == 80.25 && p.force[0] == 805.5 && p.force[1] == 512,
@@ -74,30 +83,16 @@ int main(void)
     pl_sound_free(&p);
 
     /* 3. Refusals name the file and line. */
-    f = stream("# format: railvib-sleeper-power 1\n# Lw_A_dB: 80\n# Lw_ref_A_dB: 81\n"
-               "f_c_Hz\tforce_rms_N\n80\t1\n");
-    rv_err_clear(&e);
-    rc = f ? pl_sound_read_power(f, "p.tsv", &p, &e) : RV_EIO;
-    if (f)
-        fclose(f);
+    rc = read_power("# format: railvib-sleeper-power 1\n# Lw_A_dB: 80\n# Lw_ref_A_dB: 81\n"
+               "f_c_Hz\tforce_rms_N\n80\t1\n", &p, &e);
     CHECK("sound: a record without Lw_dB refused with its place", rc == RV_EINPUT &&
           strstr(e.msg, "p.tsv:4: no column Lw_dB"), "rc %d: %s", rc, e.msg);
-    pl_sound_free(&p);
-    f = stream("# format: railvib-sleeper-power 1\n# Lw_ref_A_dB: 81\n"
-               "f_c_Hz\tLw_dB\tforce_rms_N\n80\t70\t1\n");
-    rv_err_clear(&e);
-    rc = f ? pl_sound_read_power(f, "p.tsv", &p, &e) : RV_EIO;
-    if (f)
-        fclose(f);
+    rc = read_power("# format: railvib-sleeper-power 1\n# Lw_ref_A_dB: 81\n"
+               "f_c_Hz\tLw_dB\tforce_rms_N\n80\t70\t1\n", &p, &e);
     CHECK("sound: a record without # Lw_A_dB: refused", rc == RV_EINPUT &&
           strstr(e.msg, "no # Lw_A_dB: line"), "rc %d: %s", rc, e.msg);
-    pl_sound_free(&p);
-    f = stream("# format: railvib-sleeper-power 1\n# Lw_A_dB: 80\n# Lw_ref_A_dB: 81\n"
-               "f_c_Hz\tLw_dB\tforce_rms_N\n80\tinf\t1\n");
-    rv_err_clear(&e);
-    rc = f ? pl_sound_read_power(f, "p.tsv", &p, &e) : RV_EIO;
-    if (f)
-        fclose(f);
+    rc = read_power("# format: railvib-sleeper-power 1\n# Lw_A_dB: 80\n# Lw_ref_A_dB: 81\n"
+               "f_c_Hz\tLw_dB\tforce_rms_N\n80\tinf\t1\n", &p, &e);
     CHECK("sound: a value that is not a finite number refused with its line", rc == RV_EINPUT &&
           strstr(e.msg, "p.tsv:5: Lw_dB is not a finite number"), "rc %d: %s", rc, e.msg);
     pl_sound_free(&p);
