@@ -9,7 +9,7 @@ FUZZ_BUILD   ?= build-fuzz
 FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all
 FUZZ_CFLAGS  := $(CSTD) $(WARN) -O1 -g -fno-omit-frame-pointer $(FUZZ_SAN) \
                 -Ilib -Itrack2d -Iground2d -Iground3d -Ipipeline -Itrackfreq -I/usr/include/suitesparse
-FUZZ_HARNESSES := case record table esc forces signals power green3d history assess
+FUZZ_HARNESSES := case record table esc forces signals power green3d history assess sound
 
 # The library sources compiled for the fuzzer (coverage and sanitizers), in
 # their own folder: never mixed with build/.

@@ -77,7 +77,8 @@ static int read_columns(FILE *f, const char *path, const char *const *cols, size
         lineno++;
         line[strcspn(line, "\r\n")] = '\0';
         if (line[0] == '#') {
-            for (k = 0; k < nh; k++) {
+            /* "# key: value"; a bare "#" has nothing after it to read */
+            for (k = 0; line[1] == ' ' && k < nh; k++) {
                 size_t kl = strlen(hk[k]);
                 if (strncmp(line + 2, hk[k], kl) == 0 && strncmp(line + 2 + kl, ": ", 2) == 0 &&
                     !number(line + 4 + kl, &hv[k]))
