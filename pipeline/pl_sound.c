@@ -129,11 +129,14 @@ static int read_columns(FILE *f, const char *path, const char *const *cols, size
     for (k = 0; rc == RV_OK && k < nh; k++)
         if (isnan(hv[k]))
             rc = rv_fail(e, RV_EINPUT, "%s: no # %s: line", path, hk[k]);
-    if (rc)
+    /* a record refused keeps nothing, not even its count */
+    if (rc) {
         for (k = 0; k < nc; k++) {
             free(out[k]);
             out[k] = NULL;
         }
+        *n = 0;
+    }
     return rc;
 }
 
