@@ -19,6 +19,7 @@
 #include "rv_case.h"
 #include "rv_cli.h"
 #include "rv_esc.h"
+#include "rv_ground.h"
 #include "rv_out.h"
 #include "rv_progress.h"
 #include "rv_time.h"
@@ -211,17 +212,12 @@ static void warn_same(const rv_cli *cli, const pl_sweep *s, size_t r)
 }
 
 /*
- * Before a sweep starts: its size, and a rough cost.  The figures are the
- * sweep of Zakeri et al.'s (cases/seed-sweep.yaml, docs/performance.md):
- * 35 s for 72 runs with -j 2 on an idle machine — about 1 s of one core a
- * run, track2d and the ground stage with response reuse — and 0.57 MB of
- * outputs a run (measured: 41 MB in runs/ for 72 runs).  A case with a
- * longer passage or a finer mesh costs more, so it is said to be rough.
- * Above PL_YES_RUNS runs a sweep needs --yes: hours of computing and GBs
- * should not start from a typo in a list.
+ * Before a sweep starts: its size, and a rough cost, from its first run's
+ * stage (pl_stage.c: a track2d run about 1 s of one core and 0.57 MB, a
+ * trackfreq run a tenth of a second and 0.07 MB).  Above PL_YES_RUNS runs
+ * a sweep needs --yes: hours of computing and GBs should not start from a
+ * typo in a list.
  */
-#define PL_RUN_CPU_S 1.0
-#define PL_RUN_BYTES 0.57e6
 #define PL_YES_RUNS 1000
 
 static void say_duration(double s, char *buf, size_t size)
@@ -251,15 +247,21 @@ static int announce(const rv_cli *cli, const pl_sweep *s, int jobs, int yes, int
                     rv_err *e)
 {
     size_t computed = s->n_runs - s->n_same;
-    char t[64], d[64], c[64] = "", line[512];
-    say_duration((double)computed * PL_RUN_CPU_S / (double)jobs, t, sizeof t);
-    say_bytes((double)s->n_runs * PL_RUN_BYTES, d, sizeof d);
+    char t[64], d[64], c[64] = "", line[600];
+    const pl_stage *g = NULL;
+    rv_err ignored;
+    /* One run's case, resolved: the stage of all (pl_stage_check_sweep);
+       the track2d stage's figures when it cannot be read (its error comes
+       when the runs are checked). */
+    if (pl_stage_of_run(s, 0, &g, &ignored) != RV_OK || !g)
+        g = pl_stage_of_model(RV_GROUND_PLANE_STRAIN);
+    say_duration((double)computed * g->run_cpu_s / (double)jobs, t, sizeof t);
+    say_bytes((double)s->n_runs * g->run_bytes, d, sizeof d);
     if (s->n_same)
         snprintf(c, sizeof c, " (%zu to compute)", computed);
     snprintf(line, sizeof line, "%zu runs%s: roughly %s with -j %d and %s of outputs (at "
-             "about %.0f s of one core and %.2f MB a run, as the sweep of Zakeri et al. "
-             "takes; a longer passage or finer mesh costs more)", s->n_runs, c, t, jobs, d,
-             PL_RUN_CPU_S, PL_RUN_BYTES / 1e6);
+             "about %g s of one core and %.2f MB a run, %s)", s->n_runs, c, t, jobs, d,
+             g->run_cpu_s, g->run_bytes / 1e6, g->cost_of);
     if (s->n_runs > PL_YES_RUNS && !yes)
         return rv_fail(e, RV_EUSAGE, "the sweep has %s; more than %d runs start only with "
                        "--yes (check the sweep's lists, then pass --yes)", line, PL_YES_RUNS);

@@ -6,6 +6,19 @@
 #include "pl_ground.h"
 #include "rv_ground.h"
 
+/*
+ * The rough cost of a track2d run: the sweep of Zakeri et al.'s
+ * (cases/seed-sweep.yaml, docs/performance.md), 35 s for 72 runs with -j 2
+ * on an idle machine — about 1 s of one core a run, track2d and the ground
+ * stage with response reuse — and 0.57 MB of outputs a run (measured: 41 MB
+ * in runs/ for 72 runs).  A case with a longer passage or a finer mesh
+ * costs more, so it is said to be rough.
+ */
+#define PL_ZAKERI_CPU_S 1.0
+#define PL_ZAKERI_BYTES 0.57e6
+#define PL_ZAKERI_COST "as the sweep of Zakeri et al. takes; a longer passage or finer mesh " \
+                       "costs more"
+
 static const pl_stage stages[] = {
     /* A case with a trackfreq section: the track in the frequency domain
        and the sleeper's sound power (Nielsen, "Acoustic optimization of
@@ -20,21 +33,23 @@ static const pl_stage stages[] = {
      "vibration under the roughness pulled through the wheel contact (Nielsen, \"Acoustic "
      "optimization of railway sleepers\"): the sound power the sleeper radiates, no "
      "vibration of the ground.",
-     NULL},
+     NULL, 0.1, 0.07e6,
+     "as trackfreq takes on cases/sleeper-noise.yaml; more frequencies or lines a band "
+     "cost more"},
     {RV_GROUND_PLANE_STRAIN, NULL, "track2d", {"load.tsv", "-o"}, NULL, "ground2d",
      "load.tsv", {{NULL, NULL}}, NULL, "method", "time stepping", "Ground",
      "ground2d (plane strain, the method of Zakeri et al.)", "ground2d (plane strain)",
      "Plane strain (the method of Zakeri et al.) models an infinitely long line load: "
      "its waves do not spread, so its PPV overstates the field's at distance by up to "
      "an order of magnitude; read its levels relative to each other (see the README).",
-     &pl_reuse_plane_strain},
+     &pl_reuse_plane_strain, PL_ZAKERI_CPU_S, PL_ZAKERI_BYTES, PL_ZAKERI_COST},
     {RV_GROUND_LAYERED_3D, NULL, "track2d", {"load.tsv", "-o"}, NULL, "ground3d",
      "forces.tsv", {{"forces.tsv", "--forces"}}, "layered half-space (3D)",
      "green_functions", "computed", "Ground",
      "ground3d (layered half-space, the whole passage in 3D)", "ground3d (layered, 3D)",
      "The layered half-space (ground3d) takes every sleeper's force of the whole "
      "passage: its PPV falls with distance as beside real lines.",
-     &pl_reuse_layered_3d},
+     &pl_reuse_layered_3d, PL_ZAKERI_CPU_S, PL_ZAKERI_BYTES, PL_ZAKERI_COST},
     /* No ground stage: the run is its track stage, whose records the
        pipeline reads itself (the detector table, pl_detector.h; the power
        flow, pl_power.h). */
@@ -44,7 +59,7 @@ static const pl_stage stages[] = {
      "no ground stage",
      "No ground stage ran for these runs: they give the track's signals at the "
      "wheel-impact detector and the power flow through a sleeper, and no PPV.",
-     NULL},
+     NULL, PL_ZAKERI_CPU_S, PL_ZAKERI_BYTES, PL_ZAKERI_COST},
 };
 #define N_STAGES (sizeof stages / sizeof stages[0])
 

@@ -56,6 +56,10 @@ typedef struct pl_stage {
     const char *caveat;        /* what its absolute levels are, for reports */
     const pl_reuse *reuse;     /* one unit response per ground (pl_ground.h);
                                   NULL: every run computes its own */
+    double run_cpu_s, run_bytes;  /* what a run costs, roughly: seconds of
+                                  one core and bytes of outputs */
+    const char *cost_of;       /* where those figures come from, and what
+                                  costs more */
 } pl_stage;
 
 /* The stage of a ground.model value (NULL if none). */
