@@ -10,6 +10,7 @@ name: mono-bloc reference sleeper
 track:
   spacing: 0.6 m
   rail:                          # UIC60
+    model: timoshenko            # Nielsen's Rayleigh–Timoshenko rail
     E: 2.1e11 Pa
     I: 3.055e-5 m^4
     mass: 60.34 kg/m

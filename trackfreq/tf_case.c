@@ -271,6 +271,7 @@ int tf_case_track(const rv_tree *tree, const t2_case *t2, const tf_case *tf,
                                "its section and material)");
     p->L = t2->spacing;
     p->rail_elements = (int)tf->rail_elements;
+    p->rail_euler_bernoulli = t2->rail_model == T2_RAIL_EULER_BERNOULLI;
     p->rail_EI = t2->rail_E * t2->rail_I;
     p->rail_kGA = t2->rail_kGA;
     p->rail_m = t2->rail_mass;

@@ -40,16 +40,16 @@ struct tf_track {
 
 static int rail_w(int node) { return 2 * node; }
 
-static void element(elem_mats *em, double EI, double kGA, double m, double mr2, double L,
-                    double eta, double bed)
+static void element(elem_mats *em, int model, double EI, double kGA, double m, double mr2,
+                    double L, double eta, double bed)
 {
     t2_beam b;
     double Mf[4][4];
-    t2_beam_init(&b, T2_RAIL_TIMOSHENKO, EI, kGA, m, mr2, L);
+    t2_beam_init(&b, model, EI, kGA, m, mr2, L);
     t2_beam_matrices(&b, em->K, em->M);
     /* The bed's consistent matrix: the translational mass matrix of the
        same shape functions with a unit mass per length. */
-    t2_beam_init(&b, T2_RAIL_TIMOSHENKO, EI, kGA, 1.0, 0.0, L);
+    t2_beam_init(&b, model, EI, kGA, 1.0, 0.0, L);
     t2_beam_matrices(&b, Mf, em->F);
     em->eta = eta;
     em->bed = bed;
@@ -105,7 +105,8 @@ int tf_track_new(const tf_track_params *p, tf_track **out, rv_err *e)
     }
     for (i = 0; i < t->nr; i++) {
         elem_mats *em = &t->el[i];
-        element(em, p->rail_EI, p->rail_kGA, p->rail_m, p->rail_mr2, p->L / t->nr, p->rail_eta,
+        element(em, p->rail_euler_bernoulli ? T2_RAIL_EULER_BERNOULLI : T2_RAIL_TIMOSHENKO,
+                p->rail_EI, p->rail_kGA, p->rail_m, p->rail_mr2, p->L / t->nr, p->rail_eta,
                 p->uniform ? p->found_k : 0.0);
         for (k = 0; k < 4; k++)
             em->dof[k] = 2 * i + k;
@@ -121,7 +122,8 @@ int tf_track_new(const tf_track_params *p, tf_track **out, rv_err *e)
             if (j < p->sleeper_elements) {
                 elem_mats *em = &t->el[t->nr + (int)j];
                 const tf_sleeper_element *s = &p->sleeper[j];
-                element(em, s->EI, s->kGA, s->m, s->mr2, s->length, p->sleeper_eta, s->bed_k);
+                element(em, T2_RAIL_TIMOSHENKO, s->EI, s->kGA, s->m, s->mr2, s->length,
+                        p->sleeper_eta, s->bed_k);
                 em->bed_c = s->bed_c;
                 em->dof[0] = w[j];
                 em->dof[1] = th0;

@@ -50,6 +50,8 @@ typedef struct tf_track_params {
     double L;                    /* bay length (sleeper spacing), m */
     int rail_elements;           /* even, >= 2 */
     double rail_EI, rail_kGA, rail_m, rail_mr2, rail_eta;
+    int rail_euler_bernoulli;    /* 1: bending only (no shear, no rotary inertia);
+                                    0: Rayleigh–Timoshenko */
     int uniform;                 /* 1: the rail on a continuous foundation */
     double found_k, found_eta;   /* uniform: N/m², loss factor */
     double pad_k, pad_eta, pad_c;            /* per rail seat */

@@ -113,7 +113,7 @@ static double complex beam_on_foundation(double f, double s, double eta_s)
 
 /* Worst relative difference from the closed form over 20 Hz – 2 kHz of a
    bay of `elements` rail elements on the foundation, loaded at node `at`. */
-static double foundation_error(int elements, int at_middle)
+static double foundation_error_of(int elements, int at_middle, int euler_bernoulli)
 {
     tf_track_params p = rail_params();
     tf_track *t = NULL;
@@ -126,6 +126,7 @@ static double foundation_error(int elements, int at_middle)
     p.uniform = 1;
     p.found_k = 100e6 / 0.6;   /* 100 MN/m a rail seat, smeared */
     p.found_eta = 0.2;
+    p.rail_euler_bernoulli = euler_bernoulli;
     if (tf_track_new(&p, &t, &e)) {
         printf("FAIL beam on foundation setup: %s\n", e.msg);
         exit(1);
@@ -133,7 +134,11 @@ static double foundation_error(int elements, int at_middle)
     u = malloc(tf_track_dofs(t) * sizeof *u);
     for (k = 0; k <= 40; k++) {
         const double f = 20.0 * pow(100.0, k / 40.0);   /* 20 Hz – 2 kHz */
-        const double complex want = beam_on_foundation(f, p.found_k, p.found_eta);
+        /* Euler–Bernoulli: the closed form with 10⁶ times the shear
+           stiffness and no rotary inertia. */
+        const double complex want =
+            euler_bernoulli ? beam_on_foundation_of(f, p.found_k, p.found_eta, 1e6 * KGA, 0.0)
+                            : beam_on_foundation(f, p.found_k, p.found_eta);
         double d;
         if (tf_track_response(t, f, node, u, &e) != RV_OK) {
             printf("FAIL beam on foundation at %g Hz: %s\n", f, e.msg);
@@ -146,6 +151,11 @@ static double foundation_error(int elements, int at_middle)
     free(u);
     tf_track_free(&t);
     return worst;
+}
+
+static double foundation_error(int elements, int at_middle)
+{
+    return foundation_error_of(elements, at_middle, 0);
 }
 
 static void test_beam_on_foundation(void)
@@ -343,9 +353,20 @@ static void test_viscous_damping(void)
          below, f0 / 3);
 }
 
+static void test_euler_bernoulli_rail(void)
+{
+    const double eb = foundation_error_of(16, 0, 1), tim = foundation_error_of(16, 0, 0);
+    /* 1 %: as the Timoshenko rail's check; the closed form's 10⁶ kGA
+       leaves a shear flexibility of 1e-6 of the bending's. */
+    CHECK("beam on foundation: an Euler-Bernoulli rail (track.rail.model) = the closed form's "
+          "bending-only beam within 1 % (16 elements)", eb < 1e-2, "worst %.3g", eb);
+    NOTE("Euler-Bernoulli rail on a foundation: worst %.2e (Timoshenko %.2e)", eb, tim);
+}
+
 int main(void)
 {
     test_beam_on_foundation();
+    test_euler_bernoulli_rail();
     test_periodic_vs_finite();
     test_pinned_pinned();
     test_viscous_damping();
