@@ -354,9 +354,11 @@ static int bare_number(const char *text)
     return end != text && *end == '\0';
 }
 
-static void case_table(FILE *f, const pl_sweep *s)
+/* The case's values: the keys of stage g's tables that it reads (one
+   track program a sweep: every run's stage has the same tables). */
+static void case_table(FILE *f, const pl_sweep *s, const pl_stage *g)
 {
-    const rv_schema *sch[2] = {t2_case_schema(), rv_ground_schema()};
+    const rv_schema *sch[2] = {g->schemas[0](), g->schemas[1]()};
     size_t q, i, a;
     fputs("| key | value | from |\n|---|---|---|\n", f);
     for (q = 0; q < 2; q++)
@@ -366,7 +368,7 @@ static void case_table(FILE *f, const pl_sweep *s)
             char flow[512];
             int swept = 0, dup = 0;
             size_t j;
-            if (strchr(k->path, '*'))
+            if (strchr(k->path, '*') || (g->reads && !g->reads(k->path)))
                 continue;   /* list items: their list is shown whole */
             /* a key both tables hold (the ground's, read by track2d) once */
             for (j = 0; q == 1 && j < sch[0]->n_keys && !dup; j++)
@@ -416,6 +418,8 @@ static void case_table(FILE *f, const pl_sweep *s)
                 continue;
             memcpy(list, k->path, m);
             list[m] = '\0';
+            if (g->reads && !g->reads(list))
+                continue;
             n = rv_tree_get(s->base, list);
             fprintf(f, "| `%s` | ", list);
             if (n && rv_node_flow(n, flow, sizeof flow) == 0) {
@@ -600,7 +604,15 @@ static int write_md(FILE *f, const pl_sweep *s, const pl_results *res, pl_batch 
     if ((rc = figures(f, res, b, e)))
         return rc;
     fputs("\n## Case values and their sources\n\n", f);
-    case_table(f, s);
+    {
+        const pl_stage *g = pl_stage_of_model(RV_GROUND_PLANE_STRAIN);
+        for (i = 0; i < res->n_runs; i++)
+            if (res->stage && res->stage[i]) {
+                g = res->stage[i];
+                break;
+            }
+        case_table(f, s, g);
+    }
     if (res->n_rec)
         fputs("\nThe tables behind this report: runs.tsv, levels.tsv, assessment.tsv, "
               "setback.tsv, regression.tsv, metrics.tsv", f);

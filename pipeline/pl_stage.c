@@ -5,6 +5,8 @@
 
 #include "pl_ground.h"
 #include "rv_ground.h"
+#include "t2_case.h"
+#include "tf_case.h"
 
 /*
  * The rough cost of a track2d run: the sweep of Zakeri et al.'s
@@ -35,21 +37,23 @@ static const pl_stage stages[] = {
      "vibration of the ground.",
      NULL, 0.1, 0.07e6,
      "as trackfreq takes on cases/sleeper-noise.yaml; more frequencies or lines a band "
-     "cost more"},
+     "cost more", {tf_case_schema, t2_case_schema}, tf_case_reads},
     {RV_GROUND_PLANE_STRAIN, NULL, "track2d", {"load.tsv", "-o"}, NULL, "ground2d",
      "load.tsv", {{NULL, NULL}}, NULL, "method", "time stepping", "Ground",
      "ground2d (plane strain, the method of Zakeri et al.)", "ground2d (plane strain)",
      "Plane strain (the method of Zakeri et al.) models an infinitely long line load: "
      "its waves do not spread, so its PPV overstates the field's at distance by up to "
      "an order of magnitude; read its levels relative to each other (see the README).",
-     &pl_reuse_plane_strain, PL_ZAKERI_CPU_S, PL_ZAKERI_BYTES, PL_ZAKERI_COST},
+     &pl_reuse_plane_strain, PL_ZAKERI_CPU_S, PL_ZAKERI_BYTES, PL_ZAKERI_COST,
+     {t2_case_schema, rv_ground_schema}, NULL},
     {RV_GROUND_LAYERED_3D, NULL, "track2d", {"load.tsv", "-o"}, NULL, "ground3d",
      "forces.tsv", {{"forces.tsv", "--forces"}}, "layered half-space (3D)",
      "green_functions", "computed", "Ground",
      "ground3d (layered half-space, the whole passage in 3D)", "ground3d (layered, 3D)",
      "The layered half-space (ground3d) takes every sleeper's force of the whole "
      "passage: its PPV falls with distance as beside real lines.",
-     &pl_reuse_layered_3d, PL_ZAKERI_CPU_S, PL_ZAKERI_BYTES, PL_ZAKERI_COST},
+     &pl_reuse_layered_3d, PL_ZAKERI_CPU_S, PL_ZAKERI_BYTES, PL_ZAKERI_COST,
+     {t2_case_schema, rv_ground_schema}, NULL},
     /* No ground stage: the run is its track stage, whose records the
        pipeline reads itself (the detector table, pl_detector.h; the power
        flow, pl_power.h). */
@@ -59,7 +63,8 @@ static const pl_stage stages[] = {
      "no ground stage",
      "No ground stage ran for these runs: they give the track's signals at the "
      "wheel-impact detector and the power flow through a sleeper, and no PPV.",
-     NULL, PL_ZAKERI_CPU_S, PL_ZAKERI_BYTES, PL_ZAKERI_COST},
+     NULL, PL_ZAKERI_CPU_S, PL_ZAKERI_BYTES, PL_ZAKERI_COST,
+     {t2_case_schema, rv_ground_schema}, NULL},
 };
 #define N_STAGES (sizeof stages / sizeof stages[0])
 

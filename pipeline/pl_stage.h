@@ -15,6 +15,7 @@
 #define PL_STAGE_H
 
 #include "pl_sweep.h"
+#include "rv_case.h"
 
 typedef struct pl_reuse pl_reuse;   /* pl_ground.h */
 
@@ -60,6 +61,9 @@ typedef struct pl_stage {
                                   one core and bytes of outputs */
     const char *cost_of;       /* where those figures come from, and what
                                   costs more */
+    const rv_schema *(*schemas[2])(void);  /* the key tables its programs read */
+    int (*reads)(const char *path);        /* which of their keys it reads
+                                              (NULL: all): what a report lists */
 } pl_stage;
 
 /* The stage of a ground.model value (NULL if none). */

@@ -151,6 +151,30 @@ const rv_schema *tf_case_schema(void)
     return &schema;
 }
 
+int tf_case_reads(const char *path)
+{
+    /* Those ending in '.' are sections read whole; tf_case_track,
+       tf_run's wheel (t2_case_wheel_load, t2_case_hertz_G) and the
+       radiating base read these of track2d's case. */
+    static const char *const read[] = {
+        "name", "trackfreq.", "track.spacing", "track.rail.model", "track.rail.E",
+        "track.rail.I", "track.rail.mass", "track.rail.kGA", "track.rail.rotary_inertia",
+        "track.fastener.k",
+        "track.fastener.c", "track.sleeper.", "track.support.k", "track.support.c",
+        "vehicle.speed", "vehicle.model", "vehicle.axle_load", "vehicle.body.mass",
+        "vehicle.bogie.mass", "vehicle.wheelset.mass", "vehicle.wheel_radius", "contact.hertz.",
+        "contact.linear.k", "solver.gravity"};
+    size_t i;
+    if (strcmp(path, "track.sleeper.mass") == 0)
+        return 0;   /* a rigid sleeper's: trackfreq's is a beam */
+    for (i = 0; i < sizeof read / sizeof read[0]; i++) {
+        const size_t n = strlen(read[i]);
+        if (read[i][n - 1] == '.' ? strncmp(path, read[i], n) == 0 : strcmp(path, read[i]) == 0)
+            return 1;
+    }
+    return 0;
+}
+
 int tf_case_load(const rv_tree *t, tf_case *c, rv_err *e)
 {
     int rc;

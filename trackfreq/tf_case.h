@@ -58,6 +58,11 @@ typedef struct tf_case {
 
 const rv_schema *tf_case_schema(void);
 
+/* Whether trackfreq reads the case key at path (a key of its own table, or
+   one of track2d's it shares: the track, the wheelset's mass and static
+   load, the contact): what a report lists of a trackfreq case. */
+int tf_case_reads(const char *path);
+
 /* Read the trackfreq section of a tree (after overrides); free with
    tf_case_free. */
 int tf_case_load(const rv_tree *t, tf_case *c, rv_err *e);
