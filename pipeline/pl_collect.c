@@ -2074,12 +2074,18 @@ int pl_write_outputs(const pl_sweep *s, const pl_results *res, pl_batch *b,
     if (rc == RV_OK && res->n_rec > 0)
         rc = fig_ppv_vs_distance(s, res, b, e);
     step(b, "figures against the swept paths");
-    /* Force, displacement and PPV against every other numeric swept path. */
+    /* Force, displacement and PPV against every other numeric swept path;
+       not for a comparison of named runs (a sweep over `name`, rows that
+       change several keys at once), where no one path orders the runs. */
     {
         size_t a;
+        int named = 0;
+        for (a = 0; a < s->n_axes; a++)
+            named |= strcmp(s->axes[a].path, "name") == 0;
         for (a = 0; a < s->n_axes && rc == RV_OK; a++)
             if (s->axes[a].numeric && (int)a != s->x_axis) {
-                rc = fig_vs_axis(s, res, a, b, e);
+                if (!named)
+                    rc = fig_vs_axis(s, res, a, b, e);
                 rv_progress_add(b->progress, 1.0);
             }
     }

@@ -149,6 +149,30 @@ else
     fail "emit-jobs power" "$(cat "$tmp/err")"
 fi
 
+# A comparison of named runs (a sweep over `name`, rows changing several
+# keys) has no figure against any one swept path; the plain speed sweep
+# above has them.
+cat >"$tmp/named.yaml" <<YAML
+base: $(pwd)/cases/reference.yaml
+name: named comparison
+sweep:
+  name: [slow]
+  vehicle.speed: [72 km/h]
+rows:
+  - {name: fast, vehicle.speed: 144 km/h}
+ground:
+  model: none
+YAML
+if $PL "$tmp/named.yaml" -o "$tmp/named" -j 2 2>"$tmp/err"; then
+    ls "$tmp/local/plots" | grep -q '^force_vs_vehicle.speed' &&
+        ! ls "$tmp/named/plots" | grep -q '_vs_vehicle.speed' &&
+        grep -q 'run 2: fast' "$tmp/named/plots/power-rail_labels.tsv" &&
+        pass "named runs: no figure against one swept path (the speed sweep has them), legends by name" ||
+        fail "named runs: no figure against one swept path" "$(ls "$tmp/local/plots" "$tmp/named/plots")"
+else
+    fail "named comparison sweep runs" "$(cat "$tmp/err")"
+fi
+
 # --- a record whose row does not hold together is refused (exit 3), named
 sed 's/P\[b, 5\] = P\[b, 2\] - P\[b, 3\]/P[b, 5] = P[b, 2] - P[b, 3] + (b == 3 ? 1 : 0)/' \
     "$tmp/bin/track2d" >"$tmp/bin/t" && mv "$tmp/bin/t" "$tmp/bin/track2d" && chmod +x "$tmp/bin/track2d"
