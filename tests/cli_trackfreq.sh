@@ -79,13 +79,15 @@ expect "a roughness table that misses the bands is refused (exit 3)" 3 "roughnes
     --set "trackfreq.roughness.table=[{wavelength: 10 m, level: 5}, {wavelength: 8 m, level: 5}]"
 
 # The velocities against the receptance, exactly: with one line a band the
-# band's line is its centre, and with frequencies 10^(n/10) Hz (10 Hz–10 kHz,
-# 31 of them) the receptance record has a row there, so the rail's velocity
+# band's line is its centre, and with frequencies 10^(n/10) Hz (10 Hz to
+# 10^3.3 Hz, 24 of them) the receptance record has a row there (a top
+# frequency of 10 kHz would do too, but the radiator's cells, a sixth of the
+# wavelength there, would cost 45 s), so the rail's velocity
 # at the contact is 2π·f·|α|·F_rms, and the sleeper's at the rail seat
 # (x = 0.75 m) 2π·f·|α_seat|·F_rms, to rounding (1e-9).
 expect "velocities on the band centres" 0 "" "$BIN/trackfreq" cases/sleeper-noise.yaml -q \
     --set trackfreq.lines_per_band=1 --set trackfreq.frequency.min=10Hz \
-    --set trackfreq.frequency.max=10kHz --set trackfreq.frequency.count=31 \
+    --set "trackfreq.frequency.max=1995.2623149688795 Hz" --set trackfreq.frequency.count=24 \
     --receptance "$tmp/rec1.tsv" --sleeper "$tmp/sl1.tsv" -o "$tmp/pw1.tsv"
 awk -F'\t' '
     FILENAME ~ /rec1/ && !/^#/ && $1 != "f_Hz" {a[sprintf("%.6g", $1)] = $2; seat[sprintf("%.6g", $1)] = $6; next}
