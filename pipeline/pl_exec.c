@@ -48,17 +48,18 @@ int pl_bindir(char *buf, size_t size, rv_err *e)
     return RV_OK;
 }
 
-/* What the stages write in a run folder (the track records of every
-   stage of pl_stage.c, then the ground stages' tables); log.txt last. */
-static const char *const run_outputs[] = {"load.tsv",        "forces.tsv",     "signals.tsv",
-                                          "power.tsv",       "sound-power.tsv",
-                                          "receptance.tsv",  "ppv.tsv",        "surface.tsv",
-                                          "velocity.tsv",    "log.txt"};
-#define N_RUN_OUTPUTS (sizeof run_outputs / sizeof run_outputs[0])
-/* Those the ground stage writes (a run without one has none of them). */
-static const char *const ground_outputs[] = {"ppv.tsv", "surface.tsv", "velocity.tsv"};
-/* Those a complete run has (all but the log). */
-#define N_RUN_RESULTS (N_RUN_OUTPUTS - 1)
+/* What the stages write in a run folder, from the stage table: the track
+   records of every stage, then the ground programs' tables; log.txt last.
+   The first n - 1 are a complete run's results. */
+typedef struct run_outputs {
+    const char *name[PL_RUN_OUTPUTS_MAX];
+    size_t n;
+} run_outputs;
+
+static void outputs_of_runs(run_outputs *o)
+{
+    o->n = pl_stage_run_outputs(o->name, PL_RUN_OUTPUTS_MAX);
+}
 
 static int file_equals(int dfd, const char *name, const char *text)
 {
@@ -87,10 +88,8 @@ static int is_regular(int dfd, const char *name)
    when it has a program. */
 static int stage_writes(const pl_stage *g, const char *name)
 {
-    size_t i;
-    for (i = 0; i < sizeof ground_outputs / sizeof ground_outputs[0]; i++)
-        if (strcmp(name, ground_outputs[i]) == 0)
-            return g->program != NULL;
+    if (pl_stage_ground_table(name))
+        return g->program != NULL;
     return !pl_stage_track_record(name) || pl_stage_keeps(g, name);
 }
 
@@ -111,10 +110,12 @@ static int track_done(pl_folder *f, size_t r, const pl_stage *g)
    NULL: a run is complete when every one is there, as a regular file. */
 static const char *missing_output(pl_folder *f, size_t r, const pl_stage *g)
 {
+    run_outputs o;
     size_t i;
-    for (i = 0; i < N_RUN_RESULTS; i++)
-        if (stage_writes(g, run_outputs[i]) && !pl_folder_run_has(f, r, run_outputs[i]))
-            return run_outputs[i];
+    outputs_of_runs(&o);
+    for (i = 0; i + 1 < o.n; i++)
+        if (stage_writes(g, o.name[i]) && !pl_folder_run_has(f, r, o.name[i]))
+            return o.name[i];
     return NULL;
 }
 
@@ -122,10 +123,12 @@ static const char *missing_output(pl_folder *f, size_t r, const pl_stage *g)
    OUTPUT.tmp.XXXXXX. */
 static int is_our_temporary(const char *name)
 {
+    run_outputs o;
     size_t i;
-    for (i = 0; i < N_RUN_OUTPUTS; i++) {
-        size_t n = strlen(run_outputs[i]);
-        if (strncmp(name, run_outputs[i], n) == 0 && strncmp(name + n, ".tmp.", 5) == 0 &&
+    outputs_of_runs(&o);
+    for (i = 0; i < o.n; i++) {
+        size_t n = strlen(o.name[i]);
+        if (strncmp(name, o.name[i], n) == 0 && strncmp(name + n, ".tmp.", 5) == 0 &&
             strlen(name + n + 5) == 6)
             return 1;
     }
@@ -164,16 +167,18 @@ static int is_response_temporary(const char *name)
  */
 static void tidy_run_folder(int dfd)
 {
+    run_outputs o;
     size_t i;
+    outputs_of_runs(&o);
     remove_temporaries(dfd, is_our_temporary);
-    for (i = 0; i < N_RUN_OUTPUTS; i++) {
+    for (i = 0; i < o.n; i++) {
         struct stat st;
         /* log.txt is appended to: a hard link to a file elsewhere (a folder
            copied with cp -l) would carry the writes there. */
-        if (fstatat(dfd, run_outputs[i], &st, AT_SYMLINK_NOFOLLOW) == 0 &&
+        if (fstatat(dfd, o.name[i], &st, AT_SYMLINK_NOFOLLOW) == 0 &&
             ((!S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) ||
-             (S_ISREG(st.st_mode) && st.st_nlink > 1 && i == N_RUN_OUTPUTS - 1)))
-            unlinkat(dfd, run_outputs[i], 0);
+             (S_ISREG(st.st_mode) && st.st_nlink > 1 && i == o.n - 1)))
+            unlinkat(dfd, o.name[i], 0);
     }
     if (!is_regular(dfd, "case.yaml"))
         unlinkat(dfd, "case.yaml", 0);
@@ -214,18 +219,20 @@ static const char *edited_output(int dfd)
     FILE *in = pl_fopen_regular(dfd, PL_RUN_SUMS);
     char line[256], name[64];
     const char *edited = NULL;
+    run_outputs o;
     if (!in)
         return NULL;
+    outputs_of_runs(&o);
     while (!edited && fgets(line, sizeof line, in)) {
         unsigned long long want, got;
         long long want_n, got_n;
         size_t i;
         if (sscanf(line, "%63[^\t]\t%llx\t%lld", name, &want, &want_n) != 3)
             continue;
-        for (i = 0; i < N_RUN_RESULTS; i++)
-            if (strcmp(name, run_outputs[i]) == 0 && is_regular(dfd, name) &&
+        for (i = 0; i + 1 < o.n; i++)
+            if (strcmp(name, o.name[i]) == 0 && is_regular(dfd, name) &&
                 (!file_sum(dfd, name, &got, &got_n) || got != want || got_n != want_n))
-                edited = run_outputs[i];
+                edited = o.name[i];
     }
     fclose(in);
     return edited;
@@ -235,19 +242,21 @@ static const char *edited_output(int dfd)
    only when they changed. */
 static int write_sums(pl_folder *f, size_t r, rv_err *e)
 {
-    char text[1024];
+    char text[2048];
     size_t i, used = 0;
     int dfd, rc;
     rv_out o;
+    run_outputs ro;
     if ((rc = pl_folder_run(f, r, 0, &dfd, e)))
         return rc;
+    outputs_of_runs(&ro);
     text[0] = '\0';
-    for (i = 0; i < N_RUN_RESULTS; i++) {
+    for (i = 0; i + 1 < ro.n; i++) {
         unsigned long long sum;
         long long n;
-        if (file_sum(dfd, run_outputs[i], &sum, &n))
+        if (file_sum(dfd, ro.name[i], &sum, &n))
             used += (size_t)snprintf(text + used, sizeof text - used, "%s\t%016llx\t%lld\n",
-                                     run_outputs[i], sum, n);
+                                     ro.name[i], sum, n);
     }
     if (!file_equals(dfd, PL_RUN_SUMS, text) &&
         (rc = rv_out_openat(&o, dfd, PL_RUN_SUMS, e)) == RV_OK) {
@@ -287,8 +296,10 @@ static int prepare(const pl_sweep *s, pl_folder *f, size_t r, int *unchanged,
         }
     }
     if (!*unchanged) {
-        for (i = 0; i < N_RUN_OUTPUTS; i++)
-            unlinkat(dfd, run_outputs[i], 0);
+        run_outputs ro;
+        outputs_of_runs(&ro);
+        for (i = 0; i < ro.n; i++)
+            unlinkat(dfd, ro.name[i], 0);
         unlinkat(dfd, PL_RUN_SUMS, 0);
         rc = rv_out_openat(&o, dfd, "case.yaml", e);
         if (rc == RV_OK) {
@@ -897,13 +908,15 @@ static int copy_run(pl_folder *f, size_t q, size_t r, rv_err *e)
     size_t i;
     int dfd, rc;
     FILE *log;
+    run_outputs o;
     if ((rc = pl_folder_run(f, r, 0, &dfd, e)))
         return rc;
-    for (i = 0; i < N_RUN_RESULTS && rc == RV_OK; i++)
-        if (pl_folder_run_has(f, q, run_outputs[i]))
-            rc = copy_output(f, q, dfd, run_outputs[i], e);
+    outputs_of_runs(&o);
+    for (i = 0; i + 1 < o.n && rc == RV_OK; i++)
+        if (pl_folder_run_has(f, q, o.name[i]))
+            rc = copy_output(f, q, dfd, o.name[i], e);
         else
-            unlinkat(dfd, run_outputs[i], 0);
+            unlinkat(dfd, o.name[i], 0);
     if (rc == RV_OK) {
         int lfd = openat(dfd, "log.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW |
                          O_CLOEXEC, 0666);

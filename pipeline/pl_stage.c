@@ -116,6 +116,47 @@ int pl_stage_keeps(const pl_stage *g, const char *name)
     return 0;
 }
 
+/* What every ground program (ground2d, ground3d) writes into a run's
+   folder: its PPV table, its surface table and its receivers' histories. */
+static const char *const ground_tables[] = {"ppv.tsv", "surface.tsv", "velocity.tsv"};
+#define N_GROUND_TABLES (sizeof ground_tables / sizeof ground_tables[0])
+
+int pl_stage_ground_table(const char *name)
+{
+    size_t i;
+    for (i = 0; i < N_GROUND_TABLES; i++)
+        if (strcmp(name, ground_tables[i]) == 0)
+            return 1;
+    return 0;
+}
+
+static void add_output(const char **names, size_t *n, size_t max, const char *name)
+{
+    size_t i;
+    for (i = 0; i < *n; i++)
+        if (strcmp(names[i], name) == 0)
+            return;
+    if (*n < max)
+        names[(*n)++] = name;
+}
+
+size_t pl_stage_run_outputs(const char **names, size_t max)
+{
+    size_t n = 0, i, k;
+    for (i = 0; i < N_STAGES; i++) {
+        add_output(names, &n, max, stages[i].primary.name);
+        for (k = 0; k < PL_STAGE_KEPT && stages[i].kept[k].name; k++)
+            add_output(names, &n, max, stages[i].kept[k].name);
+    }
+    for (i = 0; i < N_GROUND_TABLES; i++)
+        add_output(names, &n, max, ground_tables[i]);
+    /* The log last: callers take the others as the run's results. */
+    if (n == max)
+        n--;
+    names[n++] = "log.txt";
+    return n;
+}
+
 int pl_stage_track_record(const char *name)
 {
     size_t i;

@@ -81,6 +81,17 @@ void pl_stage_names(const pl_stage *const *seen, size_t n, char *buf, size_t siz
    receptance.tsv). */
 int pl_stage_track_record(const char *name);
 
+/* Every output a run folder can hold, each once, into names[0..max):
+   the track records of every stage (primary, then kept, in the table's
+   order), the tables a ground program writes, and log.txt, always last.
+   Returns how many. */
+#define PL_RUN_OUTPUTS_MAX 32
+size_t pl_stage_run_outputs(const char **names, size_t max);
+
+/* Whether name is a table a ground program writes into a run's folder
+   (ppv.tsv, surface.tsv, velocity.tsv). */
+int pl_stage_ground_table(const char *name);
+
 /* Whether stage g's runs keep record name (its primary or a kept one). */
 int pl_stage_keeps(const pl_stage *g, const char *name);
 
