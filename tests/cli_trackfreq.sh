@@ -189,3 +189,10 @@ trend() {  # name low-setting high-setting sign(+1: louder when higher)
 trend "a stiffer pad, a louder sleeper" "track.fastener.k=40 MN/m" "track.fastener.k=160 MN/m" 1
 trend "a stiffer ballast, a quieter sleeper" "track.support.k=40 MN/m" "track.support.k=160 MN/m" -1
 trend "a more damped ballast, a quieter sleeper" "trackfreq.bed.loss_factor=0.5" "trackfreq.bed.loss_factor=2" -1
+
+# A top frequency whose radiator would not fit in memory is refused at its
+# key before anything is allocated (10 kHz: 19 890 cells, 4 GB of pairs).
+expect "a radiator too large for memory is refused at trackfreq.frequency.max (exit 3)" 3 \
+    "trackfreq.frequency.max: 10000 Hz needs 19890 cells" \
+    "$BIN/trackfreq" cases/sleeper-noise.yaml -o "$tmp/big.tsv" --set trackfreq.frequency.max=10kHz
+[ ! -e "$tmp/big.tsv" ] && pass "the refused run leaves no output" || fail "the refused run leaves no output" "$(ls "$tmp")"

@@ -166,6 +166,12 @@ int tf_radiator_new(tf_radiator **out, const tf_surface *s, rv_err *e)
     memcpy(r->s.x, s->x, n * sizeof *s->x);
     memcpy(r->s.y, s->y, n * sizeof *s->y);
     memcpy(r->s.area, s->area, n * sizeof *s->area);
+    if (n > TF_RADIATOR_CELLS_MAX) {
+        tf_radiator_free(&r);
+        return rv_fail(e, RV_EINPUT, "radiation: %zu cells are more than %d (their pairs would "
+                       "need %.1f GB)", n, TF_RADIATOR_CELLS_MAX,
+                       20.0 * (double)n * (double)(n - 1) / 2.0 / 1e9);
+    }
     np = n * (n - 1) / 2;
     if (np > 0) {
         all = malloc(np * sizeof *all);

@@ -47,6 +47,12 @@
 #include "rv_err.h"
 
 #define TF_CELLS_PER_WAVELENGTH 6
+
+/* The most cells a radiator takes: its n(n − 1)/2 pairs cost 20 bytes
+   each (distance, sorted copy, cluster index), so 14 000 cells hold 2 GB
+   at most while it is made (a mono-bloc's base has 14 000 cells of a
+   sixth of the wavelength at about 8 kHz). */
+#define TF_RADIATOR_CELLS_MAX 14000
 #define TF_FMAX_DEFAULT 2000.0   /* Hz */
 #define TF_RHO_AIR 1.2           /* kg/m³, the paper's air */
 #define TF_C_AIR 340.0           /* m/s */

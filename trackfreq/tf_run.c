@@ -108,8 +108,8 @@ static void case_wheel(const t2_case *t2, const tf_case *tf, tf_wheel *w)
 /* The radiating base: the mono-bloc's strip, or the bi-bloc's two blocks,
    in cells of at most a sixth of the wavelength at the case's top
    frequency. */
-static int sleeper_base(const t2_case *t2, const tf_case *tf, tf_radiator **rad, double *area,
-                        rv_err *e)
+static int sleeper_base(const rv_tree *tree, const t2_case *t2, const tf_case *tf,
+                        tf_radiator **rad, double *area, rv_err *e)
 {
     tf_surface s;
     size_t nl, nw;
@@ -127,6 +127,15 @@ static int sleeper_base(const t2_case *t2, const tf_case *tf, tf_radiator **rad,
     } else if ((rc = tf_cells_for(t2->sleeper_length, tf->f_max, tf->sound_speed, &nl, e)) ||
                (rc = tf_surface_strip(&s, t2->sleeper_length, width, nl, nw, e))) {
         return rc;
+    }
+    if (s.n > TF_RADIATOR_CELLS_MAX) {
+        const size_t n = s.n;
+        tf_surface_free(&s);
+        return rv_case_fail_at(tree, "trackfreq.frequency.max", e, "%g Hz needs %zu cells of "
+                               "a sixth of the wavelength on the sleeper's base, more than the "
+                               "%d the Rayleigh integral takes (their pairs would need %.1f GB): "
+                               "lower it (sleepers radiate below about 2 kHz)", tf->f_max, n,
+                               TF_RADIATOR_CELLS_MAX, 20.0 * (double)n * (double)(n - 1) / 2e9);
     }
     *area = 0.0;
     for (nl = 0; nl < s.n; nl++)
@@ -173,7 +182,7 @@ int tf_sound_power(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf
     memset(pw, 0, sizeof *pw);
     if ((rc = tf_case_track(tree, t2, tf, &p, e)) || (rc = tf_track_new(&p, &t, e)) ||
         (rc = case_roughness(tree, tf, &rough, e)) ||
-        (rc = sleeper_base(t2, tf, &rad, &pw->area, e)))
+        (rc = sleeper_base(tree, t2, tf, &rad, &pw->area, e)))
         goto done;
     case_wheel(t2, tf, &wheel);
     if (tf->contact_filter == TF_FILTER_HERTZ &&
