@@ -66,9 +66,9 @@ grep -q '^# design: bibloc$' "$tmp/bb.tsv" && pass "bi-bloc: the record says so"
     fail "bi-bloc: the record says so" "$(head -6 "$tmp/bb.tsv")"
 
 printf 'base: %s/cases/sleeper-noise.yaml\ntrack:\n  sleeper:\n    model: rigid\n' "$(pwd)" >"$tmp/rigid.yaml"
-expect "a rigid sleeper is refused at its key (exit 3)" 3 "rigid.yaml:4:12: track.sleeper.model: trackfreq radiates the sound of a flexible sleeper" \
+expect "R18 a rigid sleeper is refused at its key (exit 3)" 3 "rigid.yaml:4:12: track.sleeper.model: trackfreq radiates the sound of a flexible sleeper" \
     "$BIN/trackfreq" "$tmp/rigid.yaml"
-expect "blocks longer than the half sleeper are refused (exit 3)" 3 "trackfreq.bibloc.block_length" \
+expect "R18 blocks longer than the half sleeper are refused (exit 3)" 3 "trackfreq.bibloc.block_length" \
     "$BIN/trackfreq" cases/sleeper-noise-bibloc.yaml --set trackfreq.bibloc.block_length=1.3m
 expect "two outputs on stdout are refused (exit 2)" 2 "can go to stdout" \
     "$BIN/trackfreq" cases/sleeper-noise.yaml --receptance -
@@ -128,9 +128,9 @@ expect "modal wheel, a stiff mode" 0 "" "$BIN/trackfreq" cases/sleeper-noise.yam
 awk -v a="$(lwa "$tmp/pw.tsv")" -v b="$(lwa "$tmp/m1.tsv")" 'BEGIN {d = a - b; exit !(d < 1e-4 && d > -1e-4)}' &&
     pass "modal wheel: a mode far above the range changes nothing (1e-4 dB)" ||
     fail "modal wheel: a mode far above the range changes nothing" "$(lwa "$tmp/pw.tsv") $(lwa "$tmp/m1.tsv")"
-expect "modal wheel without modes is refused (exit 3)" 3 "trackfreq.wheel.model: wheel.model modal needs its modes" \
+expect "R18 modal wheel without modes is refused (exit 3)" 3 "trackfreq.wheel.model: wheel.model modal needs its modes" \
     "$BIN/trackfreq" cases/sleeper-noise.yaml --set trackfreq.wheel.model=modal
-expect "viscous pad: its loss factor is named as unread" 0 "trackfreq.pad.loss_factor is not read" \
+expect "R18 viscous pad: its loss factor is named as unread" 0 "trackfreq.pad.loss_factor is not read" \
     "$BIN/trackfreq" cases/sleeper-noise.yaml -o "$tmp/v.tsv" --set trackfreq.pad.damping=viscous \
     --set trackfreq.pad.loss_factor=0.3
 
@@ -147,7 +147,7 @@ lwr() { sed -n 's/^# Lw_ref_A_dB: //p' "$1"; }
 awk -v m="$(lwr "$tmp/mr.tsv")" -v b="$(lwr "$tmp/br.tsv")" 'BEGIN {d = m - b; exit !(d > 1 && d < 3.5)}' &&
     pass "bi-bloc: its reference power 1-3.5 dB(A) below the mono-bloc's (Nielsen: 1.7-2.2)" ||
     fail "bi-bloc: its reference power 1-3.5 dB(A) below the mono-bloc's" "mono $(lwr "$tmp/mr.tsv"), bi-bloc $(lwr "$tmp/br.tsv")"
-expect "a base wider than twice the mean width is refused (exit 3)" 3 "track.sleeper.base_width: a base of 0.45 m" \
+expect "R18 a base wider than twice the mean width is refused (exit 3)" 3 "track.sleeper.base_width: a base of 0.45 m" \
     "$BIN/trackfreq" cases/sleeper-noise.yaml --set track.sleeper.base_width=0.45m
 
 # A weaker centre section keeps the support per rail seat: on a rigid
@@ -192,7 +192,7 @@ trend "a more damped ballast, a quieter sleeper" "trackfreq.bed.loss_factor=0.5"
 
 # A top frequency whose radiator would not fit in memory is refused at its
 # key before anything is allocated (10 kHz: 19 890 cells, 4 GB of pairs).
-expect "a radiator too large for memory is refused at trackfreq.frequency.max (exit 3)" 3 \
+expect "R18 a radiator too large for memory is refused at trackfreq.frequency.max (exit 3)" 3 \
     "trackfreq.frequency.max: 10000 Hz needs 19890 cells" \
     "$BIN/trackfreq" cases/sleeper-noise.yaml -o "$tmp/big.tsv" --set trackfreq.frequency.max=10kHz
 [ ! -e "$tmp/big.tsv" ] && pass "the refused run leaves no output" || fail "the refused run leaves no output" "$(ls "$tmp")"
