@@ -176,8 +176,8 @@ static void read_voids_closed(FILE *f, long *voids, long *closed)
 /* Record name of run r, when it is one the pipeline reads itself (by its
    format line): a load record's peak force and displacement and its voids
    closed, a signals record's header into res (its rows are not kept), a
-   power-flow record whole, a sound power or receptance record's columns
-   (pl_sound.h). */
+   power-flow record whole, a sound power, receptance or sleeper velocity
+   record's columns (pl_sound.h). */
 static int read_kept(pl_folder *fo, size_t r, const char *name, int required, pl_results *res,
                      rv_err *e)
 {
@@ -204,8 +204,9 @@ static int read_kept(pl_folder *fo, size_t r, const char *name, int required, pl
             rv_load_free(&l);
         }
     } else if (sound) {
-        rc = sound == 1 ? pl_sound_read_power(f, path, &res->sound[r], e)
-                        : pl_sound_read_receptance(f, path, &res->sound[r], e);
+        rc = sound == 1   ? pl_sound_read_power(f, path, &res->sound[r], e)
+             : sound == 2 ? pl_sound_read_receptance(f, path, &res->sound[r], e)
+                          : pl_sound_read_sleeper(f, path, &res->sound[r], e);
         if (rc == RV_OK && sound == 1) {
             res->has_sound[r] = 1;
             res->n_sound++;

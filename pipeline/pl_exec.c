@@ -52,8 +52,9 @@ int pl_bindir(char *buf, size_t size, rv_err *e)
    stage of pl_stage.c, then the ground stages' tables); log.txt last. */
 static const char *const run_outputs[] = {"load.tsv",        "forces.tsv",     "signals.tsv",
                                           "power.tsv",       "sound-power.tsv",
-                                          "receptance.tsv",  "ppv.tsv",        "surface.tsv",
-                                          "velocity.tsv",    "log.txt"};
+                                          "receptance.tsv",  "sleeper-velocity.tsv",
+                                          "ppv.tsv",         "surface.tsv",    "velocity.tsv",
+                                          "log.txt"};
 #define N_RUN_OUTPUTS (sizeof run_outputs / sizeof run_outputs[0])
 /* Those the ground stage writes (a run without one has none of them). */
 static const char *const ground_outputs[] = {"ppv.tsv", "surface.tsv", "velocity.tsv"};

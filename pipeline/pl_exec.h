@@ -3,7 +3,8 @@
  * its resolved case.yaml, then its track program as its stage's row says
  * (`track2d case.yaml -o load.tsv`, with `--forces forces.tsv` for
  * ground3d; `trackfreq case.yaml -o sound-power.tsv --receptance
- * receptance.tsv -q` for a case with a trackfreq section) and the run's
+ * receptance.tsv --sleeper sleeper-velocity.tsv -q` for a case with a
+ * trackfreq section) and the run's
  * ground stage, if any
  * (pl_stage.h), e.g. `ground2d case.yaml --load load.tsv [--response R] -o ppv.tsv --history
  * velocity.tsv --surface surface.tsv`, up to `jobs` programs at a time.

@@ -70,7 +70,8 @@ static const char *const batch_tables[] = {"runs.tsv", "regression.tsv", "regres
                                            "summary.md", "report.md", "report.html",
                                            "detector.tsv", "power-flow.tsv",
                                            "sound-power.tsv", "sound-power-bands.tsv",
-                                           "sound-power-regression.tsv"};
+                                           "sound-power-regression.tsv",
+                                           "sleeper-velocity.tsv"};
 
 static int is_batch_table(const char *name)
 {

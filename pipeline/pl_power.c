@@ -232,6 +232,29 @@ static int fig_layer(const pl_sweep *s, const rv_power_flow *pw, const unsigned 
     }
 }
 
+void pl_power_panels(const pl_sweep *s, const unsigned char *has, size_t *drawn,
+                     size_t *panels, size_t *more)
+{
+    size_t r;
+    *panels = *more = 0;
+    for (r = 0; r < s->n_runs; r++)
+        if (has[r] && *panels < PL_POWER_PANELS)
+            drawn[(*panels)++] = r;
+        else if (has[r])
+            (*more)++;
+}
+
+void pl_power_panel(const pl_sweep *s, size_t r, size_t q, FILE *d, FILE *l)
+{
+    char words[1200], title[1300];
+    pl_run_legend(s, r, -1, words, sizeof words);
+    snprintf(title, sizeof title, "run %zu%s%s", r + 1, *words ? ": " : "", words);
+    pl_fig_label(l, "panel", title);
+    /* gnuplot's index: blocks apart by two blank lines */
+    if (q)
+        fputs("\n\n", d);
+}
+
 /* The sleeper's output along it: a block per run drawn (the first
    PL_POWER_PANELS with a record), rows distance_m and per band of
    along_bands the record has its level and negative mark. */
@@ -245,14 +268,10 @@ static int fig_along(const pl_sweep *s, const rv_power_flow *pw, const unsigned 
     size_t drawn[PL_POWER_PANELS], r, q, j, panels = 0, more = 0, curves = 0, widest = 0;
     int use[N_ALONG], rc;
     FILE *d = NULL, *l = NULL;
-    for (r = 0; r < s->n_runs; r++)
-        if (has[r] && panels < PL_POWER_PANELS) {
-            drawn[panels++] = r;
-            if ((size_t)pw[r].h.points > widest)
-                widest = (size_t)pw[r].h.points;
-        } else if (has[r]) {
-            more++;
-        }
+    pl_power_panels(s, has, drawn, &panels, &more);
+    for (q = 0; q < panels; q++)
+        if ((size_t)pw[drawn[q]].h.points > widest)
+            widest = (size_t)pw[drawn[q]].h.points;
     /* The bands some run drawn has. */
     for (q = 0; q < N_ALONG; q++) {
         use[q] = 0;
@@ -274,15 +293,9 @@ static int fig_along(const pl_sweep *s, const rv_power_flow *pw, const unsigned 
         }
     fputc('\n', d);
     for (q = 0; q < panels; q++) {
-        char words[1200], title[1300];
         size_t k;
         r = drawn[q];
-        pl_run_legend(s, r, -1, words, sizeof words);
-        snprintf(title, sizeof title, "run %zu%s%s", r + 1, *words ? ": " : "", words);
-        pl_fig_label(l, "panel", title);
-        /* gnuplot's index: blocks apart by two blank lines */
-        if (q)
-            fputs("\n\n", d);
+        pl_power_panel(s, r, q, d, l);
         for (j = 0; j < (size_t)pw[r].h.points; j++) {
             fputs(rv_fmt_num(pw[r].h.point_m[j], num), d);
             for (k = 0; k < N_ALONG; k++)
@@ -308,8 +321,8 @@ static int fig_along(const pl_sweep *s, const rv_power_flow *pw, const unsigned 
              more ? " (the first six; power-flow.tsv and each run's power.tsv have the rest)"
                   : "");
     {
-        const char *args[] = {data, labn, base};
-        return pl_fig_draw(b, "power_along.gp", args, 3, base, caption, e);
+        const char *args[] = {data, labn, base, "marks"};
+        return pl_fig_draw(b, "power_along.gp", args, 4, base, caption, e);
     }
 }
 

@@ -52,6 +52,19 @@ void pl_power_band_add(int *bands, size_t *n, double f);
 void pl_power_band_name(int b, char *buf, size_t size);
 
 /*
+ * The runs a figure along the sleeper draws (power-along, sleeper-along),
+ * a panel each: the first PL_POWER_PANELS with has[r] into drawn[]
+ * (*panels of them); *more: how many runs with has[r] are left out.
+ */
+void pl_power_panels(const pl_sweep *s, const unsigned char *has, size_t *drawn,
+                     size_t *panels, size_t *more);
+
+/* Panel q (run r) of such a figure: its "panel" label ("run N: values")
+   into labels l, and into data d the gap before its block that gnuplot's
+   index counts (none before the first). */
+void pl_power_panel(const pl_sweep *s, size_t r, size_t q, FILE *d, FILE *l);
+
+/*
  * power-flow.tsv and the figures into batch b (nothing when no run has a
  * power-flow record): pw[r] is run r's record when has[r].
  */

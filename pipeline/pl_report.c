@@ -440,7 +440,8 @@ static int in_report(const char *fig, const char *nearest)
 {
     static const char *const kinds[] = {"ppv_vs_distance", "level_vs_distance_", "velocity_",
                                         "bands_", "detector-", "power-", "receptance",
-                                        "contact-force", "sound-power-", "lw_a_vs_"};
+                                        "contact-force", "sound-power-", "lw_a_vs_",
+                                        "sleeper-along"};
     size_t i;
     for (i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
         if (strncmp(fig, kinds[i], strlen(kinds[i])) == 0)
@@ -621,7 +622,7 @@ static int write_md(FILE *f, const pl_sweep *s, const pl_results *res, pl_batch 
     fputs(detector ? ", detector.tsv" : "", f);
     fputs(res->n_power ? ", power-flow.tsv" : "", f);
     fputs(res->n_sound ? ", sound-power.tsv, sound-power-bands.tsv, "
-                         "sound-power-regression.tsv" : "", f);
+                         "sound-power-regression.tsv, sleeper-velocity.tsv" : "", f);
     fputs("; every figure is also a PNG in plots/.\n", f);
     return RV_OK;
 }

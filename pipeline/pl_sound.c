@@ -29,6 +29,8 @@ int pl_sound_kind(const char *line)
         return 1;
     if (strncmp(line, PL_RECEPTANCE_FORMAT " ", strlen(PL_RECEPTANCE_FORMAT) + 1) == 0)
         return 2;
+    if (strncmp(line, PL_SLEEPER_FORMAT " ", strlen(PL_SLEEPER_FORMAT) + 1) == 0)
+        return 3;
     return 0;
 }
 
@@ -42,6 +44,9 @@ void pl_sound_free(pl_sound *p)
     free(p->f);
     free(p->rec_abs);
     free(p->rec_phase);
+    free(p->al_f);
+    free(p->al_x);
+    free(p->al_v);
     memset(p, 0, sizeof *p);
 }
 
@@ -56,12 +61,13 @@ static int number(const char *text, double *v)
 /*
  * Read the columns cols[0..nc) of a record's table by their names, each
  * into a new array of *n values; the `# key: value` header lines with the
- * keys of hk[0..nh) into hv (NaN when absent).  The other columns, and
- * those a later version adds, are skipped.
+ * keys of hk[0..nh) into hv (NaN when absent); with lines, each row's line
+ * number into a new array (for a caller's own checks).  The other columns,
+ * and those a later version adds, are skipped.
  */
 static int read_columns(FILE *f, const char *path, const char *const *cols, size_t nc,
                         double **out, size_t *n, const char *const *hk, double *hv,
-                        size_t nh, rv_err *e)
+                        size_t nh, long **lines, rv_err *e)
 {
     char *line = NULL, **fields = NULL;
     size_t cap = 0, fcap = 0, rows_cap = 0, k;
@@ -72,6 +78,8 @@ static int read_columns(FILE *f, const char *path, const char *const *cols, size
         out[k] = NULL;
     for (k = 0; k < nh; k++)
         hv[k] = NAN;
+    if (lines)
+        *lines = NULL;
     while (rc == RV_OK && (len = (long)getline(&line, &cap, f)) >= 0) {
         long nf, j;
         lineno++;
@@ -114,11 +122,20 @@ static int read_columns(FILE *f, const char *path, const char *const *cols, size
                 }
                 out[k] = grown;
             }
+            if (rc == RV_OK && lines) {
+                long *grown = realloc(*lines, rows_cap * sizeof *grown);
+                if (!grown)
+                    rc = rv_fail(e, RV_EIO, "out of memory");
+                else
+                    *lines = grown;
+            }
         }
         for (k = 0; rc == RV_OK && k < nc; k++)
             if (at[k] >= nf || !number(fields[at[k]], &out[k][*n]))
                 rc = rv_fail(e, RV_EINPUT, "%s:%ld: %s is not a finite number (was the row "
                              "edited?)", path, lineno, cols[k]);
+        if (rc == RV_OK && lines)
+            (*lines)[*n] = lineno;
         if (rc == RV_OK)
             (*n)++;
     }
@@ -135,6 +152,10 @@ static int read_columns(FILE *f, const char *path, const char *const *cols, size
             free(out[k]);
             out[k] = NULL;
         }
+        if (lines) {
+            free(*lines);
+            *lines = NULL;
+        }
         *n = 0;
     }
     return rc;
@@ -145,7 +166,7 @@ int pl_sound_read_power(FILE *f, const char *path, pl_sound *p, rv_err *e)
     static const char *const cols[] = {"f_c_Hz", "Lw_dB", "force_rms_N"};
     static const char *const keys[] = {"Lw_A_dB", "Lw_ref_A_dB"};
     double *v[3], h[2];
-    int rc = read_columns(f, path, cols, 3, v, &p->n_bands, keys, h, 2, e);
+    int rc = read_columns(f, path, cols, 3, v, &p->n_bands, keys, h, 2, NULL, e);
     if (rc)
         return rc;
     p->f_c = v[0];
@@ -160,12 +181,77 @@ int pl_sound_read_receptance(FILE *f, const char *path, pl_sound *p, rv_err *e)
 {
     static const char *const cols[] = {"f_Hz", "abs_m_N", "phase_rad"};
     double *v[3];
-    int rc = read_columns(f, path, cols, 3, v, &p->n_freq, NULL, NULL, 0, e);
+    int rc = read_columns(f, path, cols, 3, v, &p->n_freq, NULL, NULL, 0, NULL, e);
     if (rc)
         return rc;
     p->f = v[0];
     p->rec_abs = v[1];
     p->rec_phase = v[2];
+    return RV_OK;
+}
+
+/* Whether v is a whole number from lo to hi. */
+static int whole(double v, double lo, double hi)
+{
+    return v >= lo && v <= hi && v == floor(v);
+}
+
+/* The order of a sleeper velocity record's rows (v[0] f_c, v[1] x, v[2]
+   v_rms, n of them, row i at line lines[i]; h: bands, nodes, rows):
+   whatever the figure and table take as a band's nodes is checked here. */
+static int check_sleeper(const char *path, double *const *v, size_t n, const long *lines,
+                         const double *h, rv_err *e)
+{
+    size_t i, nodes;
+    if (!whole(h[0], 1, 1e6) || !whole(h[1], 1, 1e6) || h[2] != h[0] * h[1])
+        return rv_fail(e, RV_EINPUT, "%s: # bands: %g, # nodes: %g and # rows: %g do not "
+                       "agree (rows = bands × nodes, whole numbers from 1)", path, h[0], h[1],
+                       h[2]);
+    if ((double)n != h[2])
+        return rv_fail(e, RV_EINPUT, "%s:%ld: %zu rows, but # rows: says %g (was the record "
+                       "cut short or edited?)", path, lines[n - 1], n, h[2]);
+    nodes = (size_t)h[1];
+    for (i = 0; i < n; i++) {
+        size_t j = i % nodes;
+        const char *bad =
+            v[2][i] < 0 ? "v_rms_m_s is negative"
+            : j == 0 && v[1][i] < 0 ? "x_m is below 0 (the half sleeper is measured from "
+                                      "the track centre out)"
+            : j > 0 && v[0][i] != v[0][i - 1] ? "f_c_Hz differs from its band's first row's"
+            : j > 0 && v[1][i] <= v[1][i - 1] ? "x_m does not increase along the band"
+            : i >= nodes && v[1][i] != v[1][j] ? "x_m differs from the first band's node"
+            : j == 0 && i > 0 && v[0][i] <= v[0][i - 1] ? "f_c_Hz does not increase from "
+                                                          "the band before"
+            : NULL;
+        if (bad)
+            return rv_fail(e, RV_EINPUT, "%s:%ld: %s (each band its %zu nodes in order)", path,
+                           lines[i], bad, nodes);
+    }
+    return RV_OK;
+}
+
+int pl_sound_read_sleeper(FILE *f, const char *path, pl_sound *p, rv_err *e)
+{
+    static const char *const cols[] = {"f_c_Hz", "x_m", "v_rms_m_s"};
+    static const char *const keys[] = {"bands", "nodes", "rows"};
+    double *v[3], h[3];
+    long *lines;
+    size_t n, k;
+    int rc = read_columns(f, path, cols, 3, v, &n, keys, h, 3, &lines, e);
+    if (rc)
+        return rc;
+    rc = check_sleeper(path, v, n, lines, h, e);
+    free(lines);
+    if (rc) {
+        for (k = 0; k < 3; k++)
+            free(v[k]);
+        return rc;
+    }
+    p->al_f = v[0];
+    p->al_x = v[1];
+    p->al_v = v[2];
+    p->n_along = n;
+    p->n_nodes = (size_t)h[1];
     return RV_OK;
 }
 
@@ -637,6 +723,124 @@ static int fig_vs_axis(const pl_sweep *s, const pl_sound *snd, const unsigned ch
     return pl_fig_draw(b, "ppv_vs_k.gp", args, 5, base, caption, e);
 }
 
+/* ---- the sleeper's velocity along it ---- */
+
+/* The velocity level L_v = 20·log10(v/1e-9 m/s), NaN for v = 0. */
+static double velocity_level(double v)
+{
+    return v > 0 ? 20.0 * log10(v / PL_SOUND_V_REF) : NAN;
+}
+
+/* The row of run p's first node in band b, or -1. */
+static long along_row(const pl_sound *p, int b)
+{
+    size_t i;
+    for (i = 0; i < p->n_along; i += p->n_nodes)
+        if (pl_power_band(p->al_f[i]) == b)
+            return (long)i;
+    return -1;
+}
+
+static void write_along_table(const pl_sweep *s, const pl_sound *snd, const unsigned char *has,
+                              FILE *out)
+{
+    size_t a, r, i;
+    fputs("# The sleeper's rms normal velocity at each node of the half sleeper (x from the "
+          "track centre; the other half mirrors it), band by band, of every trackfreq run: "
+          "v_rms_m_s is the run's sleeper-velocity.tsv record's, L_v_dB = "
+          "20*log10(v_rms/1e-9 m/s), dB re 1e-9 m/s (NA for 0); the velocity whose sound "
+          "power " PAPER " sums over the sleeper's elements\n", out);
+    fputs("run", out);
+    for (a = 0; a < s->n_axes; a++)
+        fprintf(out, "\t%s", s->axes[a].path);
+    fputs("\tf_c_Hz\tx_m\tv_rms_m_s\tL_v_dB\n", out);
+    for (r = 0; r < s->n_runs; r++)
+        for (i = 0; has[r] && i < snd[r].n_along; i++) {
+            fprintf(out, "%04zu", r + 1);
+            pl_put_swept(out, s, r);
+            pl_put_num(out, snd[r].al_f[i]);
+            pl_put_num(out, snd[r].al_x[i]);
+            pl_put_num(out, snd[r].al_v[i]);
+            pl_put_num(out, velocity_level(snd[r].al_v[i]));
+            fputc('\n', out);
+        }
+}
+
+/* L_v along the sleeper: a block per run drawn (pl_power_panels), rows x_m
+   and the level of each band drawn (one in `step` of the bands the drawn
+   runs have, from the lowest: at most PL_SOUND_ALONG_CURVES). */
+static int fig_along(const pl_sweep *s, const pl_sound *snd, const unsigned char *has,
+                     pl_batch *b, rv_err *e)
+{
+    static const char base[] = "sleeper-along", labn[] = "sleeper-along_labels.tsv";
+    char caption[1600], sub[300], lo[32], hi[32], every[64], num[RV_FMT_NUM];
+    size_t drawn[PL_POWER_PANELS], panels, more, q, i, j, nb = 0, cap = 0, step, curves;
+    int *bands, rc;
+    FILE *d, *l;
+    pl_power_panels(s, has, drawn, &panels, &more);
+    for (q = 0; q < panels; q++)
+        cap += snd[drawn[q]].n_along;
+    if (!(bands = malloc((cap + 1) * sizeof *bands)))
+        return rv_fail(e, RV_EIO, "out of memory");
+    for (q = 0; q < panels; q++)
+        for (i = 0; i < snd[drawn[q]].n_along; i += snd[drawn[q]].n_nodes)
+            pl_power_band_add(bands, &nb, snd[drawn[q]].al_f[i]);
+    step = (nb + PL_SOUND_ALONG_CURVES - 1) / PL_SOUND_ALONG_CURVES;
+    curves = (nb + step - 1) / step;
+    pl_power_band_name(bands[0], lo, sizeof lo);
+    pl_power_band_name(bands[(curves - 1) * step], hi, sizeof hi);
+    if (step == 1)
+        snprintf(every, sizeof every, "every band");
+    else if (step == 2)
+        snprintf(every, sizeof every, "every other band");
+    else
+        snprintf(every, sizeof every, "one band in %zu", step);
+    snprintf(sub, sizeof sub, "Velocity level of the sleeper at each node of its half, %s of "
+             "%s to %s Hz", every, lo, hi);
+    if ((rc = open_figure(b, base, sub, "distance from the track centre [m]",
+                          "velocity level L_v [dB re 1e-9 m/s]", &d, &l, e))) {
+        free(bands);
+        return rc;
+    }
+    fputs("x_m", d);
+    for (i = 0; i < nb; i += step) {
+        char nom[32], leg[64];
+        pl_power_band_name(bands[i], nom, sizeof nom);
+        snprintf(leg, sizeof leg, "%s Hz", nom);
+        pl_fig_label(l, "series", leg);
+        fprintf(d, "\tL_v_%sHz_dB", nom);
+    }
+    fputc('\n', d);
+    for (q = 0; q < panels; q++) {
+        const pl_sound *p = &snd[drawn[q]];
+        pl_power_panel(s, drawn[q], q, d, l);
+        for (j = 0; j < p->n_nodes; j++) {
+            fputs(rv_fmt_num(p->al_x[j], num), d);
+            for (i = 0; i < nb; i += step) {
+                long at = along_row(p, bands[i]);
+                pl_put_num(d, at < 0 ? NAN : velocity_level(p->al_v[(size_t)at + j]));
+            }
+            fputc('\n', d);
+        }
+    }
+    free(bands);
+    if ((rc = pl_fig_close(b, &d, &l, e)))
+        return rc;
+    snprintf(caption, sizeof caption, "The sleeper's velocity level L_v = 20 log10(v_rms/1e-9 "
+             "m/s) at each node of its half against the distance from the track centre (the "
+             "other half mirrors it), a panel per run%s, a curve per band (%s of %s to %s Hz; "
+             "sleeper-velocity.tsv has every band): the velocity whose sound power %s, sums "
+             "element by element (his Figures 6 and 7)",
+             more ? " (the first six; sleeper-velocity.tsv has the rest)" : "", every, lo, hi,
+             PAPER);
+    {
+        char data[64];
+        const char *args[] = {data, labn, base, "nomarks"};
+        snprintf(data, sizeof data, "%s.tsv", base);
+        return pl_fig_draw(b, "power_along.gp", args, 4, base, caption, e);
+    }
+}
+
 int pl_sound_write(const pl_sweep *s, const pl_sound *snd, const unsigned char *has,
                    pl_batch *b, rv_err *e)
 {
@@ -674,6 +878,19 @@ int pl_sound_write(const pl_sweep *s, const pl_sound *snd, const unsigned char *
         if (axis_varies(s, has, A))
             rc = fig_vs_axis(s, snd, has, A, b, e);
     free(bands);
+    if (rc == RV_OK) {
+        /* the runs with a sleeper velocity record */
+        unsigned char *al = calloc(s->n_runs + 1, 1);
+        if (!al)
+            return rv_fail(e, RV_EIO, "out of memory");
+        for (r = 0, any = 0; r < s->n_runs; r++)
+            any += al[r] = has[r] && snd[r].n_along > 0;
+        if (any && (rc = pl_batch_table(b, "sleeper-velocity.tsv", &t, e)) == RV_OK) {
+            write_along_table(s, snd, al, t);
+            rc = fig_along(s, snd, al, b, e);
+        }
+        free(al);
+    }
     return rc;
 }
 
@@ -691,7 +908,9 @@ void pl_sound_markdown(const pl_sweep *s, const pl_sound *snd, const unsigned ch
           "power W = σ·W_ref by the Rayleigh integral over the sleeper's base, in "
           "one-third-octave bands, with their A-weighted totals (dB(A) re 1e-12 W). "
           "The numbers are in sound-power.tsv, the band levels side by side in "
-          "sound-power-bands.tsv.\n\n", md);
+          "sound-power-bands.tsv, the sleeper's velocity at each node of its half, band by "
+          "band, in sleeper-velocity.tsv (its level L_v, dB re 1e-9 m/s, along the sleeper "
+          "in the figure sleeper-along).\n\n", md);
     for (ref = 0; ref < s->n_runs && !has[ref]; ref++)
         ;
     fprintf(md, "| run | values | Lw_A [dB(A)] | Lw_A − run %zu's [dB(A)] | Lw_ref,A [dB(A)] | "

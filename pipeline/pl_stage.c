@@ -28,7 +28,8 @@ static const pl_stage stages[] = {
        ground stage, whatever ground.model says.  First: a section
        outranks ground.model. */
     {-1, "trackfreq", "trackfreq", {"sound-power.tsv", "-o"}, "-q", NULL, NULL,
-     {{"receptance.tsv", "--receptance"}}, NULL, NULL, NULL, "Track and sound power",
+     {{"receptance.tsv", "--receptance"}, {"sleeper-velocity.tsv", "--sleeper"}}, NULL, NULL,
+     NULL, "Track and sound power",
      "trackfreq (the track in the frequency domain and the sleeper's sound power)",
      "trackfreq",
      "trackfreq computes one sleeper bay, periodic to infinity, in steady harmonic "

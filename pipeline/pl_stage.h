@@ -8,7 +8,8 @@
  * (trackfreq), else that of its ground.model; a sweep over ground.model
  * runs each, side by side.  Rows without a ground program end with the
  * track stage, keeping records the pipeline reads itself (signals, power
- * flow, sound power, receptance).  The pipeline knows the stages only
+ * flow, sound power, receptance, sleeper velocity).  The pipeline knows
+ * the stages only
  * through this table.
  */
 #ifndef PL_STAGE_H
@@ -78,7 +79,7 @@ void pl_stage_names(const pl_stage *const *seen, size_t n, char *buf, size_t siz
 
 /* Whether name is a record the track program of some stage writes
    (load.tsv, forces.tsv, signals.tsv, power.tsv, sound-power.tsv,
-   receptance.tsv). */
+   receptance.tsv, sleeper-velocity.tsv). */
 int pl_stage_track_record(const char *name);
 
 /* Whether stage g's runs keep record name (its primary or a kept one). */

@@ -66,8 +66,31 @@ awk -v a="$b_awk" -v b="$b_tab" 'BEGIN {d = a - b; exit !(b != "" && (d < 0 ? -d
     pass "pipetf: Lw_A = a + b ln k, b ($b_tab dB(A) a neper) the least-squares slope recomputed in awk ($b_awk)" ||
     fail "pipetf: the fit's slope" "table $b_tab, awk $b_awk"
 
+# The sleeper's velocity along it: sleeper-velocity.tsv's rows of each run
+# are its record's rows (f_c_Hz, x_m, v_rms_m_s, by name), and L_v_dB is
+# 20 log10(v/1e-9 m/s) recomputed here.
+ok=1
+for r in 1 2 3; do
+    run=$(printf %04d $r)
+    awk -F '\t' '/^#/ {next} !h {for (i = 1; i <= NF; i++) { if ($i == "f_c_Hz") f = i; if ($i == "x_m") x = i; if ($i == "v_rms_m_s") v = i }; h = 1; next}
+        {print $f "\t" $x "\t" $v}' "$out/runs/$run/sleeper-velocity.tsv" >"$tmp/vrec$r"
+    awk -F '\t' -v run="$run" '/^#/ {next}
+        !h {for (i = 1; i <= NF; i++) { if ($i == "run") n = i; if ($i == "f_c_Hz") f = i; if ($i == "x_m") x = i; if ($i == "v_rms_m_s") v = i; if ($i == "L_v_dB") l = i }; h = 1; next}
+        $n == run {L = 20 * log($v / 1e-9) / log(10); d = $l - L; if ((d < 0 ? -d : d) > 1e-12 * (L < 0 ? -L : L)) bad++; print $f "\t" $x "\t" $v}
+        END {exit bad > 0}' "$out/sleeper-velocity.tsv" >"$tmp/vtab$r" || { ok=0; echo "run $r: L_v_dB is not 20 log10(v/1e-9)"; }
+    [ "$(wc -l <"$tmp/vrec$r")" -ge 2 ] && cmp -s "$tmp/vrec$r" "$tmp/vtab$r" || { ok=0; echo "run $r: rows differ from its record"; }
+done
+[ $ok = 1 ] && pass "pipetf: sleeper-velocity.tsv's rows are each run's record's, L_v_dB = 20 log10(v/1e-9 m/s) recomputed in awk" ||
+    fail "pipetf: the sleeper velocity table against the records" "see above"
+printf 'panel\trun %s: track.fastener.k = %s MN/m\n' 1 40 2 80 3 160 >"$tmp/panels"
+grep '^panel' "$out/plots/sleeper-along_labels.tsv" | cmp -s - "$tmp/panels" &&
+    grep -q '^ylabel	.*dB re 1e-9 m/s' "$out/plots/sleeper-along_labels.tsv" &&
+    grep -q '(plots/sleeper-along.svg)' "$out/report.md" &&
+    pass "pipetf: sleeper-along's panels name the three runs, its axis the reference (1e-9 m/s); the report shows it" ||
+    fail "pipetf: sleeper-along's labels" "$(grep -v '^stamp' "$out/plots/sleeper-along_labels.tsv" | head -12)"
+
 # The figures and the report's section.
-for f in receptance contact-force sound-power-bands lw_a_vs_track.fastener.k; do
+for f in receptance contact-force sound-power-bands lw_a_vs_track.fastener.k sleeper-along; do
     [ -s "$out/plots/$f.png" ] && [ -s "$out/plots/$f.svg" ] || echo "$f" >>"$tmp/nofig"
 done
 [ ! -e "$tmp/nofig" ] && grep -q '^## Sound power of the sleeper' "$out/report.md" &&
@@ -93,7 +116,7 @@ d=$(same_tree "$out" "$tmp/j1")
 
 # The emitted phases, then a merge: the direct run's bytes.
 "$PL" --emit-jobs "$tmp/sw.yaml" -o "$tmp/em" >"$tmp/phases" 2>"$tmp/err" &&
-    grep -q "trackfreq' '[^']*/runs/0001/case.yaml' -o '[^']*/sound-power.tsv' --receptance '[^']*/receptance.tsv' -q " \
+    grep -q "trackfreq' '[^']*/runs/0001/case.yaml' -o '[^']*/sound-power.tsv' --receptance '[^']*/receptance.tsv' --sleeper '[^']*/sleeper-velocity.tsv' -q " \
         "$tmp/em/jobs/phase-1.txt" &&
     run_phases "$tmp/phases" 2>>"$tmp/err" && "$PL" merge "$tmp/em" -q 2>>"$tmp/err"
 d=$(same_tree "$out" "$tmp/em")

@@ -10,7 +10,11 @@
  *     round-off, the logarithmic family chosen when every x is positive and
  *     the linear one when not; with scatter, b the closed-form least
  *     squares slope on ln x;
- *   - the receptance's peak.
+ *   - the receptance's peak;
+ *   - a sleeper velocity record's rows read by name, and each way it can
+ *     be malformed (a missing column or count line, counts that disagree,
+ *     a row out of order or missing, a negative velocity) refused with
+ *     the file and, for a row, its line.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -97,7 +101,65 @@ int main(void)
           strstr(e.msg, "p.tsv:5: Lw_dB is not a finite number"), "rc %d: %s", rc, e.msg);
     pl_sound_free(&p);
 
-    /* 4. The fit: exact points of a + b ln x, then scatter. */
+    /* 4. The sleeper velocity record: read by name, then each refusal. */
+    {
+        static const char head[] = "# format: railvib-sleeper-velocity 1\n# bands: 2\n"
+                                   "# nodes: 2\n";
+        static const struct {
+            const char *rest, *want, *what;
+        } bad[] = {
+            {"# rows: 4\nf_c_Hz\tv_rms_m_s\n80\t1\n", "s.tsv:5: no column x_m", "no x_m column"},
+            {"f_c_Hz\tx_m\tv_rms_m_s\n80\t0\t1\n", "s.tsv: no # rows: line", "no # rows: line"},
+            {"# rows: 3\nf_c_Hz\tx_m\tv_rms_m_s\n80\t0\t1\n80\t1\t1\n100\t0\t1\n",
+             "do not agree", "# rows: other than bands × nodes"},
+            {"# rows: 4\nf_c_Hz\tx_m\tv_rms_m_s\n80\t0\t1\n80\t1\t1\n100\t0\t1\n",
+             "s.tsv:8: 3 rows, but # rows: says 4", "a row missing"},
+            {"# rows: 4\nf_c_Hz\tx_m\tv_rms_m_s\n80\t0\t1\n80\t1\t-1\n100\t0\t1\n"
+             "100\t1\t1\n", "s.tsv:7: v_rms_m_s is negative", "a negative velocity"},
+            {"# rows: 4\nf_c_Hz\tx_m\tv_rms_m_s\n80\t1\t1\n80\t0\t1\n100\t0\t1\n"
+             "100\t1\t1\n", "s.tsv:7: x_m does not increase", "nodes out of order"},
+            {"# rows: 4\nf_c_Hz\tx_m\tv_rms_m_s\n80\t0\t1\n80\t1\t1\n100\t0\t1\n"
+             "100\t0.5\t1\n", "s.tsv:9: x_m differs from the first band's", "other nodes in a band"},
+            {"# rows: 4\nf_c_Hz\tx_m\tv_rms_m_s\n80\t0\t1\n100\t1\t1\n100\t0\t1\n"
+             "100\t1\t1\n", "s.tsv:7: f_c_Hz differs from its band's", "a band cut short"},
+            {"# rows: 4\nf_c_Hz\tx_m\tv_rms_m_s\n80\t0\t1\n80\t1\t1\n63\t0\t1\n"
+             "63\t1\t1\n", "s.tsv:8: f_c_Hz does not increase", "bands out of order"},
+            {"# rows: 4\nf_c_Hz\tx_m\tv_rms_m_s\n80\t-0.5\t1\n80\t1\t1\n100\t-0.5\t1\n"
+             "100\t1\t1\n", "s.tsv:6: x_m is below 0", "a node below x = 0"},
+            {"# rows: 4\nf_c_Hz\tx_m\tv_rms_m_s\n80\t0\t1\n80\t1\tnan\n100\t0\t1\n"
+             "100\t1\t1\n", "s.tsv:7: v_rms_m_s is not a finite number", "a NaN velocity"},
+        };
+        char text[512], name[160];
+        size_t k;
+        snprintf(text, sizeof text, "%s# rows: 4\nv_rms_m_s\tx_m\tf_c_Hz\textra\n"
+                 "1.5e-3\t0\t80\t9\n2.5e-3\t1.25\t80\t9\n1e-3\t0\t100\t9\n"
+                 "0\t1.25\t100\t9\n", head);
+        f = stream(text);
+        rc = f ? pl_sound_read_sleeper(f, "s.tsv", &p, &e) : RV_EIO;
+        if (f)
+            fclose(f);
+        CHECK("sound: a sleeper velocity record read by its columns' names, a later column "
+              "skipped", rc == RV_OK && p.n_along == 4 && p.n_nodes == 2 && p.al_f[1] == 80 &&
+              p.al_f[2] == 100 && p.al_x[1] == 1.25 && p.al_v[0] == 1.5e-3 && p.al_v[3] == 0 &&
+              pl_sound_kind("# format: railvib-sleeper-velocity 1\n") == 3,
+              "rc %d (%s), %zu rows", rc, e.msg, p.n_along);
+        pl_sound_free(&p);
+        for (k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+            snprintf(text, sizeof text, "%s%s", head, bad[k].rest);
+            rv_err_clear(&e);
+            f = stream(text);
+            rc = f ? pl_sound_read_sleeper(f, "s.tsv", &p, &e) : RV_EIO;
+            if (f)
+                fclose(f);
+            snprintf(name, sizeof name, "sound: a sleeper velocity record with %s refused with "
+                     "its place", bad[k].what);
+            CHECK(name, rc == RV_EINPUT && strstr(e.msg, bad[k].want) && !p.al_f &&
+                  !p.n_along, "rc %d: %s (want %s)", rc, e.msg, bad[k].want);
+            pl_sound_free(&p);
+        }
+    }
+
+    /* 5. The fit: exact points of a + b ln x, then scatter. */
     {
         const double x[] = {40, 80, 160, 320}, a = 48.3, b = 7.4;
         const double noise[] = {0.3, -0.2, -0.25, 0.15};
