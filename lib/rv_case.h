@@ -62,6 +62,24 @@ typedef struct rv_key {
                               it" (NULL: "auto") */
 } rv_key;
 
+/* Key-table entries for a stage struct `st` (offsetof its `field`), so
+   each table writes a key in one line of its own words:
+   RV_KEY_NUM(t2_case, "track.spacing", spacing, RV_D_LENGTH, 0, 10, flags,
+   "0.6 m", "m", doc, source). */
+#define RV_KEY_NUM(...) RV_KEY_NUM_(__VA_ARGS__)
+/* A dimension (RV_D_*) expands to three numbers in braces: through the
+   indirection its commas make three arguments, d0 to d2, put back as they
+   were. */
+#define RV_KEY_NUM_(st, path, field, d0, d1, d2, lo, hi, fl, def, unit, doc, src)            \
+    {path, RV_KEY_NUMBER, offsetof(st, field), d0, d1, d2, lo, hi, fl, NULL, 0, def, unit, doc,  \
+     src, NULL}
+#define RV_KEY_INTEGER(st, path, field, lo, hi, fl, def, doc, src)                \
+    {path, RV_KEY_INT, offsetof(st, field), {0, 0, 0}, lo, hi, fl, NULL, 0, def, NULL, doc,    \
+     src, NULL}
+#define RV_KEY_CHOICE(st, path, field, choices, def, doc, src)                    \
+    {path, RV_KEY_ENUM, offsetof(st, field), {0, 0, 0}, 0, 0, 0, choices, 0, def, NULL, doc,   \
+     src, NULL}
+
 typedef struct rv_schema {
     const rv_key *keys;
     size_t n_keys;

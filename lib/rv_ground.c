@@ -10,8 +10,7 @@
 #define INF HUGE_VAL
 #define POS RV_KEY_MIN_EXCL
 
-#define NUM(path, field, dim, lo, hi, fl, def, unit, doc, src)                  \
-    {path, RV_KEY_NUMBER, OFF(field), dim, lo, hi, fl, NULL, 0, def, unit, doc, src, NULL}
+#define NUM(...) RV_KEY_NUM(rv_ground, __VA_ARGS__)
 
 /*
  * Default layers.  Seed 003 takes its layer data from its Table 2 ("from

@@ -11,12 +11,9 @@
 #define INF HUGE_VAL
 
 /* Units per key kind, for brevity in the table. */
-#define NUM(path, field, dim, lo, hi, fl, def, unit, doc, src)                  \
-    {path, RV_KEY_NUMBER, OFF(field), dim, lo, hi, fl, NULL, 0, def, unit, doc, src, NULL}
-#define INT(path, field, lo, hi, fl, def, doc, src)                             \
-    {path, RV_KEY_INT, OFF(field), {0, 0, 0}, lo, hi, fl, NULL, 0, def, NULL, doc, src, NULL}
-#define ENUM(path, field, choices, def, doc, src)                               \
-    {path, RV_KEY_ENUM, OFF(field), {0, 0, 0}, 0, 0, 0, choices, 0, def, NULL, doc, src, NULL}
+#define NUM(...) RV_KEY_NUM(t2_case, __VA_ARGS__)
+#define INT(...) RV_KEY_INTEGER(t2_case, __VA_ARGS__)
+#define ENUM(...) RV_KEY_CHOICE(t2_case, __VA_ARGS__)
 
 #define POS RV_KEY_MIN_EXCL
 

@@ -9,12 +9,9 @@
 #define OFF(f) offsetof(tf_case, f)
 #define INF HUGE_VAL
 #define POS RV_KEY_MIN_EXCL
-#define NUM(path, field, dim, lo, hi, fl, def, unit, doc, src)                  \
-    {path, RV_KEY_NUMBER, OFF(field), dim, lo, hi, fl, NULL, 0, def, unit, doc, src, NULL}
-#define INT(path, field, lo, hi, fl, def, doc, src)                             \
-    {path, RV_KEY_INT, OFF(field), {0, 0, 0}, lo, hi, fl, NULL, 0, def, NULL, doc, src, NULL}
-#define ENUM(path, field, choices, def, doc, src)                               \
-    {path, RV_KEY_ENUM, OFF(field), {0, 0, 0}, 0, 0, 0, choices, 0, def, NULL, doc, src, NULL}
+#define NUM(...) RV_KEY_NUM(tf_case, __VA_ARGS__)
+#define INT(...) RV_KEY_INTEGER(tf_case, __VA_ARGS__)
+#define ENUM(...) RV_KEY_CHOICE(tf_case, __VA_ARGS__)
 
 static const rv_key keys[] = {
     NUM("trackfreq.frequency.min", f_min, RV_D_FREQUENCY, 0, 1e5, POS, "20 Hz", "Hz",
@@ -78,12 +75,10 @@ static const rv_key keys[] = {
      sizeof(tf_rough_row), "[]", NULL,
      "table: the roughness level per one-third-octave wavelength band [{wavelength: λ, "
      "level: L}, ...], L in dB re 1 µm, 2 to 64 bands", "—", NULL},
-    {"trackfreq.roughness.table.*.wavelength", RV_KEY_NUMBER,
-     offsetof(tf_rough_row, wavelength), RV_D_LENGTH, 0, 10, RV_KEY_REQUIRED | POS, NULL, 0,
-     NULL, "m", "the band's centre wavelength", "—", NULL},
-    {"trackfreq.roughness.table.*.level", RV_KEY_NUMBER, offsetof(tf_rough_row, level),
-     RV_D_NONE, -100, 100, RV_KEY_REQUIRED, NULL, 0, NULL, "dB re 1 µm",
-     "the band's roughness level", "—", NULL},
+    RV_KEY_NUM(tf_rough_row, "trackfreq.roughness.table.*.wavelength", wavelength, RV_D_LENGTH,
+               0, 10, RV_KEY_REQUIRED | POS, NULL, "m", "the band's centre wavelength", "—"),
+    RV_KEY_NUM(tf_rough_row, "trackfreq.roughness.table.*.level", level, RV_D_NONE, -100, 100,
+               RV_KEY_REQUIRED, NULL, "dB re 1 µm", "the band's roughness level", "—"),
     ENUM("trackfreq.contact_filter", contact_filter, "hertz|none", "hertz",
          "hertz: the roughness averaged over the Hertz contact patch (a circle of the "
          "patch's radius at the static wheel load) — |H|² = (2·J1(ka)/(ka))²; none",
@@ -126,16 +121,14 @@ static const rv_key keys[] = {
      "modal: the wheel's flexible modes at the contact [{frequency: f, modal_mass: m, "
      "damping: ζ}, ...], m the mass for which the mode's shape is 1 at the contact, ζ the "
      "ratio of critical damping; at most 64", "—", NULL},
-    {"trackfreq.wheel.modes.*.frequency", RV_KEY_NUMBER, offsetof(tf_wheel_mode, frequency),
-     RV_D_FREQUENCY, 0, 1e6, RV_KEY_REQUIRED | POS, NULL, 0, NULL, "Hz",
-     "the mode's natural frequency", "—", NULL},
-    {"trackfreq.wheel.modes.*.modal_mass", RV_KEY_NUMBER, offsetof(tf_wheel_mode, modal_mass),
-     RV_D_MASS, 0, INF, RV_KEY_REQUIRED | POS, NULL, 0, NULL, "kg",
-     "its modal mass at the contact", "—", NULL},
-    {"trackfreq.wheel.modes.*.damping", RV_KEY_NUMBER, offsetof(tf_wheel_mode, damping),
-     RV_D_NONE, 0, 1, 0, NULL, 0, "0.001", "—", "its damping ratio",
-     "a wheel's modes are lightly damped: 1e-4 to 1e-3 (Thompson, Railway Noise and "
-     "Vibration)", NULL},
+    RV_KEY_NUM(tf_wheel_mode, "trackfreq.wheel.modes.*.frequency", frequency, RV_D_FREQUENCY,
+               0, 1e6, RV_KEY_REQUIRED | POS, NULL, "Hz", "the mode's natural frequency", "—"),
+    RV_KEY_NUM(tf_wheel_mode, "trackfreq.wheel.modes.*.modal_mass", modal_mass, RV_D_MASS, 0,
+               INF, RV_KEY_REQUIRED | POS, NULL, "kg", "its modal mass at the contact", "—"),
+    RV_KEY_NUM(tf_wheel_mode, "trackfreq.wheel.modes.*.damping", damping, RV_D_NONE, 0, 1, 0,
+               "0.001", "—", "its damping ratio",
+               "a wheel's modes are lightly damped: 1e-4 to 1e-3 (Thompson, Railway Noise and "
+               "Vibration)"),
 };
 
 /* Every other section is another stage's; its schema checks it. */
