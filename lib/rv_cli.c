@@ -312,6 +312,21 @@ void rv_cli_warn_at(const rv_cli *cli, const char *where, const char *fmt, ...)
     rv_cli_say(cli, line);
 }
 
+int rv_cli_warn_node(const rv_cli *cli, const rv_node *n, const char *fmt, ...)
+{
+    char msg[RV_ERR_MSG], where[600];
+    va_list ap;
+    if (!n || (n->origin && cli->n_positional > 0 &&
+               strcmp(n->origin, cli->positional[0]) != 0 && strncmp(n->origin, "--set", 5) != 0))
+        return 0;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    snprintf(where, sizeof where, "%s:%d:%d", n->origin ? n->origin : "case", n->line, n->col);
+    rv_cli_warn_at(cli, where, "%s", msg);
+    return 1;
+}
+
 /* The source revision the Makefile found (git describe at build time),
    empty for a tree without its history (a tarball): said so, not guessed. */
 #ifndef RV_REVISION

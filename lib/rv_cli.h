@@ -103,4 +103,11 @@ void rv_cli_warn(const rv_cli *cli, const char *fmt, ...)
 void rv_cli_warn_at(const rv_cli *cli, const char *where, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* A warning at the place of case node n, when the case file (the
+   command's first positional) or a --set wrote it; a node a base file
+   gave is a template's, and is not warned about.  Returns whether it
+   warned. */
+int rv_cli_warn_node(const rv_cli *cli, const rv_node *n, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
 #endif

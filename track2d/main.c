@@ -156,11 +156,9 @@ static void check_sleeper_keys(const rv_cli *cli, const rv_tree *tree, const t2_
     if (!n || n->kind != RV_NODE_MAP)
         return;
     for (i = 0; i < n->n; i++) {
-        const char *k = n->keys[i], *origin = n->items[i]->origin;
+        const char *k = n->keys[i];
         const char *why = NULL;
-        char where[600], msg[256];
-        if (origin && strcmp(origin, cli->positional[0]) != 0 && strncmp(origin, "--set", 5) != 0)
-            continue;
+        char msg[256];
         if (!beam && strcmp(k, "mass") != 0 && strcmp(k, "model") != 0)
             why = "applies to track.sleeper.model beam only: this rigid sleeper is its "
                   "mass (track.sleeper.mass)";
@@ -176,11 +174,8 @@ static void check_sleeper_keys(const rv_cli *cli, const rv_tree *tree, const t2_
                                      strcmp(k, "loss_frequency") == 0))
             why = "applies to track.sleeper.material elastic only (this sleeper's modulus is "
                   "its generalized Maxwell series)";
-        if (!why)
-            continue;
-        snprintf(where, sizeof where, "%s:%d:%d", origin ? origin : "case",
-                 n->items[i]->line, n->items[i]->col);
-        rv_cli_warn_at(cli, where, "track.sleeper.%s %s", k, why);
+        if (why)
+            rv_cli_warn_node(cli, n->items[i], "track.sleeper.%s %s", k, why);
     }
 }
 

@@ -170,14 +170,9 @@ static void check_unread_keys(const rv_cli *cli, const rv_tree *tree, const tf_c
                           tf->design == TF_BIBLOC, tf->design == TF_BIBLOC};
     size_t i;
     for (i = 0; i < sizeof rules / sizeof rules[0]; i++) {
-        const rv_node *n = rv_tree_get(tree, rules[i].path);
-        char where[600];
-        if (!unread[i] || !n || (n->origin && strcmp(n->origin, cli->positional[0]) != 0 &&
-                                 strncmp(n->origin, "--set", 5) != 0))
-            continue;
-        snprintf(where, sizeof where, "%s:%d:%d", n->origin ? n->origin : "case", n->line,
-                 n->col);
-        rv_cli_warn_at(cli, where, "%s %s", rules[i].path, rules[i].why);
+        if (unread[i])
+            rv_cli_warn_node(cli, rv_tree_get(tree, rules[i].path), "%s %s", rules[i].path,
+                             rules[i].why);
     }
 }
 
