@@ -25,6 +25,23 @@ void tf_result_free(tf_result *r)
 
 static void case_wheel(const t2_case *t2, const tf_case *tf, tf_wheel *w);
 
+/* The rail node the wheel stands above: the bay's middle, over its
+   sleeper, or its end, mid-span. */
+static int wheel_node(const tf_case *tf, const tf_track_params *p)
+{
+    return tf->position == TF_AT_SLEEPER ? p->rail_elements / 2 : 0;
+}
+
+/* The half sleeper's nodes' distances from the track centre, x[0] = 0 to
+   x[elements]. */
+static void sleeper_nodes_x(const tf_track_params *p, double *x)
+{
+    size_t j;
+    x[0] = 0.0;
+    for (j = 0; j < p->sleeper_elements; j++)
+        x[j + 1] = x[j] + p->sleeper[j].length;
+}
+
 int tf_run(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf_result *r, rv_err *e)
 {
     tf_track_params p;
@@ -36,8 +53,8 @@ int tf_run(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf_result 
     memset(r, 0, sizeof *r);
     if ((rc = tf_case_track(tree, t2, tf, &p, e)) || (rc = tf_track_new(&p, &t, e)))
         return rc;
-    load = tf->position == TF_AT_SLEEPER ? p.rail_elements / 2 : 0;
-    other = tf->position == TF_AT_SLEEPER ? 0 : p.rail_elements / 2;
+    load = wheel_node(tf, &p);
+    other = p.rail_elements / 2 - load;   /* half a bay away */
     r->n = n;
     r->sleeper_nodes = p.sleeper_elements + 1;
     r->f = malloc(n * sizeof *r->f);
@@ -51,9 +68,7 @@ int tf_run(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf_result 
         rc = rv_fail(e, RV_EIO, "out of memory");
         goto done;
     }
-    r->sleeper_x[0] = 0.0;
-    for (j = 0; j < p.sleeper_elements; j++)
-        r->sleeper_x[j + 1] = r->sleeper_x[j] + p.sleeper[j].length;
+    sleeper_nodes_x(&p, r->sleeper_x);
     case_wheel(t2, tf, &r->wheel);
     tf_case_frequencies(tf, r->f);
     for (k = 0; k < n; k++) {
@@ -174,7 +189,7 @@ int tf_sound_power(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf
     tf_radiator *rad = NULL;
     tf_rough rough;
     tf_wheel wheel;
-    double all[128], x[TF_SLEEPER_ELEMS_MAX + 1], Lw[128], Lr[128];
+    double all[128], Lw[128], Lr[128];
     double complex *u = NULL, v[TF_SLEEPER_ELEMS_MAX + 1];
     size_t na, b, j, nn;
     int rc, load, l;
@@ -189,11 +204,8 @@ int tf_sound_power(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf
         (rc = tf_hertz_radius(t2_case_wheel_load(t2), t2->wheel_radius, tf->rail_head_radius,
                               t2->rail_E, t2->hertz_poisson, &pw->patch_radius, e)))
         goto done;
-    load = tf->position == TF_AT_SLEEPER ? p.rail_elements / 2 : 0;
+    load = wheel_node(tf, &p);
     nn = p.sleeper_elements + 1;
-    x[0] = 0.0;
-    for (j = 0; j < p.sleeper_elements; j++)
-        x[j + 1] = x[j] + p.sleeper[j].length;
     /* The bands inside the case's range whose wavelengths the roughness
        covers at this speed. */
     na = rv_third_octaves(tf->f_min * edge, tf->f_max / edge, all, 128);
@@ -230,7 +242,7 @@ int tf_sound_power(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf
     }
     if ((rc = tf_excitation_bands(&rough, V, pw->patch_radius, pw->fc, pw->nb, pw->r_rms, e)))
         goto done;
-    memcpy(pw->x_along, x, nn * sizeof *x);
+    sleeper_nodes_x(&p, pw->x_along);
     for (b = 0; b < pw->nb; b++) {
         double wref = 0.0, wrad = 0.0, f2 = 0.0, vr2 = 0.0, *va2 = pw->v_along + b * nn;
         const long nl = tf->lines_per_band;
@@ -249,9 +261,11 @@ int tf_sound_power(const rv_tree *tree, const t2_case *t2, const tf_case *tf, tf
                 v[j] = d >= 0 ? I * om * u[d] * F : 0.0;
                 va2[j] += cabs(v[j]) * cabs(v[j]);
             }
-            vr2 += om * om * cabs(u[tf_track_rail_w(t, load)] * F) *
-                   cabs(u[tf_track_rail_w(t, load)] * F);
-            if ((rc = tf_sleeper_power(rad, x, v, nn, p.antisymmetric ? -1 : 1, f,
+            {
+                const double v_rail = om * cabs(u[tf_track_rail_w(t, load)] * F);
+                vr2 += v_rail * v_rail;
+            }
+            if ((rc = tf_sleeper_power(rad, pw->x_along, v, nn, p.antisymmetric ? -1 : 1, f,
                                        tf->air_density, tf->sound_speed, &Wr, &W, NULL, e)))
                 goto done;
             wref += Wr;
