@@ -128,6 +128,16 @@ expect "modal wheel, a stiff mode" 0 "" "$BIN/trackfreq" cases/sleeper-noise.yam
 awk -v a="$(lwa "$tmp/pw.tsv")" -v b="$(lwa "$tmp/m1.tsv")" 'BEGIN {d = a - b; exit !(d < 1e-4 && d > -1e-4)}' &&
     pass "modal wheel: a mode far above the range changes nothing (1e-4 dB)" ||
     fail "modal wheel: a mode far above the range changes nothing" "$(lwa "$tmp/pw.tsv") $(lwa "$tmp/m1.tsv")"
+# ... and a lightly damped mode in the 400 Hz band holds the wheel still
+# there (its receptance is large at its frequency, so the contact spring and
+# track take little force: F = −r/(α_w + α_c + α_r)): the band's contact
+# force must drop by more than 3 dB (measured 7.2 dB, 389 to 169 N).
+force400() { awk -F'\t' '!/^#/ && $1 > 390 && $1 < 400 {print $7}' "$1"; }
+expect "modal wheel, a mode at 398 Hz" 0 "" "$BIN/trackfreq" cases/sleeper-noise.yaml -q -o "$tmp/m4.tsv" \
+    --set trackfreq.wheel.model=modal --set "trackfreq.wheel.modes=[{frequency: 398.1 Hz, modal_mass: 200 kg}]"
+awk -v a="$(force400 "$tmp/pw.tsv")" -v b="$(force400 "$tmp/m4.tsv")" 'BEGIN {exit !(b > 0 && 20 * log(a / b) / log(10) > 3)}' &&
+    pass "modal wheel: a mode in the 400 Hz band lowers its contact force (> 3 dB)" ||
+    fail "modal wheel: a mode in the 400 Hz band lowers its contact force" "rigid $(force400 "$tmp/pw.tsv") N, modal $(force400 "$tmp/m4.tsv") N"
 expect "R18 modal wheel without modes is refused (exit 3)" 3 "trackfreq.wheel.model: wheel.model modal needs its modes" \
     "$BIN/trackfreq" cases/sleeper-noise.yaml --set trackfreq.wheel.model=modal
 expect "R18 viscous pad: its loss factor is named as unread" 0 "trackfreq.pad.loss_factor is not read" \
